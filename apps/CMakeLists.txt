@@ -1,0 +1,10 @@
+# The tools' behaviour lives in a small apps library so that tests can call a tool in-process
+# (exit code, stdout, stderr); each executable's main() is one line (PROJ's pattern).
+add_library(dutycycle_apps STATIC
+  cli_support.cpp
+  soil-sinkage/soil_sinkage_tool.cpp)
+target_include_directories(dutycycle_apps PUBLIC include)
+target_link_libraries(dutycycle_apps PUBLIC dutycycle PRIVATE CLI11::CLI11)
+
+add_executable(soil-sinkage soil-sinkage/main.cpp)
+target_link_libraries(soil-sinkage PRIVATE dutycycle_apps)

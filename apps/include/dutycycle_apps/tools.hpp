@@ -1,0 +1,13 @@
+#pragma once
+// Every tool as a function: arguments without argv[0], and the three streams.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace dutycycle::apps {
+
+/// soil-sinkage: contact and hub-torque terms of one wheel (see `soil-sinkage --help`).
+int soil_sinkage(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+                 std::ostream& err);
+
+}  // namespace dutycycle::apps

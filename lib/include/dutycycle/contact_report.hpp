@@ -1,0 +1,22 @@
+#pragma once
+// soil-sinkage's documents: the JSON result (schemas/soil-sinkage.schema.json) and CSV rows.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "dutycycle/hub_torque.hpp"
+#include "dutycycle/provenance.hpp"
+
+namespace dutycycle {
+
+/// The JSON result of one contact + torque solve.
+nlohmann::ordered_json contact_report_json(const Soil& soil, const Tractor& tractor,
+                                           const ContactSolution& contact,
+                                           const TorqueTerms& terms,
+                                           const Provenance& provenance);
+
+/// CSV columns of a contact + torque solve, fixed precision per quantity.
+std::string contact_csv_header();
+std::string contact_csv_row(const ContactSolution& contact, const TorqueTerms& terms);
+
+}  // namespace dutycycle

@@ -1,0 +1,49 @@
+#pragma once
+// Streaming CSV reader: one record at a time, never the whole input (MODEL.md; DEVELOPERS.md).
+#include <cstddef>
+#include <istream>
+#include <string>
+#include <vector>
+
+namespace dutycycle {
+
+/// Reads comma-separated records with a header line. Tolerates CRLF line ends, a UTF-8
+/// byte-order mark, blank lines and '#' comment lines; fields are trimmed of spaces.
+/// Lines longer than max_line_bytes are a data error (bounded memory on hostile input).
+class CsvReader {
+ public:
+  CsvReader(std::istream& in, std::string source, std::size_t max_line_bytes = 1 << 20);
+
+  /// Reads the header; throws Error(data) if the input is empty or a column repeats.
+  const std::vector<std::string>& read_header();
+  const std::vector<std::string>& header() const { return header_; }
+
+  /// Reads the next record into fields; false at end of input. Throws Error(data) naming
+  /// source:line when the number of fields differs from the header's.
+  bool next(std::vector<std::string>& fields);
+
+  /// Index of a header column, or -1.
+  int column(const std::string& name) const;
+
+  /// "<source>:<line>" of the last line read, for messages.
+  std::string where() const;
+  std::size_t line_number() const { return line_number_; }
+
+  /// Parses a field as a finite number (locale-independent); throws Error(data) naming
+  /// source:line, the column and the text otherwise.
+  double number(const std::vector<std::string>& fields, std::size_t index) const;
+
+ private:
+  bool read_line(std::string& line);
+
+  std::istream& in_;
+  std::string source_;
+  std::size_t max_line_bytes_;
+  std::size_t line_number_ = 0;
+  std::vector<std::string> header_;
+};
+
+/// Parses the whole text as a finite double with std::from_chars (no locale); false otherwise.
+bool parse_finite_double(const std::string& text, double& value);
+
+}  // namespace dutycycle

@@ -1,0 +1,35 @@
+#pragma once
+// Catalog and document loading: parse with line/column errors, check "$schema", validate.
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace dutycycle {
+
+/// A JSON document as read from disk, with what provenance needs.
+struct JsonDocument {
+  std::string source;  ///< the path as given, used in every message
+  std::string sha256;  ///< of the file's bytes
+  nlohmann::json value;
+};
+
+/// Parses JSON text. Throws Error(data) "<source>:<line>:<column>: malformed JSON: ..." on
+/// malformed or truncated input, and on duplicate keys within one object (they would otherwise
+/// silently keep the last value).
+nlohmann::json parse_json_text(const std::string& text, const std::string& source);
+
+/// Reads and parses a file (no validation): the bytes' hash is kept for provenance.
+JsonDocument read_json_document(const std::string& path);
+
+/// Reads, parses and validates a document against the embedded schema `schema_name` (for
+/// example "soil.schema.json"). The document's own "$schema" must name that schema.
+/// Errors name the file and the JSON pointer of the offending value.
+JsonDocument load_validated_json(const std::string& path, const std::string& schema_name);
+
+/// Validates an in-memory document; `source` names it in messages.
+void validate_json(const nlohmann::json& value, const std::string& schema_name,
+                   const std::string& source);
+
+/// "/a/0/b" style pointer from a list of keys (used by the physical-sense checks as well).
+std::string json_pointer_string(const nlohmann::json::json_pointer& pointer);
+
+}  // namespace dutycycle

@@ -1,0 +1,8 @@
+#pragma once
+// Locale-independent fixed-precision formatting: the same value always gives the same bytes.
+#include <string>
+
+namespace dutycycle {
+/// Fixed notation with `decimals` digits after '.', never "-0.000".
+std::string format_fixed(double value, int decimals);
+}  // namespace dutycycle

@@ -1,0 +1,26 @@
+#pragma once
+// What every written document carries so that it can be traced to its inputs: tool, version,
+// input catalogs by id and SHA-256 of their bytes, every parameter. Never a clock or a host.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace dutycycle {
+
+struct InputRecord {
+  std::string role;  ///< "soil", "tractor", "bench", ...
+  std::string id;
+  std::string sha256;
+};
+
+struct Provenance {
+  std::string tool;
+  std::vector<InputRecord> inputs;
+  nlohmann::ordered_json parameters = nlohmann::ordered_json::object();
+};
+
+/// {"tool", "version", "inputs": [...], "parameters": {...}}; version is this build's.
+nlohmann::ordered_json provenance_json(const Provenance& provenance);
+
+}  // namespace dutycycle

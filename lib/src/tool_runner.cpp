@@ -1,0 +1,36 @@
+#include "dutycycle/tool_runner.hpp"
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "dutycycle/error.hpp"
+
+namespace dutycycle {
+
+int run_tool(const std::string& tool_name, const ToolFunction& tool,
+             const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+             std::ostream& err) {
+  try {
+    return tool(args, in, out, err);
+  } catch (const Error& e) {
+    err << tool_name << ": " << e.what() << '\n';
+    return static_cast<int>(e.code());
+  } catch (const std::exception& e) {
+    err << tool_name << ": internal error: " << e.what() << '\n';
+    return static_cast<int>(ExitCode::software);
+  }
+}
+
+int tool_main(const std::string& tool_name, const ToolFunction& tool, int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  int code = run_tool(tool_name, tool, args, std::cin, std::cout, std::cerr);
+  std::cout.flush();
+  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::cerr << tool_name << ": cannot write to standard output\n";
+    if (code == 0) code = static_cast<int>(ExitCode::io_error);
+  }
+  return code;
+}
+
+}  // namespace dutycycle

@@ -1,0 +1,27 @@
+find_package(Catch2 2 REQUIRED)  # catch2 (v2)
+include(Catch)
+
+# One Catch2 binary, one file per unit (tests/<area>/test_<unit>.cpp).
+file(GLOB_RECURSE DUTYCYCLE_TEST_SOURCES CONFIGURE_DEPENDS
+     "${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp")
+add_executable(dutycycle_tests catch_main.cpp ${DUTYCYCLE_TEST_SOURCES})
+target_link_libraries(dutycycle_tests PRIVATE dutycycle dutycycle_apps Catch2::Catch2)
+target_include_directories(dutycycle_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(dutycycle_tests PRIVATE
+  DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(dutycycle_tests)
+
+# Tests through the real executables, and the independent schema validator.
+find_program(DUTYCYCLE_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT DUTYCYCLE_SYSTEM_PYTHON3)
+  find_program(DUTYCYCLE_SYSTEM_PYTHON3 NAMES python3 REQUIRED)
+endif()
+add_test(NAME cli.soil_sinkage
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_cases.py"
+                 --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>"
+                 --source-dir "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_CURRENT_SOURCE_DIR}/cli/soil_sinkage_cases.json")
+add_test(NAME schemas.independent_validation
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/schemas/validate_with_jsonschema.py"
+                 --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>"
+                 --source-dir "${PROJECT_SOURCE_DIR}")
