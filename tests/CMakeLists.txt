@@ -25,3 +25,4 @@ add_test(NAME schemas.independent_validation
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/schemas/validate_with_jsonschema.py"
                  --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>"
                  --source-dir "${PROJECT_SOURCE_DIR}")
+set_tests_properties(cli.soil_sinkage PROPERTIES SKIP_RETURN_CODE 77)

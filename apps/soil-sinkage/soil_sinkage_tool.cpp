@@ -190,9 +190,9 @@ int soil_sinkage(const std::vector<std::string>& args, std::istream& in, std::os
   const std::string soil_path = resolve_catalog(o.soil, "soils");
   const std::string tractor_path = resolve_catalog(o.tractor, "tractors");
   const JsonDocument soil_document = read_json_document(soil_path);
-  const Soil soil = load_soil(soil_path);
-  const JsonDocument tractor_document = load_validated_json(tractor_path, "tractor.schema.json");
-  const Tractor tractor = tractor_from_document(tractor_document);
+  const Soil soil = soil_from_catalog(soil_document);
+  const JsonDocument tractor_document = read_json_document(tractor_path);
+  const Tractor tractor = tractor_from_catalog(tractor_document);
   if (soil.rigid && o.sinkage_m)
     throw_usage(fmt::format("--sinkage: the rigid surface \"{}\" does not sink", soil.id));
 

@@ -33,7 +33,8 @@ double HydraulicCylinder::annulus_area_m2() const {
   return std::numbers::pi / 4.0 * (bore_m * bore_m - rod_m * rod_m);
 }
 
-Bench bench_from_document(const JsonDocument& document) {
+Bench bench_from_catalog(const JsonDocument& document) {
+  validate_json(document.value, "bench.schema.json", document.source);
   const nlohmann::json& v = document.value;
   Bench b;
   b.id = v.at("id").get<std::string>();
@@ -51,7 +52,7 @@ Bench bench_from_document(const JsonDocument& document) {
 }
 
 Bench load_bench(const std::string& path) {
-  return bench_from_document(load_validated_json(path, "bench.schema.json"));
+  return bench_from_catalog(read_json_document(path));
 }
 
 void check_bench(const Bench& b, const std::string& where) {

@@ -173,7 +173,19 @@ void validate_json(const json& value, const std::string& schema_name, const std:
       have = true;
     }
   }
-  const std::string pointer = pointer_from_context(best.context);
+  std::string pointer = pointer_from_context(best.context);
+  // valijson reports an unknown key at its parent object; name the key itself.
+  static const std::string unknown = "Object contains a property that could not be validated";
+  if (best.description.starts_with(unknown)) {
+    const auto open = best.description.rfind(": '");
+    if (open != std::string::npos && best.description.size() > open + 5) {
+      const std::string key = best.description.substr(open + 3, best.description.size() - open - 5);
+      throw_data(fmt::format("{}: {}/{}: unknown key \"{}\" (not in {}; a misspelt key is never "
+                             "silently ignored)",
+                             source, pointer == "/" ? "" : pointer, escape_pointer_token(key), key,
+                             schema_name));
+    }
+  }
   std::string shown = "(missing)";
   try {
     const json::json_pointer ptr(pointer == "/" ? "" : pointer);
@@ -195,12 +207,6 @@ JsonDocument read_json_document(const std::string& path) {
   const std::string bytes = read_file_bytes(path);
   document.sha256 = sha256_hex(bytes);
   document.value = parse_json_text(bytes, path);
-  return document;
-}
-
-JsonDocument load_validated_json(const std::string& path, const std::string& schema_name) {
-  JsonDocument document = read_json_document(path);
-  validate_json(document.value, schema_name, path);
   return document;
 }
 

@@ -48,7 +48,9 @@ void require(bool ok, const std::string& where, const std::string& key, double v
 
 }  // namespace
 
-Soil soil_from_document(const JsonDocument& document) {
+Soil soil_from_catalog(const JsonDocument& document) {
+  check_surface_keys(document.value, document.source);
+  validate_json(document.value, "soil.schema.json", document.source);
   const nlohmann::json& v = document.value;
   Soil soil;
   soil.id = v.at("id").get<std::string>();
@@ -69,12 +71,7 @@ Soil soil_from_document(const JsonDocument& document) {
   return soil;
 }
 
-Soil load_soil(const std::string& path) {
-  const JsonDocument document = read_json_document(path);
-  check_surface_keys(document.value, path);
-  validate_json(document.value, "soil.schema.json", path);
-  return soil_from_document(document);
-}
+Soil load_soil(const std::string& path) { return soil_from_catalog(read_json_document(path)); }
 
 void set_soil_parameter(Soil& soil, const std::string& key, double value) {
   if (key == "friction_coefficient") {

@@ -12,7 +12,8 @@ namespace {
 constexpr double deg = std::numbers::pi / 180.0;
 }
 
-Tractor tractor_from_document(const JsonDocument& document) {
+Tractor tractor_from_catalog(const JsonDocument& document) {
+  validate_json(document.value, "tractor.schema.json", document.source);
   const nlohmann::json& v = document.value;
   Tractor t;
   t.id = v.at("id").get<std::string>();
@@ -34,7 +35,7 @@ Tractor tractor_from_document(const JsonDocument& document) {
 }
 
 Tractor load_tractor(const std::string& path) {
-  return tractor_from_document(load_validated_json(path, "tractor.schema.json"));
+  return tractor_from_catalog(read_json_document(path));
 }
 
 void check_tractor(const Tractor& t, const std::string& where) {

@@ -33,7 +33,8 @@ struct Bench {
   double pressure_limit_Pa = 0.0;
 };
 
-Bench bench_from_document(const JsonDocument& document);
+/// Validates a parsed document against bench.schema.json, checks it and builds the Bench.
+Bench bench_from_catalog(const JsonDocument& document);
 Bench load_bench(const std::string& path);
 void check_bench(const Bench& bench, const std::string& where);
 

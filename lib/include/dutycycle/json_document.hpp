@@ -20,11 +20,6 @@ nlohmann::json parse_json_text(const std::string& text, const std::string& sourc
 /// Reads and parses a file (no validation): the bytes' hash is kept for provenance.
 JsonDocument read_json_document(const std::string& path);
 
-/// Reads, parses and validates a document against the embedded schema `schema_name` (for
-/// example "soil.schema.json"). The document's own "$schema" must name that schema.
-/// Errors name the file and the JSON pointer of the offending value.
-JsonDocument load_validated_json(const std::string& path, const std::string& schema_name);
-
 /// Validates an in-memory document; `source` names it in messages.
 void validate_json(const nlohmann::json& value, const std::string& schema_name,
                    const std::string& source);

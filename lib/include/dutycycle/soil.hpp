@@ -30,8 +30,9 @@ inline constexpr const char* soil_parameter_keys[] = {
     "friction_coefficient", "n", "k_c", "k_phi", "cohesion_Pa", "friction_angle_deg",
     "unit_weight_N_per_m3"};
 
-/// Builds a Soil from a validated catalog document and checks it for physical sense.
-Soil soil_from_document(const JsonDocument& document);
+/// Builds a Soil from a parsed catalog document: validates it against soil.schema.json, then
+/// checks it for physical sense. Errors name the file and the JSON pointer.
+Soil soil_from_catalog(const JsonDocument& document);
 
 /// Loads, validates (schema, then physical sense) and returns a soil catalog entry.
 Soil load_soil(const std::string& path);

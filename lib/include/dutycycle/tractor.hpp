@@ -30,7 +30,9 @@ struct Tractor {
   SteeringLinkage linkage;
 };
 
-Tractor tractor_from_document(const JsonDocument& document);
+/// Validates a parsed catalog document against tractor.schema.json, checks it for physical
+/// sense and builds the Tractor.
+Tractor tractor_from_catalog(const JsonDocument& document);
 Tractor load_tractor(const std::string& path);
 void check_tractor(const Tractor& tractor, const std::string& where);
 

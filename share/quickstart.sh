@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The main job: install what is missing (as root, from Debian's packages), build, and produce
+# the default result. Safe to run again; it only rebuilds what changed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(cmake g++ ninja-build libcli11-dev nlohmann-json3-dev libeigen3-dev libfmt-dev catch2
+          libboost-math-dev libvalijson-dev libssl-dev python3 python3-jsonschema locales)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  if [ "$(id -u)" -eq 0 ]; then
+    echo "quickstart: installing ${missing[*]}"
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  else
+    echo "quickstart: missing Debian packages: ${missing[*]}" >&2
+    echo "quickstart: run as root, or: sudo apt-get install ${missing[*]}" >&2
+    exit 1
+  fi
+fi
+# A comma-decimal locale, so that the tests can show the output does not depend on it.
+if [ "$(id -u)" -eq 0 ] && ! locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$'; then
+  localedef -i de_DE -f UTF-8 de_DE.UTF-8 2>/dev/null || echo "quickstart: note: no de_DE.UTF-8 locale"
+fi
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j2
+
+mkdir -p build/out
+build/apps/soil-sinkage --soil soils/fertile-loam.json --tractor tractors/t4-75-4rm.json \
+  -o build/out/t4-75-4rm_fertile-loam_paper.json
+echo "quickstart: wrote build/out/t4-75-4rm_fertile-loam_paper.json (T4.75.4RM on fertile loam, paper preset):"
+build/apps/soil-sinkage --soil soils/fertile-loam.json --tractor tractors/t4-75-4rm.json --format csv

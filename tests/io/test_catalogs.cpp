@@ -1,0 +1,160 @@
+// Shipped catalogs load, convert to SI as MODEL.md §1–2 says, and bad catalogs are rejected
+// with the file and JSON pointer in the message.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <regex>
+
+#include "dutycycle/bench.hpp"
+#include "dutycycle/error.hpp"
+#include "dutycycle/soil.hpp"
+#include "dutycycle/tractor.hpp"
+
+using namespace dutycycle;
+
+namespace {
+const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
+constexpr double deg = std::numbers::pi / 180.0;
+
+std::string read(const std::string& path) {
+  std::ifstream f(path);
+  return {std::istreambuf_iterator<char>(f), {}};
+}
+
+/// Writes `text` to a scratch file and returns its path.
+std::string scratch(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "dutycycle-test-catalogs";
+  std::filesystem::create_directories(dir);
+  const auto path = (dir / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+/// The message of the Error that `load` throws, after checking its exit code.
+template <class F>
+std::string error_of(F&& load, ExitCode expected) {
+  try {
+    load();
+  } catch (const Error& e) {
+    CHECK(e.code() == expected);
+    return e.what();
+  }
+  FAIL("no error thrown");
+  return {};
+}
+}  // namespace
+
+TEST_CASE("shipped soils load in SI units", "[catalog][soil]") {
+  const Soil fl = load_soil(data_dir + "/soils/fertile-loam.json");
+  CHECK_FALSE(fl.rigid);
+  // Table 4.1 in kN/m^(n+1), kN/m^(n+2), kN/m^3: x1000 exactly (decimal literals, so exact to
+  // the last bit of the parsed double).
+  CHECK(fl.k_c == 60.0);
+  CHECK(fl.k_phi == 5880000.0);
+  CHECK(fl.unit_weight_N_per_m3 == 14000.0);
+  CHECK(fl.n == 1.01);
+  CHECK(fl.friction_angle_rad == Approx(29.8 * deg).epsilon(1e-15));  // one rounding
+  const Soil mhc = load_soil(data_dir + "/soils/moist-heavy-clay.json");
+  CHECK(mhc.n == 0.11);
+  CHECK(mhc.cohesion_Pa == 20690.0);
+  const Soil ssl = load_soil(data_dir + "/soils/standard-sandy-loam.json");
+  CHECK(ssl.k_phi == 1515040.0);
+  const Soil asphalt = load_soil(data_dir + "/soils/asphalt.json");
+  CHECK(asphalt.rigid);
+  CHECK(asphalt.friction_coefficient == 0.75);
+  CHECK(asphalt.rolling_resistance_coefficient == 0.02);
+}
+
+TEST_CASE("shipped tractors and bench load", "[catalog][tractor][bench]") {
+  const Tractor t4 = load_tractor(data_dir + "/tractors/t4-75-4rm.json");
+  CHECK(t4.front_axle_load_N == 8829.0);
+  CHECK(t4.tyre.width_m == 0.280);
+  CHECK(t4.tyre.radius_m == 0.450);
+  CHECK(t4.kingpin_angle_rad == Approx(7.5 * deg).epsilon(1e-15));
+  CHECK(t4.linkage.representative);
+  const Tractor t6 = load_tractor(data_dir + "/tractors/t6-180.json");
+  CHECK(t6.front_axle_load_N == 27755.0);
+  CHECK(t6.tyre.radius_m == 0.670);
+
+  const Bench bench = load_bench(data_dir + "/share/bench/paper-platform.json");
+  // DAQ.md: annulus of the Ognibene 57/35 is 1589.6 mm² (given to 0.1 mm²).
+  CHECK(bench.steering_cylinder.annulus_area_m2() * 1e6 == Approx(1589.6).margin(0.05));
+  CHECK(bench.load_cylinder.annulus_area_m2() == bench.steering_cylinder.annulus_area_m2());
+  CHECK(bench.pressure_limit_Pa == 21e6);
+  CHECK(bench.valve_A.direction == "+u");
+  CHECK(bench.valve_B.direction == "-u");
+}
+
+TEST_CASE("bad soil catalogs name the file and the JSON pointer", "[catalog][errors]") {
+  const std::string fl = read(data_dir + "/soils/fertile-loam.json");
+  const std::string asphalt = read(data_dir + "/soils/asphalt.json");
+
+  const auto negative = scratch("negative.json", replaced(fl, "\"n\": 1.01", "\"n\": -1"));
+  CHECK_THAT(error_of([&] { load_soil(negative); }, ExitCode::data),
+             Catch::Contains("negative.json: /n: value -1"));
+
+  const auto rigid_k = scratch("rigid-k.json",
+                               replaced(asphalt, "\"friction_coefficient\": 0.75",
+                                        "\"friction_coefficient\": 0.75, \"k_c\": 1"));
+  CHECK_THAT(error_of([&] { load_soil(rigid_k); }, ExitCode::data),
+             Catch::Contains("/k_c: a rigid surface has no soil parameters"));
+
+  const auto missing = scratch("missing.json", replaced(fl, "\"k_phi\": 5880000,", ""));
+  CHECK_THAT(error_of([&] { load_soil(missing); }, ExitCode::data), Catch::Contains("/k_phi: missing"));
+
+  const auto duplicate = scratch("duplicate.json", replaced(fl, "\"n\": 1.01", "\"n\": 1.01, \"n\": 2"));
+  CHECK_THAT(error_of([&] { load_soil(duplicate); }, ExitCode::data),
+             Catch::Contains("/n: duplicate key"));
+
+  const auto unknown = scratch("unknown.json", replaced(fl, "\"n\": 1.01", "\"n\": 1.01, \"k_fi\": 2"));
+  CHECK_THAT(error_of([&] { load_soil(unknown); }, ExitCode::data),
+             Catch::Contains("/k_fi: unknown key"));
+
+  const auto truncated = scratch("truncated.json", fl.substr(0, fl.size() / 2));
+  CHECK_THAT(error_of([&] { load_soil(truncated); }, ExitCode::data),
+             Catch::Matches(".*truncated\\.json:[0-9]+:[0-9]+: malformed JSON.*"));
+
+  const auto wrong_kind = data_dir + "/tractors/t6-180.json";
+  CHECK_THAT(error_of([&] { load_soil(wrong_kind); }, ExitCode::data),
+             Catch::Contains("/$schema: \"tractor.schema.json\" but expected \"soil.schema.json\""));
+
+  CHECK_THAT(error_of([&] { load_soil(data_dir + "/soils/no-such-soil.json"); }, ExitCode::no_input),
+             Catch::Contains("no-such-soil.json: cannot open"));
+  CHECK_THAT(error_of([&] { load_soil(data_dir + "/soils"); }, ExitCode::no_input),
+             Catch::Contains("is a directory"));
+}
+
+TEST_CASE("bad tractors are rejected with the reason", "[catalog][errors]") {
+  const std::string t4 = read(data_dir + "/tractors/t4-75-4rm.json");
+  const auto wide = scratch("wide.json", replaced(t4, "\"width_m\": 0.280", "\"width_m\": 0.95"));
+  CHECK_THAT(error_of([&] { load_tractor(wide); }, ExitCode::data), Catch::Contains("0 < b < 2r"));
+  const auto steep = scratch("steep.json", replaced(t4, "\"kingpin_angle_deg\": 7.5", "\"kingpin_angle_deg\": 30"));
+  CHECK_THAT(error_of([&] { load_tractor(steep); }, ExitCode::data),
+             Catch::Contains("/kingpin_angle_deg: value 30"));
+  const auto short_rod =
+      scratch("short.json", replaced(t4, "\"tie_rod_length_m\": 0.400", "\"tie_rod_length_m\": 0.1"));
+  CHECK_THAT(error_of([&] { load_tractor(short_rod); }, ExitCode::data),
+             Catch::Contains("cannot reach the cylinder axis straight ahead"));
+}
+
+TEST_CASE("filter-mode soil parameters are range-checked like catalog values", "[catalog][soil]") {
+  Soil soil = load_soil(data_dir + "/soils/fertile-loam.json");
+  set_soil_parameter(soil, "n", -0.5);
+  CHECK_THROWS_AS(check_soil(soil, "row"), Error);
+  Soil asphalt = load_soil(data_dir + "/soils/asphalt.json");
+  CHECK_THROWS_AS(set_soil_parameter(asphalt, "k_c", 1.0), Error);
+  set_soil_parameter(asphalt, "friction_coefficient", 0.6);
+  CHECK(asphalt.friction_coefficient == 0.6);
+  Soil fl = load_soil(data_dir + "/soils/fertile-loam.json");
+  set_soil_parameter(fl, "friction_angle_deg", 30.0);
+  CHECK(fl.friction_angle_rad == Approx(30.0 * deg).epsilon(1e-15));
+}

@@ -1,0 +1,50 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "dutycycle/error.hpp"
+#include "dutycycle/output_file.hpp"
+
+using namespace dutycycle;
+namespace fs = std::filesystem;
+
+namespace {
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  return {std::istreambuf_iterator<char>(f), {}};
+}
+std::size_t entries(const fs::path& dir) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+}  // namespace
+
+TEST_CASE("atomic output: all or nothing", "[output]") {
+  const fs::path dir = fs::temp_directory_path() / "dutycycle-test-output";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path target = dir / "table.tsv";
+  std::ofstream(target) << "old";
+
+  {
+    AtomicOutputFile file(target.string());
+    file.write(std::string(200000, 'x'));  // past the internal buffer: really on disk
+    CHECK(slurp(target) == "old");         // the target is untouched until commit
+    // destroyed without commit: as if the run failed
+  }
+  CHECK(slurp(target) == "old");
+  CHECK(entries(dir) == 1);  // no temporary file left behind
+
+  write_file_atomically(target.string(), "new\n");
+  CHECK(slurp(target) == "new\n");
+  CHECK(entries(dir) == 1);
+
+  CHECK_THROWS_AS(write_file_atomically((dir / "missing" / "x").string(), "x"), Error);
+  try {
+    write_file_atomically("/dev/full", "x");
+    FAIL("writing /dev/full succeeded");
+  } catch (const Error& e) {
+    CHECK(e.code() == ExitCode::io_error);
+  }
+  fs::remove_all(dir);
+}
