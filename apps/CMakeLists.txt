@@ -2,9 +2,13 @@
 # (exit code, stdout, stderr); each executable's main() is one line (PROJ's pattern).
 add_library(dutycycle_apps STATIC
   cli_support.cpp
-  soil-sinkage/soil_sinkage_tool.cpp)
+  soil-sinkage/soil_sinkage_tool.cpp
+  axle-kin/axle_kin_tool.cpp)
 target_include_directories(dutycycle_apps PUBLIC include)
 target_link_libraries(dutycycle_apps PUBLIC dutycycle PRIVATE CLI11::CLI11)
 
 add_executable(soil-sinkage soil-sinkage/main.cpp)
 target_link_libraries(soil-sinkage PRIVATE dutycycle_apps)
+
+add_executable(axle-kin axle-kin/main.cpp)
+target_link_libraries(axle-kin PRIVATE dutycycle_apps)

@@ -1,11 +1,15 @@
 #include "dutycycle_apps/cli_support.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <ostream>
 
 #include <fmt/format.h>
 
 #include "dutycycle/error.hpp"
+#include "dutycycle/output_file.hpp"
 #include "dutycycle/version.hpp"
 
 namespace dutycycle::apps {
@@ -33,6 +37,43 @@ bool parse_command_line(CLI::App& app, const std::vector<std::string>& args, std
 
 void require_finite(const std::string& option, double value, const char* expected) {
   if (!std::isfinite(value)) throw_usage(fmt::format("{} {}: expected {}", option, value, expected));
+}
+
+OutputSink::OutputSink(const std::string& path, std::ostream& out) : out_(out) {
+  if (!path.empty()) file_ = std::make_unique<AtomicOutputFile>(path);
+}
+
+OutputSink::~OutputSink() = default;
+
+void OutputSink::write(const std::string& text) {
+  if (file_) {
+    file_->write(text);
+    return;
+  }
+  out_ << text;
+  if (!out_) throw Error(ExitCode::io_error, "cannot write to standard output");
+}
+
+void OutputSink::flush() {
+  if (!file_) out_.flush();
+}
+
+void OutputSink::commit() {
+  if (file_) file_->commit();
+  else out_.flush();
+}
+
+InputSource::InputSource(const std::string& path, std::istream& standard_input)
+    : stream_(&standard_input), name_("<stdin>") {
+  if (path == "-") return;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(ExitCode::no_input, fmt::format("{}: is a directory, expected a file", path));
+  file_.open(path, std::ios::binary);
+  if (!file_)
+    throw Error(ExitCode::no_input, fmt::format("{}: cannot open: {}", path, std::strerror(errno)));
+  stream_ = &file_;
+  name_ = path;
 }
 
 }  // namespace dutycycle::apps

@@ -32,6 +32,11 @@ add_library(dutycycle STATIC
   src/number_format.cpp
   src/output_file.cpp
   src/tool_runner.cpp
+  src/linkage_kinematics.cpp
+  src/steering_unit.cpp
+  src/axle_statics.cpp
+  src/multibody_axle.cpp
+  src/axle_table.cpp
   src/provenance.cpp
   src/contact_report.cpp
   "${DUTYCYCLE_EMBEDDED_SCHEMAS}")

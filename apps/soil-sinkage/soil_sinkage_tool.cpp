@@ -1,8 +1,6 @@
 // soil-sinkage: how deep the tyre sinks and what torque the soil puts on the hub when the
 // wheel is steered on the spot (MODEL.md §5–6). A thin layer over the library.
-#include <fstream>
 #include <istream>
-#include <memory>
 #include <optional>
 #include <ostream>
 
@@ -13,7 +11,6 @@
 #include "dutycycle/csv_reader.hpp"
 #include "dutycycle/error.hpp"
 #include "dutycycle/json_document.hpp"
-#include "dutycycle/output_file.hpp"
 #include "dutycycle_apps/cli_support.hpp"
 #include "dutycycle_apps/tools.hpp"
 
@@ -57,45 +54,12 @@ Solve solve(const Soil& soil, const Tractor& tractor, const TorqueOptions& torqu
   return s;
 }
 
-/// Writes to stdout, or atomically to -o FILE.
-class Sink {
- public:
-  Sink(const std::string& path, std::ostream& out) : out_(out) {
-    if (!path.empty()) file_ = std::make_unique<AtomicOutputFile>(path);
-  }
-  void write(const std::string& text) {
-    if (file_) {
-      file_->write(text);
-    } else {
-      out_ << text;
-      if (!out_) throw Error(ExitCode::io_error, "cannot write to standard output");
-    }
-  }
-  void commit() {
-    if (file_) file_->commit();
-    else out_.flush();
-  }
-
- private:
-  std::ostream& out_;
-  std::unique_ptr<AtomicOutputFile> file_;
-};
-
 void run_filter(const Options& o, const Soil& catalog_soil, const Tractor& tractor,
                 const TorqueOptions& torque, double default_W, std::istream& stdin_stream,
-                Sink& sink) {
-  std::ifstream file;
-  std::istream* in = &stdin_stream;
-  std::string source = "<stdin>";
-  if (o.from != "-") {
-    // read_file_bytes' checks, without slurping: a directory or a missing file is exit 66.
-    file.open(o.from, std::ios::binary);
-    if (!file || std::filesystem::is_directory(o.from))
-      throw Error(ExitCode::no_input, fmt::format("{}: cannot open for reading", o.from));
-    in = &file;
-    source = o.from;
-  }
-  CsvReader reader(*in, source);
+                OutputSink& sink) {
+  InputSource input(o.from, stdin_stream);
+  const std::string& source = input.name();
+  CsvReader reader(input.stream(), source);
   const auto& header = reader.read_header();
   int wheel_load_column = -1, sinkage_column = -1;
   std::vector<std::pair<int, std::string>> soil_columns;
@@ -199,7 +163,7 @@ int soil_sinkage(const std::vector<std::string>& args, std::istream& in, std::os
   const double fraction_used = o.wheel_load_fraction.value_or(default_wheel_load_fraction(preset));
   const double W = o.wheel_load_N.value_or(fraction_used * tractor.front_axle_load_N);
 
-  Sink sink(o.output, out);
+  OutputSink sink(o.output, out);
   if (!o.from.empty()) {
     run_filter(o, soil, tractor, torque, W, in, sink);
     sink.commit();

@@ -1,10 +1,14 @@
 #pragma once
 // Command-line handling shared by the tools: CLI11's outcomes mapped onto our exit codes.
+#include <fstream>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+
+#include "dutycycle/output_file.hpp"
 
 namespace dutycycle::apps {
 
@@ -14,5 +18,35 @@ bool parse_command_line(CLI::App& app, const std::vector<std::string>& args, std
 
 /// Requires a finite value (CLI11 accepts "nan" and "inf" as numbers).
 void require_finite(const std::string& option, double value, const char* expected);
+
+/// A tool's output: standard output, or -o FILE written atomically (dutycycle::AtomicOutputFile).
+/// Nothing reaches FILE unless commit() is called.
+class OutputSink {
+ public:
+  OutputSink(const std::string& path, std::ostream& out);
+  ~OutputSink();
+  void write(const std::string& text);
+  /// Flushes standard output (a streaming filter answers each input line at once).
+  void flush();
+  void commit();
+
+ private:
+  std::ostream& out_;
+  std::unique_ptr<AtomicOutputFile> file_;
+};
+
+/// An input stream: standard input for "-", otherwise the named file (streamed, never read
+/// whole). Throws Error(no_input) naming the file if it cannot be read.
+class InputSource {
+ public:
+  InputSource(const std::string& path, std::istream& standard_input);
+  std::istream& stream() { return *stream_; }
+  const std::string& name() const { return name_; }
+
+ private:
+  std::ifstream file_;
+  std::istream* stream_;
+  std::string name_;
+};
 
 }  // namespace dutycycle::apps

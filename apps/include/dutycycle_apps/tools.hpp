@@ -10,4 +10,8 @@ namespace dutycycle::apps {
 int soil_sinkage(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
                  std::ostream& err);
 
+/// axle-kin: linkage kinematics and statics over the stroke (see `axle-kin --help`).
+int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+             std::ostream& err);
+
 }  // namespace dutycycle::apps
