@@ -1,0 +1,144 @@
+// Closed-form linkage kinematics and statics (MODEL.md §3–4) against finite differences,
+// virtual work, mirror symmetry and the closed-form inverse.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "dutycycle/axle_statics.hpp"
+#include "dutycycle/bench.hpp"
+#include "dutycycle/error.hpp"
+#include "dutycycle/linkage_kinematics.hpp"
+#include "dutycycle/steering_unit.hpp"
+
+using namespace dutycycle;
+
+namespace {
+const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
+const Tractor tractor = load_tractor(data_dir + "/tractors/t4-75-4rm.json");
+const Bench bench = load_bench(data_dir + "/share/bench/paper-platform.json");
+const double stroke = bench.steering_cylinder.stroke_m;
+constexpr double pi = std::numbers::pi;
+
+/// Central difference with step h: error ~ h²·f'''/6; h = 1e-5 keeps truncation near 1e-10
+/// and round-off (ε·f/h) near 1e-11 for these O(1) functions.
+template <class F>
+double central_difference(F&& f, double x, double h = 1e-5) {
+  return (f(x + h) - f(x - h)) / (2 * h);
+}
+}  // namespace
+
+TEST_CASE("slider-crank derivatives match finite differences", "[kinematics][derivatives]") {
+  const AxleKinematics kin(tractor.linkage, stroke);
+  const SliderCrank& crank = kin.crank();
+  const double alpha0 = kin.straight_ahead_crank_angle();
+  const double alpha = alpha0 + GENERATE(-0.55, -0.3, 0.0, 0.2, 0.5);
+  const auto s = [&](double x) { return crank.slider_position(x); };
+  const auto ds = [&](double x) { return crank.ds_dalpha(x); };
+  // Tolerance 1e-8 (m/rad, m/rad²): above the ~1e-10 truncation and round-off of the difference.
+  CHECK(crank.ds_dalpha(alpha) == Approx(central_difference(s, alpha)).margin(1e-8));
+  CHECK(crank.d2s_dalpha2(alpha) == Approx(central_difference(ds, alpha)).margin(1e-8));
+}
+
+TEST_CASE("hub-angle derivatives match finite differences over the stroke", "[kinematics][derivatives]") {
+  const AxleKinematics kin(tractor.linkage, stroke);
+  const double h = 1e-6;  // m; the stroke is ±0.095 m, so the ends keep u ± h inside
+  const double u = GENERATE(-0.095 + 1e-6, -0.06, -0.02, 0.0, 0.03, 0.07, 0.095 - 1e-6);
+  const auto gR = [&](double x) { return kin.at(x).gamma_R_rad; };
+  const auto gL = [&](double x) { return kin.at(x).gamma_L_rad; };
+  const auto dgR = [&](double x) { return kin.at(x).dgamma_R_du; };
+  const auto dgL = [&](double x) { return kin.at(x).dgamma_L_du; };
+  const AxleKinematicState st = kin.at(u);
+  // dγ/du ≈ 5–8 rad/m, d²γ/du² ≈ 10–60 rad/m²; with h = 1e-6 m the central difference is good
+  // to ~1e-9 relative (truncation h²·γ'''/6, round-off ε·γ/h ≈ 1e-10).
+  CHECK(st.dgamma_R_du == Approx(central_difference(gR, u, h)).epsilon(1e-8));
+  CHECK(st.dgamma_L_du == Approx(central_difference(gL, u, h)).epsilon(1e-8));
+  CHECK(st.d2gamma_R_du2 == Approx(central_difference(dgR, u, h)).margin(1e-5));
+  CHECK(st.d2gamma_L_du2 == Approx(central_difference(dgL, u, h)).margin(1e-5));
+  // Hub rates are the chain rule of these.
+  const HubRates rates = hub_rates(st, 0.02, -0.3);
+  CHECK(rates.gamma_dot_R == Approx(st.dgamma_R_du * 0.02).epsilon(1e-15));
+  CHECK(rates.gamma_ddot_L == Approx(st.d2gamma_L_du2 * 0.0004 - st.dgamma_L_du * 0.3).epsilon(1e-14));
+}
+
+TEST_CASE("inverse after forward is the identity", "[kinematics][inverse]") {
+  const AxleKinematics kin(tractor.linkage, stroke);
+  const SliderCrank& crank = kin.crank();
+  const double alpha0 = kin.straight_ahead_crank_angle();
+  const int branch = crank.branch_through(alpha0);
+  const double alpha = alpha0 + GENERATE(-0.6, -0.25, 0.0, 0.1, 0.45, 0.6);
+  double back = 0.0;
+  REQUIRE(crank.crank_angle(crank.slider_position(alpha), branch, back));
+  CHECK(std::abs(back - alpha) < 1e-12);  // rad, the bound: a few ulps of π/2
+  // u → γR → u as well (to round-off of the O(0.1 m) positions).
+  const double u = GENERATE(-0.095, -0.04, 0.0, 0.061, 0.095);
+  CHECK(kin.u_from_gamma_R(kin.at(u).gamma_R_rad) == Approx(u).margin(1e-13));
+}
+
+TEST_CASE("mirror symmetry: gamma_R(u) = gamma_L(-u)", "[kinematics][symmetry]") {
+  const AxleKinematics kin(tractor.linkage, stroke);
+  const double u = GENERATE(0.0, 0.01, 0.05, 0.095);
+  const AxleKinematicState p = kin.at(u), m = kin.at(-u);
+  // Identical arithmetic on both sides (s0 − u vs s0 + (−u)): equal to the last bits.
+  CHECK(p.gamma_R_rad == Approx(-m.gamma_L_rad).margin(1e-15));
+  CHECK(p.gamma_L_rad == Approx(-m.gamma_R_rad).margin(1e-15));
+  CHECK(p.dgamma_R_du == Approx(m.dgamma_L_du).epsilon(1e-14));
+  CHECK(p.beta_R_rad == Approx(m.beta_L_rad).margin(1e-15));
+}
+
+TEST_CASE("virtual work: F du = sum M dgamma across the stroke", "[kinematics][statics]") {
+  const AxleKinematics kin(tractor.linkage, stroke);
+  const double M_R = 850.0, M_L = 620.0;  // N·m, unequal on purpose
+  const double u = GENERATE(-0.09, -0.05, 0.0, 0.04, 0.09);
+  const double du = 1e-6;
+  const AxleKinematicState before = kin.at(u - du / 2), after = kin.at(u + du / 2), mid = kin.at(u);
+  const double work_hubs = M_R * (after.gamma_R_rad - before.gamma_R_rad) +
+                           M_L * (after.gamma_L_rad - before.gamma_L_rad);
+  const double F = actuator_force_N(mid, M_R, M_L);
+  // Midpoint rule over δu = 1e-6 m: relative error ~ (δu)²·γ'''/(24 γ') ≈ 1e-11, round-off
+  // of the angle differences ε·γ/δγ ≈ 1e-10.
+  CHECK(F * du == Approx(work_hubs).epsilon(1e-8));
+  // Per side in the form of Eq. 3.6 with the corrected sign cos(α + β).
+  CHECK(side_force_N(kin.crank(), mid.alpha_R_rad, M_R) + side_force_N(kin.crank(), mid.alpha_L_rad, M_L) ==
+        Approx(F).epsilon(1e-13));
+  // The printed cos(β − α) agrees only at α = 90° (straight ahead here): elsewhere it fails
+  // virtual work by 2·cos α·cos β in the denominator.
+  const double beta = mid.beta_R_rad, alpha = mid.alpha_R_rad;
+  const double printed = M_R * std::sin(beta) / (kin.crank().a * std::cos(beta - alpha));
+  if (std::abs(u) > 0.01) CHECK(std::abs(printed - side_force_N(kin.crank(), alpha, M_R)) > 1.0);
+}
+
+TEST_CASE("the default linkage and bench: ~61 degrees per hub, 3.78 turns", "[kinematics][paper]") {
+  const AxleKinematics kin(tractor.linkage, stroke);
+  const AxleKinematicState lo = kin.at(-stroke / 2), hi = kin.at(stroke / 2);
+  // MODEL.md §2: "about 61°" (the paper: ≈ 60°); half a degree either way.
+  CHECK((hi.gamma_R_rad - lo.gamma_R_rad) * 180 / pi == Approx(61.0).margin(0.5));
+  CHECK((hi.gamma_L_rad - lo.gamma_L_rad) * 180 / pi == Approx(61.0).margin(0.5));
+  // Asymmetric: the inner (right, for u > 0) wheel turns further.
+  CHECK(hi.gamma_R_rad > hi.gamma_L_rad + 0.05);
+  const SteeringUnit unit(bench);
+  CHECK(unit.lock_to_lock_turns() == Approx(3.78).margin(0.005));  // MODEL.md §3: 3.78 turns
+  CHECK(unit.rod_position_m(unit.wheel_angle_rad(0.0123)) == Approx(0.0123).epsilon(1e-15));
+}
+
+TEST_CASE("end stops and unreachable linkages are errors, never NaN", "[kinematics][errors]") {
+  const AxleKinematics kin(tractor.linkage, stroke);
+  CHECK_THROWS_AS(kin.at(0.0951), Error);
+  CHECK_THROWS_AS(kin.at(std::nan("")), Error);
+  CHECK_THROWS_AS(kin.u_from_gamma_R(1.0), Error);  // 57° is beyond the stroke
+  SteeringLinkage far = tractor.linkage;
+  far.cylinder_axis_offset_m = 0.4;  // reaches straight ahead, but |OB| > a + l at the stroke end
+  CHECK_THROWS_WITH(AxleKinematics(far, stroke, "t.json"), Catch::Contains("t.json: steering linkage") &&
+                                                             Catch::Contains("cannot reach"));
+  SteeringLinkage long_stroke = tractor.linkage;
+  CHECK_THROWS_AS(AxleKinematics(long_stroke, 0.9), Error);  // a 0.9 m stroke passes the toggle
+}
+
+TEST_CASE("Eq. 3.1 rotation", "[kinematics][frames]") {
+  const double g = 0.4, d = 0.13;
+  const Eigen::Matrix3d R = kingpin_frame_rotation(g, d);
+  Eigen::Matrix3d expected;
+  expected << std::cos(g), -std::sin(g) * std::cos(d), std::sin(g) * std::sin(d), std::sin(g),
+      std::cos(g) * std::cos(d), -std::cos(g) * std::sin(d), 0, std::sin(d), std::cos(d);
+  CHECK((R - expected).cwiseAbs().maxCoeff() < 1e-15);  // the printed matrix, entry by entry
+}

@@ -1,0 +1,70 @@
+// The multibody axle against the closed form: equal to round-off in the plane (δ = 0), and
+// a small, explained departure with the catalog's kingpin inclination.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "dutycycle/axle_statics.hpp"
+#include "dutycycle/bench.hpp"
+#include "dutycycle/linkage_kinematics.hpp"
+#include "dutycycle/multibody_axle.hpp"
+
+using namespace dutycycle;
+
+namespace {
+const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
+}
+
+TEST_CASE("multibody equals the closed form when delta = 0", "[multibody][kinematics]") {
+  const Tractor tractor = load_tractor(data_dir + "/tractors/" + GENERATE(std::string("t4-75-4rm.json"),
+                                                                         std::string("t6-180.json")));
+  const double stroke = 0.19;
+  const AxleKinematics kin(tractor.linkage, stroke);
+  MultibodyAxle mb(tractor.linkage, 0.0, stroke);
+  const double M_R = 900.0, M_L = 400.0;
+  double worst_angle = 0, worst_force = 0;
+  for (int i = 0; i <= 40; ++i) {
+    const double u = -0.095 + 0.19 * i / 40;
+    const AxleKinematicState c = kin.at(u);
+    const MultibodyAxle::Solution m = mb.solve(u, M_R, M_L);
+    CHECK(m.constraint_residual < 1e-14);  // m: the Newton solve closed every joint
+    worst_angle = std::max({worst_angle, std::abs(c.gamma_R_rad - m.gamma_R_rad),
+                            std::abs(c.gamma_L_rad - m.gamma_L_rad), std::abs(c.beta_R_rad - m.beta_R_rad),
+                            std::abs(c.beta_L_rad - m.beta_L_rad)});
+    const double F = actuator_force_N(c, M_R, M_L);
+    worst_force = std::max(worst_force, std::abs(m.force_N - F) / std::abs(F));
+    CHECK(m.dgamma_R_du == Approx(c.dgamma_R_du).epsilon(1e-9));
+    CHECK(m.dgamma_L_du == Approx(c.dgamma_L_du).epsilon(1e-9));
+  }
+  CHECK(worst_angle < 1e-9);  // rad, the bound
+  CHECK(worst_force < 1e-9);  // relative, the bound
+}
+
+TEST_CASE("multibody with the kingpin inclination: a departure of order 1 - cos(delta)",
+          "[multibody][kinematics]") {
+  const Tractor tractor = load_tractor(data_dir + "/tractors/t4-75-4rm.json");
+  const AxleKinematics kin(tractor.linkage, 0.19);
+  MultibodyAxle mb(tractor.linkage, tractor.kingpin_angle_rad, 0.19);
+  const double delta = tractor.kingpin_angle_rad;
+  for (double u : {-0.095, -0.05, 0.02, 0.095}) {
+    const AxleKinematicState c = kin.at(u);
+    const MultibodyAxle::Solution m = mb.solve(u, 1000, 1000);
+    // The crank turns in the plane normal to the inclined kingpin, so the same rod travel
+    // needs about 1/cos δ more hub angle (0.86 % at 7.5°). The departure must be of that size
+    // (within a factor 2), and in that direction.
+    const double relative = (std::abs(m.gamma_R_rad) - std::abs(c.gamma_R_rad)) / std::abs(c.gamma_R_rad);
+    CHECK(relative > 0.5 * (1 / std::cos(delta) - 1));
+    CHECK(relative < 2.0 * (1 / std::cos(delta) - 1));
+    // Virtual work holds in the multibody model itself: F = Σ M dγ/du with its own dγ/du.
+    CHECK(m.force_N == Approx(1000 * m.dgamma_R_du + 1000 * m.dgamma_L_du).epsilon(1e-10));
+  }
+}
+
+TEST_CASE("multibody end stops", "[multibody][errors]") {
+  const Tractor tractor = load_tractor(data_dir + "/tractors/t4-75-4rm.json");
+  MultibodyAxle mb(tractor.linkage, 0.0, 0.19);
+  CHECK_THROWS(mb.solve(0.1, 0, 0));
+  // Far jumps converge (continuation restarts from straight ahead when needed).
+  CHECK(mb.solve(0.095, 0, 0).constraint_residual < 1e-14);
+  CHECK(mb.solve(-0.095, 0, 0).constraint_residual < 1e-14);
+}
