@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "dutycycle/csv_reader.hpp"
 #include "dutycycle/error.hpp"
 #include "dutycycle/output_file.hpp"
 #include "dutycycle/version.hpp"
@@ -35,8 +36,30 @@ bool parse_command_line(CLI::App& app, const std::vector<std::string>& args, std
   return true;
 }
 
-void require_finite(const std::string& option, double value, const char* expected) {
-  if (!std::isfinite(value)) throw_usage(fmt::format("{} {}: expected {}", option, value, expected));
+namespace {
+CLI::Option* add_parsed(CLI::App& app, const std::string& name, std::function<void(double)> store,
+                        const std::string& help) {
+  return app.add_option_function<std::string>(
+      name,
+      [name, store](const std::string& text) {
+        double value = 0.0;
+        if (!parse_finite_double(text, value))
+          throw CLI::ValidationError(name, fmt::format("\"{}\" is not a finite decimal number", text));
+        store(value);
+      },
+      help);
+}
+}  // namespace
+
+CLI::Option* add_number_option(CLI::App& app, const std::string& name, std::optional<double>& target,
+                               const std::string& help) {
+  return add_parsed(app, name, [&target](double v) { target = v; }, help);
+}
+
+CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& target,
+                               const std::string& help) {
+  return add_parsed(app, name, [&target](double v) { target = v; }, help)
+      ->default_str(fmt::format("{}", target));
 }
 
 OutputSink::OutputSink(const std::string& path, std::ostream& out) : out_(out) {

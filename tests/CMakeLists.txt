@@ -19,10 +19,16 @@ endif()
 add_test(NAME cli.soil_sinkage
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_cases.py"
                  --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>"
-                 --source-dir "${PROJECT_SOURCE_DIR}"
+                 --source-dir "${PROJECT_SOURCE_DIR}" --skip-specials locale
                  "${CMAKE_CURRENT_SOURCE_DIR}/cli/soil_sinkage_cases.json")
+# Byte-identical output under a comma-decimal locale; skipped (77) where none is installed
+# (share/quickstart.sh generates de_DE.UTF-8 when run as root).
+add_test(NAME cli.locale_independence
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_cases.py"
+                 --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>"
+                 --source-dir "${PROJECT_SOURCE_DIR}" --specials locale)
 add_test(NAME schemas.independent_validation
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/schemas/validate_with_jsonschema.py"
                  --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>"
                  --source-dir "${PROJECT_SOURCE_DIR}")
-set_tests_properties(cli.soil_sinkage PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(cli.locale_independence PROPERTIES SKIP_RETURN_CODE 77)

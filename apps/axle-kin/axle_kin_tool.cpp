@@ -120,16 +120,14 @@ int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostrea
       ->check(CLI::IsMember({"u_m", "wheel_angle_deg", "gamma_R_deg"}));
   app.add_flag("--compare", o.compare,
                "Print the largest deviation of each column between the two solvers over the sweep");
-  app.add_option("--hub-torque-Nm", o.hub_torque_Nm,
-                 "Torque M on each hub, N*m, for the force_N column")
-      ->capture_default_str();
-  app.add_option("--kingpin-angle-deg", o.kingpin_angle_deg,
+  add_number_option(app, "--hub-torque-Nm", o.hub_torque_Nm,
+                    "Torque M on each hub, N*m, for the force_N column");
+  add_number_option(app, "--kingpin-angle-deg", o.kingpin_angle_deg,
                  "Override the tractor's kingpin angle delta, degrees (e.g. 0 to compare in the plane)");
   app.add_option("-o,--output", o.output, "Write to FILE atomically instead of standard output");
   if (!parse_command_line(app, args, out)) return 0;
   if (o.points < 2) throw_usage(fmt::format("--points {}: expected at least 2", o.points));
   if (o.points > 10000000) throw_usage(fmt::format("--points {}: expected at most 10000000", o.points));
-  require_finite("--hub-torque-Nm", o.hub_torque_Nm, "a torque in N*m");
   if (o.compare && !o.from.empty()) throw_usage("--compare sweeps the stroke; it does not take --from");
 
   const std::string tractor_path = resolve_catalog(o.tractor, "tractors");
@@ -137,7 +135,6 @@ int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostrea
   Tractor tractor = tractor_from_catalog(read_json_document(tractor_path));
   const Bench bench = bench_from_catalog(read_json_document(bench_path));
   if (o.kingpin_angle_deg) {
-    require_finite("--kingpin-angle-deg", *o.kingpin_angle_deg, "an angle in degrees");
     if (!(*o.kingpin_angle_deg >= 0 && *o.kingpin_angle_deg < 30))
       throw_usage(fmt::format("--kingpin-angle-deg {}: expected 0 <= delta < 30", *o.kingpin_angle_deg));
     tractor.kingpin_angle_rad = *o.kingpin_angle_deg * deg;

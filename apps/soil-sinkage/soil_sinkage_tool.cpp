@@ -68,6 +68,9 @@ void run_filter(const Options& o, const Soil& catalog_soil, const Tractor& tract
     if (name == "wheel_load_N") {
       wheel_load_column = static_cast<int>(i);
     } else if (name == "sinkage_m") {
+      if (catalog_soil.rigid)
+        throw_data(fmt::format("{}:{}: column \"sinkage_m\": the rigid surface \"{}\" does not sink",
+                               source, reader.line_number(), catalog_soil.id));
       sinkage_column = static_cast<int>(i);
     } else {
       bool known = false;
@@ -118,13 +121,13 @@ int soil_sinkage(const std::vector<std::string>& args, std::istream& in, std::os
                  "Extended preset only: 'rolling' (default; the wheel turns freely about its "
                  "axle) or 'locked' (a braked wheel)")
       ->check(CLI::IsMember({"rolling", "locked"}));
-  auto* load = app.add_option("--wheel-load", o.wheel_load_N,
+  auto* load = add_number_option(app, "--wheel-load", o.wheel_load_N,
                               "Load W on the modelled wheel, N (default: fraction x front-axle load)");
-  auto* fraction = app.add_option("--wheel-load-fraction", o.wheel_load_fraction,
+  auto* fraction = add_number_option(app, "--wheel-load-fraction", o.wheel_load_fraction,
                                   "Share of the front-axle load on the modelled wheel (default "
                                   "1.0 for paper, 0.5 for extended)");
   load->excludes(fraction);
-  app.add_option("--sinkage", o.sinkage_m,
+  add_number_option(app, "--sinkage", o.sinkage_m,
                  "Forced static sinkage zs, m: replaces the load balance (a stuck wheel)");
   app.add_option("--format", o.format, "Output format: json or csv")
       ->check(CLI::IsMember({"json", "csv"}))
@@ -139,15 +142,14 @@ int soil_sinkage(const std::vector<std::string>& args, std::istream& in, std::os
     throw_usage("--wheel applies to --model extended only (the paper preset has no wheel freedom)");
   const TorqueOptions torque{preset, o.wheel == "locked" ? WheelFreedom::locked : WheelFreedom::rolling};
   if (o.wheel_load_N) {
-    require_finite("--wheel-load", *o.wheel_load_N, "a load in N");
     if (!(*o.wheel_load_N > 0)) throw_usage(fmt::format("--wheel-load {}: expected a positive load in N", *o.wheel_load_N));
   }
   if (o.wheel_load_fraction) {
-    require_finite("--wheel-load-fraction", *o.wheel_load_fraction, "a fraction in (0, 1]");
     if (!(*o.wheel_load_fraction > 0 && *o.wheel_load_fraction <= 1))
       throw_usage(fmt::format("--wheel-load-fraction {}: expected a fraction in (0, 1]", *o.wheel_load_fraction));
   }
-  if (o.sinkage_m) require_finite("--sinkage", *o.sinkage_m, "a sinkage in m");
+  if (o.sinkage_m && !(*o.sinkage_m > 0))
+    throw_usage(fmt::format("--sinkage {}: expected a positive sinkage in m", *o.sinkage_m));
   if (!o.from.empty() && o.format != "csv" && app.count("--format") > 0)
     throw_usage("--from writes CSV; --format json is for a single case");
 

@@ -53,7 +53,12 @@ class DuplicateKeyCheck {
  public:
   explicit DuplicateKeyCheck(std::string source) : source_(std::move(source)) {}
 
-  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+  bool operator()(int depth, json::parse_event_t event, json& parsed) {
+    // Catalogs are a few levels deep; bounding the depth keeps every later recursive walk
+    // (validation, printing, destruction) far from the stack's limit on hostile input.
+    if (depth > max_depth)
+      throw_data(fmt::format("{}: {}: nesting deeper than {} levels (not a catalog)", source_,
+                             pointer(), max_depth));
     switch (event) {
       case json::parse_event_t::object_start: frames_.push_back({true, {}, {}, 0}); break;
       case json::parse_event_t::array_start: frames_.push_back({false, {}, {}, 0}); break;
@@ -91,6 +96,7 @@ class DuplicateKeyCheck {
       text += "/" + (f.is_object ? escape_pointer_token(f.key) : std::to_string(f.index));
     return text;
   }
+  static constexpr int max_depth = 64;
   std::string source_;
   std::vector<Frame> frames_;
 };
@@ -108,6 +114,51 @@ std::string pointer_from_context(const std::vector<std::string>& context) {
 std::string short_dump(const json& value) {
   std::string text = value.dump();
   if (text.size() > 60) text = text.substr(0, 57) + "...";
+  return text;
+}
+
+/// The schema node that describes the value at `pointer` (following properties, items and
+/// local $refs), or null if the walk leaves the schema.
+const json* schema_node_at(const json& schema, const std::string& pointer) {
+  const json* node = &schema;
+  const auto resolve = [&](const json* n) {
+    for (int hops = 0; n && n->is_object() && n->contains("$ref") && hops < 8; ++hops) {
+      const std::string ref = n->at("$ref").get<std::string>();
+      if (!ref.starts_with("#")) return static_cast<const json*>(nullptr);
+      const json::json_pointer target(ref.substr(1));
+      n = schema.contains(target) ? &schema.at(target) : nullptr;
+    }
+    return n;
+  };
+  node = resolve(node);
+  std::size_t start = 1;
+  while (node && start <= pointer.size() && pointer != "/") {
+    const auto slash = pointer.find('/', start);
+    const std::string token = pointer.substr(start, slash == std::string::npos ? std::string::npos : slash - start);
+    if (node->contains("properties") && node->at("properties").contains(token))
+      node = resolve(&node->at("properties").at(token));
+    else if (node->contains("items"))
+      node = resolve(&node->at("items"));
+    else
+      return nullptr;
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  return node;
+}
+
+/// "expected <type>, <description>" from the schema node, for messages.
+std::string expectation(const json* node) {
+  if (!node || !node->is_object()) return {};
+  std::vector<std::string> parts;
+  if (node->contains("type")) parts.push_back("a " + node->at("type").dump());
+  if (node->contains("enum")) parts.push_back("one of " + node->at("enum").dump());
+  if (node->contains("const")) parts.push_back("exactly " + node->at("const").dump());
+  for (const char* bound : {"minimum", "exclusiveMinimum", "maximum", "exclusiveMaximum"})
+    if (node->contains(bound)) parts.push_back(std::string(bound) + " " + node->at(bound).dump());
+  if (node->contains("pattern")) parts.push_back("matching " + node->at("pattern").dump());
+  std::string text = parts.empty() ? "" : fmt::format("; expected {}", fmt::join(parts, ", "));
+  if (node->contains("description")) text += " (" + node->at("description").get<std::string>() + ")";
   return text;
 }
 
@@ -197,8 +248,10 @@ void validate_json(const json& value, const std::string& schema_name, const std:
       description.find("Failed to validate against schema associated with property name") == 0 ||
       description == "Failed to validate against a conditional schema set by if-then-else constraints.")
     description += " (a key that is not allowed here)";
-  throw_data(fmt::format("{}: {}: value {} violates {}: {}", source, pointer, shown, schema_name,
-                         description));
+  if (description.ends_with('.')) description.pop_back();
+  const json schema_document = json::parse(schema_text(schema_name));
+  throw_data(fmt::format("{}: {}: value {} violates {}: {}{}", source, pointer, shown, schema_name,
+                         description, expectation(schema_node_at(schema_document, pointer))));
 }
 
 JsonDocument read_json_document(const std::string& path) {

@@ -26,9 +26,10 @@ int tool_main(const std::string& tool_name, const ToolFunction& tool, int argc, 
   std::vector<std::string> args(argv + 1, argv + argc);
   int code = run_tool(tool_name, tool, args, std::cin, std::cout, std::cerr);
   std::cout.flush();
-  if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (failed && code == 0) {  // a failure the tool already reported is not reported twice
     std::cerr << tool_name << ": cannot write to standard output\n";
-    if (code == 0) code = static_cast<int>(ExitCode::io_error);
+    code = static_cast<int>(ExitCode::io_error);
   }
   return code;
 }

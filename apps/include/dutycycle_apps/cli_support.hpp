@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,12 @@ namespace dutycycle::apps {
 /// `out` (the tool then exits 0); throws Error(usage) with CLI11's message otherwise.
 bool parse_command_line(CLI::App& app, const std::vector<std::string>& args, std::ostream& out);
 
-/// Requires a finite value (CLI11 accepts "nan" and "inf" as numbers).
-void require_finite(const std::string& option, double value, const char* expected);
+/// A numeric option parsed like every number in this project: std::from_chars, finite, no
+/// locale, no hex (CLI11's own conversion takes "nan", "inf" and "0x10").
+CLI::Option* add_number_option(CLI::App& app, const std::string& name, std::optional<double>& target,
+                               const std::string& help);
+CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& target,
+                               const std::string& help);
 
 /// A tool's output: standard output, or -o FILE written atomically (dutycycle::AtomicOutputFile).
 /// Nothing reaches FILE unless commit() is called.
