@@ -21,6 +21,11 @@ add_test(NAME cli.soil_sinkage
                  --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>"
                  --source-dir "${PROJECT_SOURCE_DIR}" --skip-specials locale
                  "${CMAKE_CURRENT_SOURCE_DIR}/cli/soil_sinkage_cases.json")
+add_test(NAME cli.axle_kin
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_cases.py"
+                 --bin-dir "$<TARGET_FILE_DIR:axle-kin>" --tool axle-kin --specials none
+                 --source-dir "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_CURRENT_SOURCE_DIR}/cli/axle_kin_cases.json")
 # Byte-identical output under a comma-decimal locale; skipped (77) where none is installed
 # (share/quickstart.sh generates de_DE.UTF-8 when run as root).
 add_test(NAME cli.locale_independence
