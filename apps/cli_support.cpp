@@ -62,6 +62,42 @@ CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& t
       ->default_str(fmt::format("{}", target));
 }
 
+void add_contact_options(CLI::App& app, ContactCliOptions& o) {
+  app.add_option("--model", o.model,
+                 "Preset: 'paper' (the equations as printed) or 'extended' (physically "
+                 "corrected, MODEL.md section 6)")
+      ->check(CLI::IsMember({"paper", "extended"}))
+      ->capture_default_str();
+  app.add_option("--wheel", o.wheel,
+                 "Extended preset only: 'rolling' (default; the wheel turns freely about its "
+                 "axle) or 'locked' (a braked wheel)")
+      ->check(CLI::IsMember({"rolling", "locked"}));
+  auto* load = add_number_option(app, "--wheel-load", o.wheel_load_N,
+                                 "Load W on the modelled wheel, N (default: fraction x front-axle load)");
+  auto* fraction = add_number_option(app, "--wheel-load-fraction", o.wheel_load_fraction,
+                                     "Share of the front-axle load on the modelled wheel (default "
+                                     "1.0 for paper, 0.5 for extended)");
+  load->excludes(fraction);
+  add_number_option(app, "--sinkage", o.sinkage_m,
+                    "Forced static sinkage zs, m: replaces the load balance (a stuck wheel)");
+}
+
+ContactCaseOptions contact_case_options(const ContactCliOptions& o) {
+  ContactCaseOptions c;
+  c.preset = o.model == "paper" ? ModelPreset::paper : ModelPreset::extended;
+  if (!o.wheel.empty()) c.wheel = o.wheel == "locked" ? WheelFreedom::locked : WheelFreedom::rolling;
+  if (o.wheel_load_N && !(*o.wheel_load_N > 0))
+    throw_usage(fmt::format("--wheel-load {}: expected a positive load in N", *o.wheel_load_N));
+  if (o.wheel_load_fraction && !(*o.wheel_load_fraction > 0 && *o.wheel_load_fraction <= 1))
+    throw_usage(fmt::format("--wheel-load-fraction {}: expected a fraction in (0, 1]", *o.wheel_load_fraction));
+  if (o.sinkage_m && !(*o.sinkage_m > 0))
+    throw_usage(fmt::format("--sinkage {}: expected a positive sinkage in m", *o.sinkage_m));
+  c.wheel_load_N = o.wheel_load_N;
+  c.wheel_load_fraction = o.wheel_load_fraction;
+  c.sinkage_m = o.sinkage_m;
+  return c;
+}
+
 OutputSink::OutputSink(const std::string& path, std::ostream& out) : out_(out) {
   if (!path.empty()) file_ = std::make_unique<AtomicOutputFile>(path);
 }

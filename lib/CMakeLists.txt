@@ -37,8 +37,12 @@ add_library(dutycycle STATIC
   src/axle_statics.cpp
   src/multibody_axle.cpp
   src/axle_table.cpp
+  src/maneuver.cpp
+  src/load_generator.cpp
+  src/duty_cycle.cpp
   src/provenance.cpp
   src/contact_report.cpp
+  src/contact_case.cpp
   "${DUTYCYCLE_EMBEDDED_SCHEMAS}")
 target_include_directories(dutycycle PUBLIC include "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_compile_definitions(dutycycle PRIVATE

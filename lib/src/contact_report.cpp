@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "dutycycle/json_document.hpp"
 #include "dutycycle/number_format.hpp"
 
 namespace dutycycle {
@@ -64,6 +65,23 @@ nlohmann::ordered_json contact_report_json(const Soil& soil, const Tractor& trac
             {"rolling_resistance_N", t.rolling_resistance_N},
             {"lift_amplitude_Nm", t.lift_amplitude_Nm}}},
           {"provenance", provenance_json(provenance)}};
+}
+
+TorqueTerms torque_terms_from_report(const nlohmann::json& report, const std::string& source) {
+  validate_json(report, "soil-sinkage.schema.json", source);
+  TorqueTerms t;
+  const nlohmann::json& model = report.at("model");
+  t.preset = model.at("preset") == "paper" ? ModelPreset::paper : ModelPreset::extended;
+  t.wheel = model.at("wheel") == "locked" ? WheelFreedom::locked : WheelFreedom::rolling;
+  t.kingpin_ground_offset_m = report.at("kingpin_ground_offset_m").get<double>();
+  t.kingpin_angle_rad = report.at("kingpin_angle_rad").get<double>();
+  const nlohmann::json& torque = report.at("torque");
+  t.shear_Nm = torque.at("shear_Nm").get<double>();
+  t.bulldozing_Nm = torque.at("bulldozing_Nm").get<double>();
+  t.rolling_Nm = torque.at("rolling_Nm").get<double>();
+  t.rolling_resistance_N = torque.at("rolling_resistance_N").get<double>();
+  t.lift_amplitude_Nm = torque.at("lift_amplitude_Nm").get<double>();
+  return t;
 }
 
 std::string contact_csv_header() {

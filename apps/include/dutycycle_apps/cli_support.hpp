@@ -9,6 +9,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dutycycle/contact_case.hpp"
 #include "dutycycle/output_file.hpp"
 
 namespace dutycycle::apps {
@@ -23,6 +24,18 @@ CLI::Option* add_number_option(CLI::App& app, const std::string& name, std::opti
                                const std::string& help);
 CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& target,
                                const std::string& help);
+
+/// The contact-model options soil-sinkage and dutycycle-gen share, as given on the command line.
+struct ContactCliOptions {
+  std::string model = "paper";
+  std::string wheel;
+  std::optional<double> wheel_load_N;
+  std::optional<double> wheel_load_fraction;
+  std::optional<double> sinkage_m;
+};
+void add_contact_options(CLI::App& app, ContactCliOptions& options);
+/// Checks the values (Error(usage) otherwise) and converts them.
+ContactCaseOptions contact_case_options(const ContactCliOptions& options);
 
 /// A tool's output: standard output, or -o FILE written atomically (dutycycle::AtomicOutputFile).
 /// Nothing reaches FILE unless commit() is called.

@@ -1,5 +1,6 @@
 #pragma once
 // Steering manoeuvres: the steering-wheel angle θw(t) and its rate, sampled at the output rate.
+#include <functional>
 #include <istream>
 #include <memory>
 #include <string>
