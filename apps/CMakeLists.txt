@@ -3,7 +3,8 @@
 add_library(dutycycle_apps STATIC
   cli_support.cpp
   soil-sinkage/soil_sinkage_tool.cpp
-  axle-kin/axle_kin_tool.cpp)
+  axle-kin/axle_kin_tool.cpp
+  dutycycle-gen/dutycycle_gen_tool.cpp)
 target_include_directories(dutycycle_apps PUBLIC include)
 target_link_libraries(dutycycle_apps PUBLIC dutycycle PRIVATE CLI11::CLI11)
 
@@ -12,3 +13,6 @@ target_link_libraries(soil-sinkage PRIVATE dutycycle_apps)
 
 add_executable(axle-kin axle-kin/main.cpp)
 target_link_libraries(axle-kin PRIVATE dutycycle_apps)
+
+add_executable(dutycycle-gen dutycycle-gen/main.cpp)
+target_link_libraries(dutycycle-gen PRIVATE dutycycle_apps)

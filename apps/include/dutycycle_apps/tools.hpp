@@ -14,4 +14,8 @@ int soil_sinkage(const std::vector<std::string>& args, std::istream& in, std::os
 int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
              std::ostream& err);
 
+/// dutycycle-gen: duty cycles from a steering manoeuvre (see `dutycycle-gen --help`).
+int dutycycle_gen(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+                  std::ostream& err);
+
 }  // namespace dutycycle::apps
