@@ -1,7 +1,11 @@
 #!/usr/bin/python3
-"""Black-box tests of the soil-sinkage executable.
+"""Black-box tests of one dutycycle executable (soil-sinkage unless --tool says otherwise).
 
-Usage: run_cli_cases.py --bin-dir DIR --source-dir SRC CASES.json
+Usage: run_cli_cases.py --bin-dir DIR [--tool NAME] --source-dir SRC
+                        [--specials all|none|PREFIX] [--skip-specials PREFIX] [CASES.json]
+
+--tool NAME (default soil-sinkage) is the executable in DIR that every case runs; its error
+lines start with "NAME: " (TOOL below).
 
 Each case of CASES.json runs the real executable through subprocess, in a fresh temporary
 directory (the cwd), with a clean environment (LC_ALL=C, no inherited LANG/LC_*/DUTYCYCLE_*)
@@ -9,7 +13,7 @@ unless the case says otherwise, and stdin from the case (empty otherwise). Check
 
   exit             expected exit status (default 0); a death by signal is always a failure
   stderr_regex     an error (exit != 0) must print exactly one line, starting with
-                   "soil-sinkage: ", that matches this regex (re.search); required for errors.
+                   "TOOL: ", that matches this regex (re.search); required for errors.
                    On success stderr must be empty unless stderr_regex is given (then: one
                    matching line, e.g. a note)
   stdout_empty     default true for an error, no check on success
@@ -32,7 +36,8 @@ content is a string, {"directory": true}, {"parts": [[text, times], ...]} or
 a lone surrogate \udc80-\udcff in a content string stands for the raw byte 0x80-0xff.
 timeout (s, default 20), comment (ignored).
 
-Then the checks that need code (functions named special_*). Prints "ok NAME" or
+Then the checks that need code (functions named special_*; they are soil-sinkage's, so
+another tool runs with --specials none). Prints "ok NAME" or
 "FAIL NAME: reason" per case, a "SKIP ..." line for a check that cannot run here, and
 "N passed, M failed". Exit status: 1 if anything failed, else 77 if something was skipped
 (CTest: SKIP_RETURN_CODE 77), else 0.
@@ -49,8 +54,7 @@ import sys
 import tempfile
 import time
 
-TOOL = "soil-sinkage"
-PREFIX = TOOL + ": "
+TOOL = "soil-sinkage"  # the default --tool, and the tool the special_* checks are written for
 
 CASE_FIELDS = {
     "name", "comment", "args", "stdin", "env", "files", "timeout", "exit", "stderr_regex",
@@ -72,6 +76,9 @@ class Context:
         self.bin_dir = os.path.abspath(bin_dir)
         self.source_dir = os.path.abspath(source_dir)
         self.tool = os.path.join(self.bin_dir, tool or TOOL)
+        # The name the tool calls itself: each of its error lines starts with "NAME: ".
+        self.name = os.path.basename(tool or TOOL)
+        self.prefix = self.name + ": "
         self.stdouts = {}  # case name -> stdout bytes, for same_stdout_as
 
 
@@ -121,8 +128,8 @@ def short(data, limit=300):
     return text if len(text) <= limit else text[:limit] + "...(%d chars)" % len(text)
 
 
-def check_error_stderr(stderr, regex):
-    """An error's stderr: exactly one line, "soil-sinkage: ...", matching regex."""
+def check_error_stderr(ctx, stderr, regex):
+    """An error's stderr: exactly one line, "TOOL: ..." (ctx.prefix), matching regex."""
     text = stderr.decode("utf-8", "replace")
     if not text:
         return ["stderr is empty, expected one error line"]
@@ -130,8 +137,8 @@ def check_error_stderr(stderr, regex):
         return ["stderr is %d lines, expected exactly one: %r" % (text.count("\n") + (not text.endswith("\n")), short(text))]
     line = text[:-1]
     problems = []
-    if not line.startswith(PREFIX):
-        problems.append("stderr does not start with %r: %r" % (PREFIX, line))
+    if not line.startswith(ctx.prefix):
+        problems.append("stderr does not start with %r: %r" % (ctx.prefix, line))
     if regex is not None and not re.search(regex, line):
         problems.append("stderr %r does not match /%s/" % (line, regex))
     return problems
@@ -244,7 +251,7 @@ def run_case(ctx, case):
     expected_exit = case.get("exit", 0)
     if expected_exit != 0 and "stderr_regex" not in case:
         return ["an error case needs a stderr_regex"]
-    with tempfile.TemporaryDirectory(prefix="soil-sinkage-case-") as tmp:
+    with tempfile.TemporaryDirectory(prefix=ctx.name + "-case-") as tmp:
         tmp = os.path.realpath(tmp)
         try:
             for name, spec in case.get("files", {}).items():
@@ -265,9 +272,9 @@ def run_case(ctx, case):
             problems.append("%s, expected exit %d (stderr: %r)" % (describe_exit(code), expected_exit, short(err)))
 
         if expected_exit != 0 or code != 0:
-            problems += check_error_stderr(err, case.get("stderr_regex"))
+            problems += check_error_stderr(ctx, err, case.get("stderr_regex"))
         elif "stderr_regex" in case:
-            problems += check_error_stderr(err, case["stderr_regex"])
+            problems += check_error_stderr(ctx, err, case["stderr_regex"])
         elif err:
             problems.append("stderr not empty on success: %r" % short(err))
 
@@ -386,7 +393,7 @@ def dev_full_check(ctx, tmp, args, stdin=b""):
     problems = []
     if code != 74:
         problems.append("%s, expected exit 74" % describe_exit(code))
-    problems += check_error_stderr(err, r"standard output|/dev/full")
+    problems += check_error_stderr(ctx, err, r"standard output|/dev/full")
     return problems
 
 
@@ -621,7 +628,7 @@ def special_filter_errors(ctx, tmp):
         code, out, err = run_tool(ctx, ["--from", "-"] + extra, tmp, stdin=stdin.encode())
         if code != 65:
             problems.append("%s: %s, expected 65 (stderr %r)" % (label, describe_exit(code), short(err)))
-        for p in check_error_stderr(err, r"^soil-sinkage: <stdin>:%d: %s" % (line, regex)):
+        for p in check_error_stderr(ctx, err, r"^soil-sinkage: <stdin>:%d: %s" % (line, regex)):
             problems.append("%s: %s" % (label, p))
         # Streamed: what came out before the bad row is the header and the good rows only.
         if line == 1 and out:
@@ -640,7 +647,7 @@ def special_filter_output(ctx, tmp):
     problems = []
     if code != 65:
         problems.append("%s, expected 65" % describe_exit(code))
-    problems += check_error_stderr(err, r"<stdin>:5: 2 fields, expected 3")
+    problems += check_error_stderr(ctx, err, r"<stdin>:5: 2 fields, expected 3")
     if out:
         problems.append("stdout not empty: %r" % short(out))
     left = sorted(os.listdir(tmp))
@@ -707,7 +714,7 @@ def main():
             continue
         if options.skip_specials and name.startswith(options.skip_specials):
             continue
-        with tempfile.TemporaryDirectory(prefix="soil-sinkage-special-") as tmp:
+        with tempfile.TemporaryDirectory(prefix=ctx.name + "-special-") as tmp:
             try:
                 problems = function(ctx, tmp)
             except Skip as e:
