@@ -130,15 +130,13 @@ int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostrea
   if (o.points > 10000000) throw_usage(fmt::format("--points {}: expected at most 10000000", o.points));
   if (o.compare && !o.from.empty()) throw_usage("--compare sweeps the stroke; it does not take --from");
 
+  if (o.kingpin_angle_deg && !(*o.kingpin_angle_deg >= 0 && *o.kingpin_angle_deg < 30))
+    throw_usage(fmt::format("--kingpin-angle-deg {}: expected 0 <= delta < 30", *o.kingpin_angle_deg));
   const std::string tractor_path = resolve_catalog(o.tractor, "tractors");
   const std::string bench_path = resolve_catalog(o.bench, "share/bench");
   Tractor tractor = tractor_from_catalog(read_json_document(tractor_path));
   const Bench bench = bench_from_catalog(read_json_document(bench_path));
-  if (o.kingpin_angle_deg) {
-    if (!(*o.kingpin_angle_deg >= 0 && *o.kingpin_angle_deg < 30))
-      throw_usage(fmt::format("--kingpin-angle-deg {}: expected 0 <= delta < 30", *o.kingpin_angle_deg));
-    tractor.kingpin_angle_rad = *o.kingpin_angle_deg * deg;
-  }
+  if (o.kingpin_angle_deg) tractor.kingpin_angle_rad = *o.kingpin_angle_deg * deg;
   AxleModel model(tractor, bench, o.solver == "multibody", tractor_path);
   const double half = bench.steering_cylinder.stroke_m / 2.0;
   const auto sweep_u = [&](int i) { return i == o.points - 1 ? half : -half + 2.0 * half * i / (o.points - 1); };
@@ -169,8 +167,8 @@ int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostrea
     sink.commit();
     return 0;
   }
-  sink.write(axle_csv_header());
   if (o.from.empty()) {
+    sink.write(axle_csv_header());
     for (int i = 0; i < o.points; ++i) sink.write(axle_csv_row(model.at(sweep_u(i), o.hub_torque_Nm)));
     sink.commit();
     return 0;
@@ -189,12 +187,20 @@ int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostrea
                              "line or a CSV with that column",
                              reader.line_number(), o.from, fmt::join(header, ",")));
   }
+  sink.write(axle_csv_header());  // only once the input's header was accepted
+  const auto value_of = [&](const std::vector<std::string>& row) {
+    if (!bare) return reader.number(row, static_cast<std::size_t>(column));
+    double value = 0.0;
+    if (!parse_finite_double(row[0], value))
+      throw_data(fmt::format("{}: column {}: \"{}\" is not a finite number", reader.where(), o.from, row[0]));
+    return value;
+  };
   const auto emit = [&](double value, const std::string& where) {
     sink.write(axle_csv_row(model.at(model.u_from(o.from, value, where), o.hub_torque_Nm)));
     sink.flush();
   };
   if (bare) emit(first_value, reader.where());
-  while (reader.next(fields)) emit(reader.number(fields, bare ? 0 : column), reader.where());
+  while (reader.next(fields)) emit(value_of(fields), reader.where());
   sink.commit();
   return 0;
 }

@@ -92,9 +92,12 @@ class DuplicateKeyCheck {
   }
   std::string pointer() const {
     std::string text;
-    for (const Frame& f : frames_)
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      if (f.is_object && i + 1 == frames_.size() && f.keys.empty()) break;  // no key read yet
       text += "/" + (f.is_object ? escape_pointer_token(f.key) : std::to_string(f.index));
-    return text;
+    }
+    return text.empty() ? "/" : text;
   }
   static constexpr int max_depth = 64;
   std::string source_;
@@ -193,6 +196,11 @@ json parse_json_text(const std::string& text, const std::string& source) {
     std::string what = e.what();
     // nlohmann prefixes "[json.exception.parse_error.101] parse error at line 1, column 2: ".
     if (const auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
+    // The message quotes the offending bytes: keep stderr printable ASCII.
+    std::string printable;
+    for (const unsigned char ch : what)
+      printable += (ch >= 0x20 && ch < 0x7f) ? std::string(1, static_cast<char>(ch)) : fmt::format("\\x{:02x}", ch);
+    what = printable;
     throw Error(ExitCode::data,
                 fmt::format("{}:{}:{}: malformed JSON: {}", source, line, column, what));
   }

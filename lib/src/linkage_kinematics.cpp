@@ -102,8 +102,10 @@ AxleKinematicState AxleKinematics::at(double u) const {
 
 double AxleKinematics::u_from_gamma_R(double gamma_R) const {
   const double lo = at(-half_stroke_).gamma_R_rad, hi = at(half_stroke_).gamma_R_rad;
-  if (!(std::isfinite(gamma_R) && gamma_R >= std::min(lo, hi) - 1e-12 && gamma_R <= std::max(lo, hi) + 1e-12))
-    throw_data(fmt::format("right hub angle {:.6f} deg is outside the stroke's range [{:.6f}, {:.6f}] deg",
+  // A value printed to 1e-9 degree (axle-kin's columns) and read back is still the end stop.
+  constexpr double slack = 1e-9 * std::numbers::pi / 180.0;
+  if (!(std::isfinite(gamma_R) && gamma_R >= std::min(lo, hi) - slack && gamma_R <= std::max(lo, hi) + slack))
+    throw_data(fmt::format("right hub angle {:.9f} deg is outside the stroke's range [{:.9f}, {:.9f}] deg",
                            gamma_R * 180 / std::numbers::pi, std::min(lo, hi) * 180 / std::numbers::pi,
                            std::max(lo, hi) * 180 / std::numbers::pi));
   // Eq. 3.4 forward gives s_R directly: u = s0 − s(α0 + γR).
