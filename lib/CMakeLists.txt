@@ -40,6 +40,10 @@ add_library(dutycycle STATIC
   src/maneuver.cpp
   src/load_generator.cpp
   src/duty_cycle.cpp
+  src/valve_calibration.cpp
+  src/lookup_table.cpp
+  src/table_formats.cpp
+  src/tdms_writer.cpp
   src/provenance.cpp
   src/contact_report.cpp
   src/contact_case.cpp

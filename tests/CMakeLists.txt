@@ -26,6 +26,11 @@ add_test(NAME cli.axle_kin
                  --bin-dir "$<TARGET_FILE_DIR:axle-kin>" --tool axle-kin --specials none
                  --source-dir "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_CURRENT_SOURCE_DIR}/cli/axle_kin_cases.json")
+add_test(NAME cli.dutycycle_gen
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_cases.py"
+                 --bin-dir "$<TARGET_FILE_DIR:dutycycle-gen>" --tool dutycycle-gen --specials none
+                 --source-dir "${PROJECT_SOURCE_DIR}"
+                 "${CMAKE_CURRENT_SOURCE_DIR}/cli/dutycycle_gen_cases.json")
 add_test(NAME cli.dutycycle_gen_stream
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dutycycle_stream.py"
                  --bin-dir "$<TARGET_FILE_DIR:dutycycle-gen>" --source-dir "${PROJECT_SOURCE_DIR}")

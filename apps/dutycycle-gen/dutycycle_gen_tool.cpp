@@ -188,6 +188,10 @@ int dutycycle_gen(const std::vector<std::string>& args, std::istream& in, std::o
                            {"sample_rate_hz", o.stream ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(o.sample_rate_hz)},
                            {"omega_eps_deg_per_s", o.omega_eps_deg_per_s}};
 
+  // Everything that can be checked before the first row is: stdout is streamed.
+  std::optional<InputSource> file;
+  std::unique_ptr<Maneuver> m;
+  if (!o.stream) m = make_maneuver(o, unit, kinematics.half_stroke(), in, file);
   OutputSink sink(o.output, out);
   sink.write(fmt::format("# dutycycle-gen {}: steering-cylinder duty cycle (README: reading the CSV)\n", version));
   sink.write("# provenance: " + provenance_json(provenance).dump() + "\n");
@@ -220,15 +224,16 @@ int dutycycle_gen(const std::vector<std::string>& args, std::istream& in, std::o
     sink.commit();
     return 0;
   }
-  std::optional<InputSource> file;
-  const std::unique_ptr<Maneuver> m = make_maneuver(o, unit, kinematics.half_stroke(), in, file);
   ManeuverSample sample;
   long long rows = 0;
   while (m->next(sample)) {
     sink.write(duty_cycle_csv_row(chain.at(sample.t_s, sample.wheel_angle_rad, sample.wheel_rate_rad_per_s)));
     ++rows;
   }
-  if (rows < 2) throw_data(fmt::format("the manoeuvre gives {} sample(s) at {} Hz; at least 2 are needed", rows, o.sample_rate_hz));
+  if (rows < 2)
+    throw_data(fmt::format("{}: the manoeuvre gives {} sample(s) at --sample-rate-hz {}; at least 2 are needed",
+                           o.maneuver == "file" ? (o.input == "-" ? "<stdin>" : o.input) : "--maneuver " + o.maneuver,
+                           rows, o.sample_rate_hz));
   sink.commit();
   return 0;
 }

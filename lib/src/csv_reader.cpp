@@ -64,6 +64,8 @@ bool CsvReader::read_line(std::string& line) {
     if (line_number_ == 1 && line.starts_with("\xEF\xBB\xBF")) line.erase(0, 3);  // UTF-8 BOM
     if (!line.empty() && line.back() == '\r') line.pop_back();                      // CRLF
     const std::string content = trim(line);
+    if (!content.empty() && content.front() == '#' && header_.empty() && comments_.size() < 64)
+      comments_.push_back(content.substr(1));
     if (content.empty() || content.front() == '#') continue;
     return true;
   }

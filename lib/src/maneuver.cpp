@@ -15,9 +15,15 @@ class AnalyticManeuver : public Maneuver {
  public:
   using Angle = std::function<void(double t, double& angle, double& rate)>;
   AnalyticManeuver(double duration_s, double sample_rate_hz, Angle angle)
-      : samples_(static_cast<long long>(std::floor(duration_s * sample_rate_hz + 1e-9)) + 1),
-        rate_hz_(sample_rate_hz),
-        angle_(std::move(angle)) {}
+      : rate_hz_(sample_rate_hz), angle_(std::move(angle)) {
+    // 10^8 samples is 28 hours at 1 kHz: anything longer is a typo, not a bench run.
+    const double samples = std::floor(duration_s * sample_rate_hz + 1e-9) + 1;
+    if (!(samples <= 1e8))
+      throw_usage(fmt::format("the manoeuvre lasts {} s: {} samples at --sample-rate-hz {} (at most 1e8; "
+                              "shorten it)",
+                              duration_s, samples, sample_rate_hz));
+    samples_ = static_cast<long long>(samples);
+  }
   bool next(ManeuverSample& s) override {
     if (index_ >= samples_) return false;
     s.t_s = static_cast<double>(index_) / rate_hz_;  // k/rate, never accumulated: no drift
@@ -27,7 +33,7 @@ class AnalyticManeuver : public Maneuver {
   }
 
  private:
-  long long samples_, index_ = 0;
+  long long samples_ = 0, index_ = 0;
   double rate_hz_;
   Angle angle_;
 };
@@ -35,24 +41,34 @@ class AnalyticManeuver : public Maneuver {
 void require_resolved(double segment_s, double sample_rate_hz, const char* what) {
   // Ten samples per segment at least: fewer cannot show the shape of the manoeuvre.
   if (segment_s * sample_rate_hz < 10)
-    throw_usage(fmt::format("a sample rate of {} Hz cannot resolve the {} ({} s needs at least 10 "
-                            "samples; raise --sample-rate-hz)",
+    throw_usage(fmt::format("--sample-rate-hz {} cannot resolve the {} of {} s (needs at least 10 samples: "
+                            "raise --sample-rate-hz or lower --wheel-rate-deg-per-s)",
                             sample_rate_hz, what, segment_s));
+}
+
+/// The sweep time rounded to whole sample periods, so that its ends fall on samples: the end
+/// stops and the turning point are sampled exactly (the rate changes by less than half a
+/// sample over the sweep).
+double whole_periods(double duration_s, double sample_rate_hz) {
+  return std::max(1.0, std::round(duration_s * sample_rate_hz)) / sample_rate_hz;
 }
 
 }  // namespace
 
 std::unique_ptr<Maneuver> lock_to_lock(double lock, double rate, bool return_trip, bool start_positive,
                                        double sample_rate_hz) {
-  const double sweep_s = 2.0 * lock / rate;
-  require_resolved(sweep_s, sample_rate_hz, "lock-to-lock sweep");
+  require_resolved(2.0 * lock / rate, sample_rate_hz, "lock-to-lock sweep");
+  const double sweep_s = whole_periods(2.0 * lock / rate, sample_rate_hz);
+  rate = 2.0 * lock / sweep_s;
   const double from = start_positive ? lock : -lock, direction = start_positive ? -1.0 : 1.0;
   const double duration = return_trip ? 2.0 * sweep_s : sweep_s;
   return std::make_unique<AnalyticManeuver>(duration, sample_rate_hz, [=](double t, double& a, double& w) {
-    if (t <= sweep_s) {
+    if (t < sweep_s) {
       a = from + direction * rate * t;
-      w = t < sweep_s ? direction * rate : (return_trip ? -direction * rate : direction * rate);
-      if (t == sweep_s && return_trip) w = 0.0;  // the turning point: at rest for an instant
+      w = direction * rate;
+    } else if (std::abs(t - sweep_s) * sample_rate_hz < 1e-6) {
+      a = -from;  // on the far stop: at rest for an instant (the turning point, or the end)
+      w = 0.0;
     } else {
       a = -from - direction * rate * (t - sweep_s);
       w = -direction * rate;
@@ -63,8 +79,8 @@ std::unique_ptr<Maneuver> lock_to_lock(double lock, double rate, bool return_tri
 std::unique_ptr<Maneuver> sine(double amplitude, double frequency, double cycles, double sample_rate_hz) {
   // Twenty samples per period at least.
   if (sample_rate_hz < 20.0 * frequency)
-    throw_usage(fmt::format("a sample rate of {} Hz cannot resolve a {} Hz sine (needs at least 20 "
-                            "samples per period: {} Hz)",
+    throw_usage(fmt::format("--sample-rate-hz {} cannot resolve --frequency-hz {} (needs at least 20 "
+                            "samples per period: --sample-rate-hz >= {})",
                             sample_rate_hz, frequency, 20.0 * frequency));
   const double omega = 2.0 * std::numbers::pi * frequency;
   return std::make_unique<AnalyticManeuver>(cycles / frequency, sample_rate_hz, [=](double t, double& a, double& w) {
@@ -74,11 +90,14 @@ std::unique_ptr<Maneuver> sine(double amplitude, double frequency, double cycles
 }
 
 std::unique_ptr<Maneuver> ramp_hold(double target, double rate, double hold_s, double sample_rate_hz) {
-  const double ramp_s = std::abs(target) / rate;
-  require_resolved(ramp_s, sample_rate_hz, "ramp");
+  if (target == 0.0)  // no ramp: a hold at straight ahead
+    return std::make_unique<AnalyticManeuver>(hold_s, sample_rate_hz, [](double, double& a, double& w) { a = w = 0.0; });
+  require_resolved(std::abs(target) / rate, sample_rate_hz, "ramp");
+  const double ramp_s = whole_periods(std::abs(target) / rate, sample_rate_hz);
+  rate = std::abs(target) / ramp_s;
   const double direction = target >= 0 ? 1.0 : -1.0;
   return std::make_unique<AnalyticManeuver>(ramp_s + hold_s, sample_rate_hz, [=](double t, double& a, double& w) {
-    if (t < ramp_s) {
+    if (t < ramp_s && (ramp_s - t) * sample_rate_hz > 1e-6) {
       a = direction * rate * t;
       w = direction * rate;
     } else {

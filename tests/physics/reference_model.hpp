@@ -64,18 +64,52 @@ struct Contact {
 // ---------------------------------------------------------------------------------------------
 // Quadrature building blocks.
 
-inline constexpr unsigned gk_depth = 18;
-inline constexpr ld gk_tol = 1e-17L;
+inline constexpr unsigned gk_depth = 20;
+/// Relative tolerances: a one-dimensional integral; the inner and the outer integral of a
+/// nested one (the outer looser than the inner one's noise, so it does not chase it).
+inline constexpr ld gk_tol = 1e-18L;
+inline constexpr ld gk_tol_inner = 1e-17L;
+inline constexpr ld gk_tol_outer = 1e-15L;
+
+// Boost 1.74's adaptive gauss_kronrod::integrate compares the panel's error of the rule on
+// [−1, 1] (not multiplied by the half-width) with the scaled estimate, and floors that error at
+// 2ε·|K|: on a short panel a tight tolerance can never be met and it splits down to max depth.
+// So the adaptive driver is our own: boost's 61-point rule on one panel (max_depth = 0), the
+// error scaled properly, a panel accepted when its |Kronrod − Gauss| is within its share of the
+// absolute tolerance or at the round-off level of its L1 norm.
+template <class F>
+ld gk_panel(F& f, ld a, ld b, ld& err, ld& L1) {
+  ld e = 0, l1 = 0;
+  ld K = boost::math::quadrature::gauss_kronrod<ld, 61>::integrate(f, a, b, 0, ld(1e-17L), &e, &l1);
+  err = e * (b - a) / 2;
+  L1 = l1;
+  return K;
+}
 
 template <class F>
-ld gk(F f, ld a, ld b) {
+ld gk_adapt(F& f, ld a, ld b, ld K, ld err, ld L1, ld abs_tol, unsigned depth) {
+  constexpr ld eps = std::numeric_limits<ld>::epsilon();
+  if (depth == 0 || err <= abs_tol || err <= 64 * eps * L1) return K;
+  const ld m = a + (b - a) / 2;
+  ld e1, l1, e2, l2;
+  ld K1 = gk_panel(f, a, m, e1, l1);
+  ld K2 = gk_panel(f, m, b, e2, l2);
+  return gk_adapt(f, a, m, K1, e1, l1, abs_tol / 2, depth - 1) +
+         gk_adapt(f, m, b, K2, e2, l2, abs_tol / 2, depth - 1);
+}
+
+/// ∫_a^b f, adaptive Gauss–Kronrod 61 in long double, relative tolerance `tol` (of ∫|f|).
+template <class F>
+ld gk(F f, ld a, ld b, ld tol = gk_tol) {
   if (!(b > a)) return 0;
-  return boost::math::quadrature::gauss_kronrod<ld, 61>::integrate(f, a, b, gk_depth, gk_tol);
+  ld err, L1;
+  ld K = gk_panel(f, a, b, err, L1);
+  return gk_adapt(f, a, b, K, err, L1, tol * L1, gk_depth);
 }
 
 /// ∫₀^T F(t) dt for F ~ t^n (n ≥ 0, possibly < 1) at t = 0: t = T·u^m, m = 8.
 template <class F>
-ld edge_integral(F f, ld T) {
+ld edge_integral(F f, ld T, ld tol = gk_tol) {
   if (!(T > 0)) return 0;
   constexpr int m = 8;
   auto g = [&](ld u) -> ld {
@@ -83,7 +117,7 @@ ld edge_integral(F f, ld T) {
     ld t = T * um1 * u;
     return f(t) * ld(m) * T * um1;
   };
-  return gk(g, ld(0), ld(1));
+  return gk(g, ld(0), ld(1), tol);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -191,12 +225,12 @@ inline ld kink_t(const Soil& s, const Contact& k) {
 
 /// ∫₀^θs F(θ) dθ for an integrand carrying τ(θ) (edge ~ (θs − θ)^n, kink inside).
 template <class F>
-ld theta_integral_with_tau(const Soil& s, const Contact& k, F f) {
+ld theta_integral_with_tau(const Soil& s, const Contact& k, F f, ld tol = gk_tol) {
   const ld ts = k.theta_s;
   ld te = kink_t(s, k);
   if (te < 0) te = ts;
   auto in_t = [&](ld t) { return f(ts - t); };
-  return edge_integral(in_t, te) + gk(in_t, te, ts);
+  return edge_integral(in_t, te, tol) + gk(in_t, te, ts, tol);
 }
 
 inline ld tau_theta(const Soil& s, const Contact& k, ld theta) {
@@ -233,13 +267,14 @@ inline ld shear_extended(const Soil& s, const Wheel& w, const Contact& k, ld d) 
   auto inner = [&](ld x) {
     auto arm = [&](ld y) { ld q = y + d; return std::sqrt(x * x + q * q); };
     ld a = -w.b / 2, b = w.b / 2;
-    if (-d > a && -d < b) return gk(arm, a, -d) + gk(arm, -d, b);  // split at the arm's kink
-    return gk(arm, a, b);
+    if (-d > a && -d < b)  // split at the arm's kink
+      return gk(arm, a, -d, gk_tol_inner) + gk(arm, -d, b, gk_tol_inner);
+    return gk(arm, a, b, gk_tol_inner);
   };
   // τ and the arm are even in θ: twice the half contact.
-  ld I = theta_integral_with_tau(s, k, [&](ld th) {
-    return tau_theta(s, k, th) * inner(w.r * std::sin(th)) * w.r;
-  });
+  ld I = theta_integral_with_tau(
+      s, k, [&](ld th) { return tau_theta(s, k, th) * inner(w.r * std::sin(th)) * w.r; },
+      gk_tol_outer);
   return 2 * I;
 }
 
@@ -248,14 +283,21 @@ inline ld shear_extended(const Soil& s, const Wheel& w, const Contact& k, ld d) 
 inline ld bulldozing_paper(const Soil& s, const Wheel& w, const Contact& k) {
   if (s.rigid) return 0;
   const Hegedus h = hegedus(s.phi);
-  const ld cs = std::cos(k.theta_s);
   auto outer = [&](ld th) {
-    ld c = std::cos(th);
-    ld z = w.r * (c - cs);
-    auto in = [&](ld rs) { return rs * R_b(s, h, rs * c - w.r * cs); };
-    return std::sin(th) * gk(in, w.r - z, w.r);
+    const ld c = std::cos(th);
+    const ld hs = std::sin(th / 2);
+    const ld one_minus_c = 2 * hs * hs;
+    const ld z = 2 * w.r * std::sin((k.theta_s + th) / 2) * std::sin((k.theta_s - th) / 2);
+    // r_s = r − z + p, p ∈ [0, z]: the depth r_s cos θ − r cos θs = z(1 − cos θ) + p cos θ is
+    // a sum of non-negative terms, free of the cancellation of the literal difference (whose
+    // round-off noise would defeat the adaptive rule near θs).
+    auto in = [&](ld p) {
+      const ld rs = w.r - z + p;
+      return rs * R_b(s, h, z * one_minus_c + p * c);
+    };
+    return std::sin(th) * gk(in, ld(0), z, gk_tol_inner);
   };
-  return 2 * gk(outer, ld(0), k.theta_s);
+  return 2 * gk(outer, ld(0), k.theta_s, gk_tol_outer);
 }
 
 /// Extended bulldozing in vertical strips: 2∫₀^θs r sin θ·R_b(z(θ))·r cos θ dθ.

@@ -18,4 +18,7 @@ int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostrea
 int dutycycle_gen(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
                   std::ostream& err);
 
+/// lut-export: the DAQ's look-up tables from a duty cycle (see `lut-export --help`).
+int lut_export(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err);
+
 }  // namespace dutycycle::apps

@@ -25,6 +25,9 @@ class CsvReader {
   /// Index of a header column, or -1.
   int column(const std::string& name) const;
 
+  /// The '#' comment lines before the header (without the '#'), e.g. a provenance line.
+  const std::vector<std::string>& leading_comments() const { return comments_; }
+
   /// "<source>:<line>" of the last line read, for messages.
   std::string where() const;
   std::size_t line_number() const { return line_number_; }
@@ -41,6 +44,7 @@ class CsvReader {
   std::size_t max_line_bytes_;
   std::size_t line_number_ = 0;
   std::vector<std::string> header_;
+  std::vector<std::string> comments_;
 };
 
 /// Parses the whole text as a finite double with std::from_chars (no locale); false otherwise.

@@ -24,11 +24,14 @@ class Maneuver {
 
 /// Lock to lock at a constant wheel rate: from −θ_lock to +θ_lock (or the reverse when
 /// `start_positive`), and back again with `return_trip`. θ_lock is the end-stop wheel angle.
+/// The rate is adjusted (by less than half a sample over the sweep) so that the sweep lasts a
+/// whole number of sample periods: the end stops and the turning point fall on samples.
 std::unique_ptr<Maneuver> lock_to_lock(double lock_angle_rad, double rate_rad_per_s, bool return_trip,
                                        bool start_positive, double sample_rate_hz);
 /// θw = A·sin(2π f t) for `cycles` periods.
 std::unique_ptr<Maneuver> sine(double amplitude_rad, double frequency_hz, double cycles, double sample_rate_hz);
-/// From 0 to the target at a constant rate, then hold for hold_s.
+/// From 0 to the target at a constant rate (adjusted like lock_to_lock's so the ramp ends on a
+/// sample), then hold for hold_s.
 std::unique_ptr<Maneuver> ramp_hold(double target_rad, double rate_rad_per_s, double hold_s,
                                     double sample_rate_hz);
 /// A logged CSV with columns t_s, wheel_angle_deg (strictly increasing time), linearly

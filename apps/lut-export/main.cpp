@@ -1,0 +1,6 @@
+#include "dutycycle/tool_runner.hpp"
+#include "dutycycle_apps/tools.hpp"
+
+int main(int argc, char** argv) {
+  return dutycycle::tool_main("lut-export", dutycycle::apps::lut_export, argc, argv);
+}
