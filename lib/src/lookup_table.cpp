@@ -102,7 +102,8 @@ namespace {
 struct Grid {
   double x0, dx;
   int n;
-  double at(int k) const { return k == n - 1 ? x0 + dx * (n - 1) : x0 + dx * k; }
+  double end;  ///< the last point exactly, not x0 + (n − 1)·dx rounded
+  double at(int k) const { return k == n - 1 ? end : x0 + dx * k; }
 };
 
 /// Largest |grid interpolation − source| over the branch's samples inside the grid.
@@ -158,7 +159,7 @@ LookupTable build_table(const DutyCycleBranches& source, const Bench& bench, con
                              "covers [{}, {}]: a table is never extrapolated",
                              lo, hi, column, name, branch->x.front(), branch->x.back()));
 
-  const auto grid_of = [&](int n) { return Grid{lo, (hi - lo) / (n - 1), n}; };
+  const auto grid_of = [&](int n) { return Grid{lo, (hi - lo) / (n - 1), n, hi}; };
   LookupTable t;
   t.index = o.index;
   int n = o.points.value_or(0);
@@ -200,7 +201,7 @@ LookupTable constant_pressure_table(const Bench& bench, TableIndex index, double
   LookupTable t;
   t.index = index;
   t.grid_rule = "constant-pressure";
-  const Grid g{from, (to - from) / (points - 1), points};
+  const Grid g{from, (to - from) / (points - 1), points, to};
   t.x0 = g.x0;
   t.dx = g.dx;
   const double force = bar * 1e5 * bench.load_cylinder.annulus_area_m2();
