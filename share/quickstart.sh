@@ -29,8 +29,13 @@ fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2
 
+# The default table: T4.75.4RM on fertile loam (the paper's Fig. 5.1 case), paper preset,
+# lock to lock and back, through the whole pipeline.
 mkdir -p build/out
-build/apps/soil-sinkage --soil soils/fertile-loam.json --tractor tractors/t4-75-4rm.json \
-  -o build/out/t4-75-4rm_fertile-loam_paper.json
-echo "quickstart: wrote build/out/t4-75-4rm_fertile-loam_paper.json (T4.75.4RM on fertile loam, paper preset):"
-build/apps/soil-sinkage --soil soils/fertile-loam.json --tractor tractors/t4-75-4rm.json --format csv
+table=build/out/t4-75-4rm_fertile-loam_paper.tsv
+build/apps/soil-sinkage --soil soils/fertile-loam.json --tractor tractors/t4-75-4rm.json |
+  build/apps/dutycycle-gen --contact - --tractor tractors/t4-75-4rm.json \
+    --bench share/bench/paper-platform.json --maneuver lock-to-lock --return |
+  build/apps/lut-export --bench share/bench/paper-platform.json -o "$table"
+build/apps/lut-export --check "$table"
+echo "quickstart: the default table is $table (provenance: $table.json)"
