@@ -33,3 +33,37 @@ if(DUTYCYCLE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Installation: the tools in bin/, catalogs, schemas and the bench under share/dutycycle/ (where
+# the tools look when run from <prefix>/bin), manual pages under share/man/man1.
+include(GNUInstallDirs)
+install(TARGETS soil-sinkage axle-kin dutycycle-gen lut-export RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY soils tractors schemas DESTINATION ${CMAKE_INSTALL_DATADIR}/dutycycle)
+install(DIRECTORY share/bench DESTINATION ${CMAKE_INSTALL_DATADIR}/dutycycle)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# Manual pages from each tool's --help and --version (help2man, Debian package help2man).
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  set(manual_pages "")
+  set(name_soil-sinkage "tyre sinkage and hub torque of a front wheel steered on the spot")
+  set(name_axle-kin "steering-linkage kinematics and statics of the front axle")
+  set(name_dutycycle-gen "steering-cylinder duty cycles from a steering manoeuvre")
+  set(name_lut-export "look-up tables for the steering bench's DAQ")
+  foreach(tool soil-sinkage axle-kin dutycycle-gen lut-export)
+    set(page "${CMAKE_BINARY_DIR}/man/${tool}.1")
+    add_custom_command(
+      OUTPUT "${page}"
+      COMMAND ${CMAKE_COMMAND} -E make_directory "${CMAKE_BINARY_DIR}/man"
+      COMMAND ${CMAKE_COMMAND} -E env LC_ALL=C.UTF-8 SOURCE_DATE_EPOCH=0
+              "${HELP2MAN}" --no-info --section=1 --source=dutycycle
+              "--name=${name_${tool}}" --output=${page} $<TARGET_FILE:${tool}>
+      DEPENDS ${tool}
+      COMMENT "Manual page for ${tool}")
+    list(APPEND manual_pages "${page}")
+  endforeach()
+  add_custom_target(manual-pages ALL DEPENDS ${manual_pages})
+  install(FILES ${manual_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(WARNING "help2man not found: no manual pages (apt-get install help2man)")
+endif()

@@ -133,7 +133,7 @@ int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostrea
   if (o.kingpin_angle_deg && !(*o.kingpin_angle_deg >= 0 && *o.kingpin_angle_deg < 30))
     throw_usage(fmt::format("--kingpin-angle-deg {}: expected 0 <= delta < 30", *o.kingpin_angle_deg));
   const std::string tractor_path = resolve_catalog(o.tractor, "tractors");
-  const std::string bench_path = resolve_catalog(o.bench, "share/bench");
+  const std::string bench_path = resolve_catalog(o.bench, "bench");
   Tractor tractor = tractor_from_catalog(read_json_document(tractor_path));
   const Bench bench = bench_from_catalog(read_json_document(bench_path));
   if (o.kingpin_angle_deg) tractor.kingpin_angle_rad = *o.kingpin_angle_deg * deg;

@@ -158,7 +158,7 @@ int dutycycle_gen(const std::vector<std::string>& args, std::istream& in, std::o
   if (!(o.hold_s >= 0)) throw_usage(fmt::format("--hold-s {}: expected a time >= 0", o.hold_s));
 
   const JsonDocument tractor_document = read_json_document(resolve_catalog(o.tractor, "tractors"));
-  const JsonDocument bench_document = read_json_document(resolve_catalog(o.bench, "share/bench"));
+  const JsonDocument bench_document = read_json_document(resolve_catalog(o.bench, "bench"));
   const Tractor tractor = tractor_from_catalog(tractor_document);
   const Bench bench = bench_from_catalog(bench_document);
   const AxleKinematics kinematics(tractor.linkage, bench.steering_cylinder.stroke_m, tractor_document.source);

@@ -118,7 +118,7 @@ int lut_export(const std::vector<std::string>& args, std::istream& in, std::ostr
 
   const TableIndex index = table_index(o.index);
   const TableFormat format = table_format_from_name(o.format);
-  const JsonDocument bench_document = read_json_document(resolve_catalog(o.bench, "share/bench"));
+  const JsonDocument bench_document = read_json_document(resolve_catalog(o.bench, "bench"));
   const Bench bench = bench_from_catalog(bench_document);
   std::optional<JsonDocument> calibration_document;
   std::optional<ValveCalibration> calibration;
