@@ -49,7 +49,7 @@ if(HELP2MAN)
   set(name_soil-sinkage "tyre sinkage and hub torque of a front wheel steered on the spot")
   set(name_axle-kin "steering-linkage kinematics and statics of the front axle")
   set(name_dutycycle-gen "steering-cylinder duty cycles from a steering manoeuvre")
-  set(name_lut-export "look-up tables for the steering bench's DAQ")
+  set(name_lut-export "look-up tables for the DAQ of the steering bench")
   foreach(tool soil-sinkage axle-kin dutycycle-gen lut-export)
     set(page "${CMAKE_BINARY_DIR}/man/${tool}.1")
     add_custom_command(
@@ -59,7 +59,8 @@ if(HELP2MAN)
               "${HELP2MAN}" --no-info --section=1 --source=dutycycle
               "--name=${name_${tool}}" --output=${page} $<TARGET_FILE:${tool}>
       DEPENDS ${tool}
-      COMMENT "Manual page for ${tool}")
+      COMMENT "Manual page for ${tool}"
+      VERBATIM)
     list(APPEND manual_pages "${page}")
   endforeach()
   add_custom_target(manual-pages ALL DEPENDS ${manual_pages})
