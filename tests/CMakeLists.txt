@@ -37,6 +37,8 @@ add_test(NAME cli.dutycycle_gen_stream
 add_test(NAME lut.export_and_tdms_readback
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/lut/test_lut_export.py"
                  --bin-dir "$<TARGET_FILE_DIR:lut-export>" --source-dir "${PROJECT_SOURCE_DIR}")
+add_test(NAME install.pipeline_from_prefix
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh" "${CMAKE_BINARY_DIR}")
 # Byte-identical output under a comma-decimal locale; skipped (77) where none is installed
 # (share/quickstart.sh generates de_DE.UTF-8 when run as root).
 add_test(NAME cli.locale_independence

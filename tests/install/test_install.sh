@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs the build into a temporary prefix and runs the whole pipeline from there, in a
+# directory outside the source tree: the tools must find their catalogs under
+# <prefix>/share/dutycycle by themselves.
+# Usage: test_install.sh BUILD_DIR
+set -u
+build_dir=$1
+prefix=$(mktemp -d)
+work=$(mktemp -d)
+trap 'rm -rf "$prefix" "$work"' EXIT
+passed=0 failed=0
+check() {  # check NAME COMMAND...
+  local name=$1; shift
+  if "$@" > "$work/out.txt" 2> "$work/err.txt"; then passed=$((passed + 1)); echo "ok $name"
+  else failed=$((failed + 1)); echo "FAIL $name: $(head -c 400 "$work/err.txt")"; fi
+}
+check "cmake --install into a temporary prefix" cmake --install "$build_dir" --prefix "$prefix"
+for tool in soil-sinkage axle-kin dutycycle-gen lut-export; do
+  check "$tool installed in bin/" test -x "$prefix/bin/$tool"
+  check "$tool manual page installed" test -s "$prefix/share/man/man1/$tool.1"
+done
+check "catalogs and schemas installed" test -s "$prefix/share/dutycycle/soils/fertile-loam.json" \
+  -a -s "$prefix/share/dutycycle/bench/paper-platform.json" -a -s "$prefix/share/dutycycle/schemas/lut.schema.json"
+cd "$work"
+unset DUTYCYCLE_DATA_DIR
+pipeline() {
+  "$prefix/bin/soil-sinkage" --soil fertile-loam --tractor t4-75-4rm |
+    "$prefix/bin/dutycycle-gen" --contact - --tractor t4-75-4rm --return |
+    "$prefix/bin/lut-export" -o "$work/table.tsv"
+}
+check "the pipeline runs from the prefix with catalog ids" pipeline
+check "the installed checker accepts the table" "$prefix/bin/lut-export" --check "$work/table.tsv"
+check "axle-kin finds the installed bench" "$prefix/bin/axle-kin" --points 3
+# The catalogs it used are the installed ones: an unknown id lists the installed directory.
+"$prefix/bin/soil-sinkage" --soil no-such-soil > /dev/null 2> "$work/unknown-id.txt"
+check "ids resolve in <prefix>/share/dutycycle" grep -qF "in $prefix/share/dutycycle/soils" "$work/unknown-id.txt"
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
