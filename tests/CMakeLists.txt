@@ -39,6 +39,9 @@ add_test(NAME lut.export_and_tdms_readback
                  --bin-dir "$<TARGET_FILE_DIR:lut-export>" --source-dir "${PROJECT_SOURCE_DIR}")
 add_test(NAME install.pipeline_from_prefix
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh" "${CMAKE_BINARY_DIR}")
+add_test(NAME tables.makefile
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tables/test_tables.sh" "${PROJECT_SOURCE_DIR}"
+                 "$<TARGET_FILE_DIR:soil-sinkage>")
 # Byte-identical output under a comma-decimal locale; skipped (77) where none is installed
 # (share/quickstart.sh generates de_DE.UTF-8 when run as root).
 add_test(NAME cli.locale_independence

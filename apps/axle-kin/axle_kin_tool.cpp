@@ -26,7 +26,8 @@ constexpr const char* description =
     "(MODEL.md sections 3-4). Sweep mode (default) writes --points rows evenly across the full\n"
     "stroke; filter mode (--from COLUMN) reads one value per line, or a CSV with that column, on\n"
     "stdin and writes one row per input row, streamed. force_N is the static actuator force that\n"
-    "balances --hub-torque-Nm on each hub (F = M_R dgamma_R/du + M_L dgamma_L/du).\n\n"
+    "balances --hub-torque-Nm on each hub (F = M_R dgamma_R/du + M_L dgamma_L/du), or, when the\n"
+    "input CSV has M_R_Nm and M_L_Nm columns (dutycycle-gen's output), each row's own torques.\n\n"
     "Exit status: 0 ok, 64 usage, 65 bad data, 66 unreadable input, 73 cannot create output,\n"
     "74 write error, 70 internal error.";
 
@@ -51,9 +52,9 @@ class AxleModel {
         multibody_(tractor.linkage, tractor.kingpin_angle_rad, bench.steering_cylinder.stroke_m),
         use_multibody_(multibody) {}
 
-  AxleSample at(double u, double M) {
-    return use_multibody_ ? multibody_sample(multibody_, unit_, u, M, M)
-                          : closed_form_sample(kinematics_, unit_, u, M, M);
+  AxleSample at(double u, double M_R, double M_L) {
+    return use_multibody_ ? multibody_sample(multibody_, unit_, u, M_R, M_L)
+                          : closed_form_sample(kinematics_, unit_, u, M_R, M_L);
   }
   AxleSample closed_form(double u, double M) { return closed_form_sample(kinematics_, unit_, u, M, M); }
   AxleSample multibody(double u, double M) { return multibody_sample(multibody_, unit_, u, M, M); }
@@ -169,7 +170,8 @@ int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostrea
   }
   if (o.from.empty()) {
     sink.write(axle_csv_header());
-    for (int i = 0; i < o.points; ++i) sink.write(axle_csv_row(model.at(sweep_u(i), o.hub_torque_Nm)));
+    for (int i = 0; i < o.points; ++i)
+      sink.write(axle_csv_row(model.at(sweep_u(i), o.hub_torque_Nm, o.hub_torque_Nm)));
     sink.commit();
     return 0;
   }
@@ -195,12 +197,21 @@ int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostrea
       throw_data(fmt::format("{}: column {}: \"{}\" is not a finite number", reader.where(), o.from, row[0]));
     return value;
   };
-  const auto emit = [&](double value, const std::string& where) {
-    sink.write(axle_csv_row(model.at(model.u_from(o.from, value, where), o.hub_torque_Nm)));
+  // A CSV with M_R_Nm and M_L_Nm (dutycycle-gen's output) gives each row its own hub torques.
+  const int M_R_column = bare ? -1 : reader.column("M_R_Nm"), M_L_column = bare ? -1 : reader.column("M_L_Nm");
+  const bool row_torques = M_R_column >= 0 && M_L_column >= 0;
+  const auto emit = [&](double value, const std::vector<std::string>* row, const std::string& where) {
+    const double u = model.u_from(o.from, value, where);
+    if (!row_torques) {
+      sink.write(axle_csv_row(model.at(u, o.hub_torque_Nm, o.hub_torque_Nm)));
+    } else {
+      sink.write(axle_csv_row(model.at(u, reader.number(*row, static_cast<std::size_t>(M_R_column)),
+                                       reader.number(*row, static_cast<std::size_t>(M_L_column)))));
+    }
     sink.flush();
   };
-  if (bare) emit(first_value, reader.where());
-  while (reader.next(fields)) emit(value_of(fields), reader.where());
+  if (bare) emit(first_value, nullptr, reader.where());
+  while (reader.next(fields)) emit(value_of(fields), &fields, reader.where());
   sink.commit();
   return 0;
 }

@@ -1,0 +1,71 @@
+# Every table of the catalogs: for each tractor x soil x preset, the duty cycle (lock to lock and
+# back at 1 kHz), its look-up table as tsv (+ provenance sidecar) and tdms, and the table's plot;
+# plus the paper's Fig. 5.1 and Fig. 5.2.
+#
+#   make -C share/tables -j2                      # with the tools of build/apps
+#   make -C share/tables BIN=/usr/local/bin       # with installed tools
+#   make -C share/tables OUT=/tmp/tables          # somewhere else
+#
+# Incremental: each output depends on exactly the catalogs and tools it is made from, so a
+# changed soil rebuilds only its tables. Safe under make -j: every rule writes its own files,
+# atomically (the tools' -o; gnuplot through a temporary file). Deterministic: no clocks.
+
+ROOT     := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/../..)
+BIN      ?= $(ROOT)/build/apps
+CATALOG  ?= $(ROOT)
+OUT      ?= $(ROOT)/build/tables
+GNUPLOT  ?= gnuplot
+PLOTS    := $(ROOT)/share/plots
+BENCH    := $(CATALOG)/share/bench/paper-platform.json
+TRACTORS := $(sort $(basename $(notdir $(wildcard $(CATALOG)/tractors/*.json))))
+SOILS    := $(sort $(basename $(notdir $(wildcard $(CATALOG)/soils/*.json))))
+PRESETS  := paper extended
+
+SOIL_SINKAGE  := $(BIN)/soil-sinkage
+DUTYCYCLE_GEN := $(BIN)/dutycycle-gen
+LUT_EXPORT    := $(BIN)/lut-export
+AXLE_KIN      := $(BIN)/axle-kin
+
+CASES := $(foreach t,$(TRACTORS),$(foreach s,$(SOILS),$(foreach p,$(PRESETS),$(t)_$(s)_$(p))))
+
+.PHONY: all tables figures clean
+.DELETE_ON_ERROR:
+
+all: tables figures
+tables: $(foreach c,$(CASES),$(OUT)/$(c).tsv $(OUT)/$(c).tdms $(OUT)/$(c).svg)
+figures: $(OUT)/fig5.1.svg $(OUT)/fig5.2.svg
+
+$(OUT):
+	mkdir -p $@
+
+# case tractor soil preset
+define CASE
+$(OUT)/$(1)_$(2)_$(3).dc.csv: $(CATALOG)/tractors/$(1).json $(CATALOG)/soils/$(2).json $(BENCH) $(DUTYCYCLE_GEN) | $(OUT)
+	$(DUTYCYCLE_GEN) --soil $(CATALOG)/soils/$(2).json --tractor $(CATALOG)/tractors/$(1).json \
+	  --bench $(BENCH) --model $(3) --maneuver lock-to-lock --return -o $$@
+$(OUT)/$(1)_$(2)_$(3).tsv: $(OUT)/$(1)_$(2)_$(3).dc.csv $(BENCH) $(LUT_EXPORT)
+	$(LUT_EXPORT) --input $$< --bench $(BENCH) --format tsv -o $$@ 2> $$@.summary.txt
+$(OUT)/$(1)_$(2)_$(3).tdms: $(OUT)/$(1)_$(2)_$(3).dc.csv $(BENCH) $(LUT_EXPORT)
+	$(LUT_EXPORT) --input $$< --bench $(BENCH) --format tdms -o $$@ 2> /dev/null
+$(OUT)/$(1)_$(2)_$(3).svg: $(OUT)/$(1)_$(2)_$(3).tsv $(PLOTS)/table.gp
+	area=$$$$(sed -n 's/.*"load_cylinder_area_m2": *\([0-9.eE+-]*\).*/\1/p' $$<.json); \
+	$(GNUPLOT) -e "table='$$<'; area=$$$$area; output='$$@.tmp'; name='$(1) on $(2), $(3) preset'" $(PLOTS)/table.gp
+	mv $$@.tmp $$@
+endef
+$(foreach t,$(TRACTORS),$(foreach s,$(SOILS),$(foreach p,$(PRESETS),$(eval $(call CASE,$(t),$(s),$(p))))))
+
+# Fig. 5.1: the closed form's duty cycle, and the multibody model through the same samples.
+FIG51 := $(OUT)/t4-75-4rm_fertile-loam_paper.dc.csv
+$(OUT)/fig5.1.multibody.csv: $(FIG51) $(CATALOG)/tractors/t4-75-4rm.json $(BENCH) $(AXLE_KIN)
+	$(AXLE_KIN) --solver multibody --from u_m --tractor $(CATALOG)/tractors/t4-75-4rm.json --bench $(BENCH) \
+	  -o $@ < $(FIG51)
+$(OUT)/fig5.1.svg: $(FIG51) $(OUT)/fig5.1.multibody.csv $(PLOTS)/fig51.gp
+	$(GNUPLOT) -e "dutycycle='$(FIG51)'; multibody='$(OUT)/fig5.1.multibody.csv'; dt=0.001; output='$@.tmp'" $(PLOTS)/fig51.gp
+	mv $@.tmp $@
+
+$(OUT)/fig5.2.svg: $(foreach t,$(TRACTORS),$(foreach s,$(SOILS),$(OUT)/$(t)_$(s)_paper.dc.csv)) $(PLOTS)/fig52.gp
+	$(GNUPLOT) -e "dir='$(OUT)'; output='$@.tmp'" $(PLOTS)/fig52.gp
+	mv $@.tmp $@
+
+clean:
+	rm -rf $(OUT)
