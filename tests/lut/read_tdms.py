@@ -7,6 +7,8 @@ Usage as a module:   read_tdms(path_or_bytes) -> {"properties": {...},
                                                                                         "data_type": code,
                                                                                         "values": [...]}}}},
                                                   "segments": [per-segment layout facts]}
+                     Each object also has "property_types" {name: type code}; the root's are at
+                     the top level.  Property values: int, float, str, bool, complex, Timestamp.
 Usage as a tool:     read_tdms.py [--values] FILE.tdms   (prints the layout and the objects as
                      JSON; the values only with --values)
 
@@ -31,6 +33,7 @@ last segment.
 """
 import collections
 import json
+import os
 import struct
 import sys
 
@@ -335,7 +338,7 @@ def read_tdms(source):
                                            type_name(index[0])))
                     last_index[path] = index
                 entry = objects.setdefault(path, {"names": names, "properties": collections.OrderedDict(),
-                                                  "values": [], "data_type": None})
+                                                  "property_types": {}, "values": [], "data_type": None})
                 if index is not None:
                     entry["data_type"] = index[0]
                 for slot in order:
@@ -350,6 +353,7 @@ def read_tdms(source):
                     code = cursor.u32(where + " type of property %s of %s" % (name, path))
                     entry["properties"][name] = _property_value(
                         cursor, code, "%s property %s of %s" % (where, name, path))
+                    entry["property_types"][name] = code
             if cursor.position != cursor.end:
                 raise TdmsError("%s: metadata ends at %d, but the raw-data offset says %d"
                                 % (where, cursor.position - body, raw_offset))
@@ -390,11 +394,13 @@ def read_tdms(source):
 
     if "/" not in objects:
         raise TdmsError("no root object '/'")
-    result = {"properties": dict(objects["/"]["properties"]), "groups": collections.OrderedDict(),
-              "segments": segments}
+    root = objects["/"]
+    result = {"properties": dict(root["properties"]), "property_types": dict(root["property_types"]),
+              "groups": collections.OrderedDict(), "segments": segments}
     for path, entry in objects.items():
         if len(entry["names"]) == 1:
             result["groups"][entry["names"][0]] = {"properties": dict(entry["properties"]),
+                                                   "property_types": dict(entry["property_types"]),
                                                    "channels": collections.OrderedDict()}
     for path, entry in objects.items():
         if len(entry["names"]) == 2:
@@ -402,8 +408,8 @@ def read_tdms(source):
             if group not in result["groups"]:
                 raise TdmsError("channel %s has no group object %s" % (path, format_path((group,))))
             result["groups"][group]["channels"][channel] = {
-                "properties": dict(entry["properties"]), "data_type": entry["data_type"],
-                "values": entry["values"]}
+                "properties": dict(entry["properties"]), "property_types": dict(entry["property_types"]),
+                "data_type": entry["data_type"], "values": entry["values"]}
     return result
 
 
@@ -441,4 +447,8 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    try:
+        sys.exit(main(sys.argv))
+    except BrokenPipeError:  # `| head`: not an error
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        sys.exit(0)

@@ -43,6 +43,7 @@ import traceback
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 import read_tdms  # noqa: E402  (the independent reader next to this file)
 
 try:
@@ -549,10 +550,15 @@ def compare_tdms_with_tsv(fixture, key, dc, extra=()):
         unit = expected_unit(name)
         if unit is not None:
             require(props["unit_string"] == unit, "%s: unit_string %r, expected %r" % (name, props["unit_string"], unit))
+        types = channel["property_types"]
+        require(types["unit_string"] == read_tdms.TYPE_STRING, "%s: unit_string is not a string" % name)
         if name != tsv.names[0]:
             require(props.get("wf_start_offset") == x0 and props.get("wf_increment") == dx,
                     "%s: wf_start_offset %r / wf_increment %r, sidecar x0 %r / dx %r"
                     % (name, props.get("wf_start_offset"), props.get("wf_increment"), x0, dx))
+            require(types["wf_start_offset"] == 10 and types["wf_increment"] == 10,
+                    "%s: wf_start_offset/wf_increment are %s/%s, LabVIEW's waveform properties are DBL"
+                    % (name, read_tdms.type_name(types["wf_start_offset"]), read_tdms.type_name(types["wf_increment"])))
     raw = content["properties"].get("dutycycle_metadata")
     require(isinstance(raw, str), "no string file property dutycycle_metadata: %r" % sorted(content["properties"]))
     metadata = json.loads(raw)

@@ -4,8 +4,11 @@
 // Written without looking at the library's implementation, to test it. It deliberately uses a
 // different numerical method from the library (which integrates in double with tanh-sinh and a
 // subtraction trick):
-//   * adaptive Gauss–Kronrod 61 (boost::math::quadrature::gauss_kronrod<long double, 61>) in
-//     long double, tolerance 1e-17 relative;
+//   * adaptive Gauss–Kronrod 61 in long double: boost::math::quadrature::gauss_kronrod<long
+//     double, 61>'s rule per panel, driven by our own bisection (Boost 1.74's own adaptive driver
+//     mis-scales the panel error, see gk_panel), relative tolerance 1e-18 for a 1-D integral,
+//     1e-17 inner / 1e-15 outer for a nested one; checked against closed forms and long-double
+//     tanh-sinh to ~1e-19 while written;
 //   * the (θs − θ)^n edge of the pressure is absorbed by the substitution t = θs − θ = T·u^8,
 //     which turns t^n dt into 8·T^(n+1)·u^(8n+7) du (at least 7 continuous derivatives, so the
 //     Gauss rule converges to long-double round-off on [0, 1]);
@@ -223,19 +226,17 @@ inline ld kink_t(const Soil& s, const Contact& k) {
   return (lo + hi) / 2;
 }
 
-/// ∫₀^θs F(θ) dθ for an integrand carrying τ(θ) (edge ~ (θs − θ)^n, kink inside).
+/// ∫₀^θs F(θ, τ(θ)) dθ (edge ~ (θs − θ)^n, kink of τ inside). The integration variable is
+/// t = θs − θ and τ is formed from t itself: recovering t as θs − θ would leave it an absolute
+/// error of ε·θs, i.e. relative noise that grows without bound toward the edge and defeats the
+/// adaptive rule.
 template <class F>
 ld theta_integral_with_tau(const Soil& s, const Contact& k, F f, ld tol = gk_tol) {
   const ld ts = k.theta_s;
   ld te = kink_t(s, k);
   if (te < 0) te = ts;
-  auto in_t = [&](ld t) { return f(ts - t); };
+  auto in_t = [&](ld t) { return f(ts - t, tau_of_sigma(s, sigma_t(k, t))); };
   return edge_integral(in_t, te, tol) + gk(in_t, te, ts, tol);
-}
-
-inline ld tau_theta(const Soil& s, const Contact& k, ld theta) {
-  // σ from t = θs − θ keeps the edge precise.
-  return tau_of_sigma(s, sigma_t(k, k.theta_s - theta));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -257,7 +258,7 @@ inline ld R_b(const Soil& s, const Hegedus& h, ld z) {
 
 /// Paper shear: 2·b·r²·∫₀^θs sin θ·τ(θ) dθ.
 inline ld shear_paper(const Soil& s, const Wheel& w, const Contact& k) {
-  ld I = theta_integral_with_tau(s, k, [&](ld th) { return std::sin(th) * tau_theta(s, k, th); });
+  ld I = theta_integral_with_tau(s, k, [&](ld th, ld tau) { return std::sin(th) * tau; });
   return 2 * w.b * w.r * w.r * I;
 }
 
@@ -273,7 +274,7 @@ inline ld shear_extended(const Soil& s, const Wheel& w, const Contact& k, ld d) 
   };
   // τ and the arm are even in θ: twice the half contact.
   ld I = theta_integral_with_tau(
-      s, k, [&](ld th) { return tau_theta(s, k, th) * inner(w.r * std::sin(th)) * w.r; },
+      s, k, [&](ld th, ld tau) { return tau * inner(w.r * std::sin(th)) * w.r; },
       gk_tol_outer);
   return 2 * I;
 }

@@ -181,6 +181,16 @@ TEST_CASE("solve_contact: minimal imprint (T6.180 on moist heavy clay, half the 
   CHECK(c.exponent_n == soil.n);  // n is kept, only C changes
 }
 
+TEST_CASE("solve_contact: the paper's ≈ 10 cm (T6.180, moist heavy clay, whole front load)",
+          "[contact]") {
+  // MODEL.md §5: 10.9 cm on moist heavy clay with W = 1.0 × front load. ±0.5 mm: rounding.
+  const auto tractor = tractor_named("t6-180");
+  const ContactSolution c = dutycycle::solve_contact(
+      soil_named("moist-heavy-clay"), tractor.tyre, ContactRequest{tractor.front_axle_load_N, {}});
+  CHECK_FALSE(c.minimal_imprint);
+  CHECK(c.sinkage_m == Approx(0.109).margin(0.0005));
+}
+
 TEST_CASE("solve_contact: rigid surface (asphalt)", "[contact][reference]") {
   const auto soil = soil_named("asphalt");
   const std::string tractor_id = GENERATE(as<std::string>{}, "t4-75-4rm", "t6-180");

@@ -180,11 +180,16 @@ TEST_CASE("compute_torque_terms: every tractor × soil, both presets, against th
 
 TEST_CASE("compute_torque_terms: the kink of min(μσ, c + σ tan φ) inside the contact",
           "[torque][reference]") {
-  // The shipped soils never reach the Mohr–Coulomb branch under these loads (σ stays below
-  // c/(μ − tan φ) = 106 kPa on the clay), so lower the clay's cohesion until it does; and a
-  // forced-sinkage contact on top.
-  auto soil = soil_named("moist-heavy-clay");
-  soil.cohesion_Pa = 5000.0;
+  // The shipped soils never reach the Mohr–Coulomb branch under these loads (on the clay σ stays
+  // below c/(μ − tan φ) = 106 kPa; on the loams μ < tan φ), so modify two: the clay with a
+  // lower cohesion (n = 0.11: the kink sits close to the contact edge, where σ ~ (θs − θ)^n
+  // climbs steeply), and the fertile loam with μ = 0.9 > tan φ (n = 1.01: a kink well inside).
+  // Each with the load balance and with a forced sinkage.
+  const std::string variant = GENERATE(as<std::string>{}, "clay c=5 kPa", "loam mu=0.9");
+  CAPTURE(variant);
+  auto soil = soil_named(variant == "clay c=5 kPa" ? "moist-heavy-clay" : "fertile-loam");
+  if (variant == "clay c=5 kPa") soil.cohesion_Pa = 5000.0;
+  else soil.friction_coefficient = 0.9;
   const auto tractor = tractor_named("t6-180");
   const double W = tractor.front_axle_load_N;
   for (const bool forced : {false, true}) {
@@ -196,6 +201,7 @@ TEST_CASE("compute_torque_terms: the kink of min(μσ, c + σ tan φ) inside the
         forced ? dutycycle_ref::solve_forced(to_ref(soil), to_ref(tractor), W, 0.2)
                : dutycycle_ref::solve_contact(to_ref(soil), to_ref(tractor), W);
     const ld t_kink = dutycycle_ref::kink_t(to_ref(soil), ref_contact);
+    CAPTURE(fmt(t_kink), fmt(ref_contact.theta_s));
     REQUIRE(t_kink > 0);  // the kink lies inside the contact
     REQUIRE(t_kink < ref_contact.theta_s);
     for (const Variant& v : variants) {
@@ -299,4 +305,30 @@ TEST_CASE("hub_torque_Nm and lift_torque_Nm: the per-side formula of each preset
     CHECK(dutycycle::hub_torque_Nm(t, 0.0, 1.0) == Approx(static_cast<double>(cd * friction)).epsilon(1e-14));
     CHECK(dutycycle::lift_torque_Nm(t, 0.4) > 0);
   }
+}
+
+TEST_CASE("compute_torque_terms: the lever values MODEL.md §6 quotes for T6.180 under 27.8 kN",
+          "[torque]") {
+  // MODEL.md §6 compares an SCM simulation with this model for the T6.180 wheel under the
+  // whole front load: paper lever 1152 (fertile loam) and 1607 N·m (moist heavy clay),
+  // two-component lever 2066 and 2045 N·m. These reproduce as the paper shear on the loam
+  // (1152.2; + bulldozing would be 1152.6), paper shear + paper bulldozing on the clay
+  // (1586.6 + 20.3), and the extended rolling shear alone (2066.4, 2044.6).
+  // ±0.5 N·m: the quoted values are rounded to 1 N·m.
+  const auto tractor = tractor_named("t6-180");
+  const double W = tractor.front_axle_load_N;
+  const auto loam = soil_named("fertile-loam");
+  const auto clay = soil_named("moist-heavy-clay");
+  const ContactSolution cl = dutycycle::solve_contact(loam, tractor.tyre, ContactRequest{W, {}});
+  const ContactSolution cc = dutycycle::solve_contact(clay, tractor.tyre, ContactRequest{W, {}});
+  const TorqueOptions paper{ModelPreset::paper, WheelFreedom::rolling};
+  const TorqueOptions rolling{ModelPreset::extended, WheelFreedom::rolling};
+  const auto pl = dutycycle::compute_torque_terms(loam, tractor, cl, paper);
+  const auto pc = dutycycle::compute_torque_terms(clay, tractor, cc, paper);
+  const auto el = dutycycle::compute_torque_terms(loam, tractor, cl, rolling);
+  const auto ec = dutycycle::compute_torque_terms(clay, tractor, cc, rolling);
+  CHECK(pl.shear_Nm == Approx(1152).margin(0.5));
+  CHECK(pc.shear_Nm + pc.bulldozing_Nm == Approx(1607).margin(0.5));
+  CHECK(el.shear_Nm == Approx(2066).margin(0.5));
+  CHECK(ec.shear_Nm == Approx(2045).margin(0.5));
 }
