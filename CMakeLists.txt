@@ -22,6 +22,11 @@ find_package(valijson REQUIRED)         # libvalijson-dev
 find_package(OpenSSL REQUIRED)          # libssl-dev: SHA-256 of catalog bytes for provenance
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12's -Wrestrict fires inside libstdc++ on `"literal" + std::string` (GCC bug 105329):
+  # a false positive that would fail a -Werror build.
+  add_compile_options(-Wno-restrict)
+endif()
 if(DUTYCYCLE_WERROR)
   add_compile_options(-Werror)
 endif()

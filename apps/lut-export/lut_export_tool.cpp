@@ -113,6 +113,8 @@ int lut_export(const std::vector<std::string>& args, std::istream& in, std::ostr
     throw_usage(fmt::format("--tolerance-N {}: expected a positive force error in N", *o.tolerance_N));
   if (o.from && o.to && !(*o.to > *o.from))
     throw_usage(fmt::format("--from {} --to {}: expected from < to", *o.from, *o.to));
+  if (o.constant_pressure_bar && app.count("--input"))
+    throw_usage("--constant-pressure writes a flat table without a duty cycle: it takes no --input");
   if (o.constant_pressure_bar && !(*o.constant_pressure_bar >= 0))
     throw_usage(fmt::format("--constant-pressure {}: expected a set-point >= 0 bar", *o.constant_pressure_bar));
 
@@ -192,14 +194,14 @@ int lut_export(const std::vector<std::string>& args, std::istream& in, std::ostr
   const std::string bytes = table_bytes(table, metadata, format);
   const bool text = format == TableFormat::tsv || format == TableFormat::csv;
   if (!o.output.empty() && text) {
+    AtomicOutputFile file(o.output);  // first, so that an unwritable place is named by the table's path
     AtomicOutputFile sidecar(sidecar_path(o.output));
+    file.write(bytes);
     sidecar.write(table_sidecar(metadata, std::filesystem::path(o.output).filename().string(), format,
                                 sha256_hex(bytes))
                       .dump(2) +
                   "\n");
-    AtomicOutputFile file(o.output);
-    file.write(bytes);
-    sidecar.commit();
+    sidecar.commit();  // a table never stands without the sidecar that describes it
     file.commit();
   } else {
     OutputSink sink(o.output, out);

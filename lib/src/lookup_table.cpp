@@ -224,9 +224,17 @@ void apply_valve_calibration(LookupTable& t, const ValveCalibration& c) {
     // Valve A is traversed toward +u (k → k+1), valve B toward −u (k → k−1).
     const bool A_rises = k + 1 < n ? t.p_A_bar[k + 1] >= t.p_A_bar[k] : t.p_A_bar[k] >= t.p_A_bar[k - 1];
     const bool B_rises = k > 0 ? t.p_B_bar[k - 1] >= t.p_B_bar[k] : t.p_B_bar[k] >= t.p_B_bar[k + 1];
-    t.cmd_A.push_back((A_rises ? c.A_rising : c.A_falling).command_for(t.p_A_bar[k] * 1e5, below));
+    const auto command = [&](const CalibrationBranch& branch, double bar, const char* valve) {
+      try {
+        return branch.command_for(bar * 1e5, below);
+      } catch (const Error& e) {
+        throw_data(fmt::format("valve calibration \"{}\", valve {}, at {} = {:.6f}: {}", c.id, valve,
+                               index_column_name(t.index), t.x[k], e.what()));
+      }
+    };
+    t.cmd_A.push_back(command(A_rises ? c.A_rising : c.A_falling, t.p_A_bar[k], "A"));
     t.below_A.push_back(below ? 1 : 0);
-    t.cmd_B.push_back((B_rises ? c.B_rising : c.B_falling).command_for(t.p_B_bar[k] * 1e5, below));
+    t.cmd_B.push_back(command(B_rises ? c.B_rising : c.B_falling, t.p_B_bar[k], "B"));
     t.below_B.push_back(below ? 1 : 0);
   }
 }

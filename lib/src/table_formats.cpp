@@ -227,11 +227,15 @@ std::string sidecar_path(const std::string& table_path) { return table_path + ".
 
 std::string check_table_file(const std::string& path) {
   const std::string bytes = read_file_bytes(path);
+  // The extension names the format; a file without one is recognised by its content.
+  const std::string extension = std::filesystem::path(path).extension().string();
   ReadTable r;
-  if (bytes.compare(0, 4, "TDSm") == 0) r = read_tdms_table(path, bytes);
-  else if (!bytes.empty() && bytes.front() == '{') r = read_json_table(path, bytes);
-  else if (bytes.find('\t') != std::string::npos) r = read_text_table(path, bytes, '\t');
-  else r = read_text_table(path, bytes, ',');
+  if (extension == ".tdms" || (extension.empty() && bytes.compare(0, 4, "TDSm") == 0)) r = read_tdms_table(path, bytes);
+  else if (extension == ".json" || (extension.empty() && !bytes.empty() && bytes.front() == '{')) r = read_json_table(path, bytes);
+  else if (extension == ".tsv" || (extension.empty() && bytes.find('\t') != std::string::npos)) r = read_text_table(path, bytes, '\t');
+  else if (extension == ".csv" || extension.empty()) r = read_text_table(path, bytes, ',');
+  else throw_data(fmt::format("{}: unknown table format \"{}\" (expected .tsv, .csv, .json or .tdms)", path, extension));
+  if (r.columns.empty()) throw_data(fmt::format("{}: empty table", path));
 
   const oj& index = r.metadata["index"];
   const std::string index_column = index["column"];
@@ -244,10 +248,12 @@ std::string check_table_file(const std::string& path) {
     throw_data(fmt::format("{}: {} rows, the metadata says {}", path, x.size(), index["points"].get<std::size_t>()));
   // Text tables print the index to 1e-6: allow that rounding, nothing more.
   const double spacing_tolerance = 0.6e-6 + 1e-12 * std::abs(x0);
+  for (std::size_t k = 1; k < x.size(); ++k)
+    if (!(x[k] > x[k - 1]))
+      throw_data(fmt::format("{}: row {}: {} = {} does not increase (previous {}): the index must be strictly "
+                             "increasing",
+                             path, k + 2, index_column, x[k], x[k - 1]));
   for (std::size_t k = 0; k < x.size(); ++k) {
-    if (k > 0 && !(x[k] > x[k - 1]))
-      throw_data(fmt::format("{}: row {}: {} = {} does not increase (previous {})", path, k + 2, index_column, x[k],
-                             x[k - 1]));
     const double expected = x0 + dx * static_cast<double>(k);
     if (std::abs(x[k] - expected) > spacing_tolerance)
       throw_data(fmt::format("{}: row {}: {} = {} but an even grid x0 + k*dx gives {:.6f}: not evenly spaced", path,

@@ -129,7 +129,7 @@ TEST_CASE("Fig. 5.1 lock to lock: full stroke, 3.78 turns, force as a direct eva
 }
 
 TEST_CASE("soil-sinkage | dutycycle-gen --contact - gives the direct form's bytes", "[dutycycle][pipe]") {
-  for (const std::vector<std::string> contact_options :
+  for (const std::vector<std::string>& contact_options :
        {std::vector<std::string>{}, std::vector<std::string>{"--model", "extended", "--wheel", "locked"}}) {
     std::vector<std::string> sinkage_args = {"--soil", "@soils/moist-heavy-clay.json", "--tractor", "@tractors/t6-180.json"};
     sinkage_args.insert(sinkage_args.end(), contact_options.begin(), contact_options.end());
