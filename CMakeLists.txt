@@ -11,6 +11,7 @@ endif()
 
 option(DUTYCYCLE_BUILD_TESTS "Build the test suite" ON)
 option(DUTYCYCLE_WERROR "Treat warnings as errors" OFF)
+option(DUTYCYCLE_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 
 # Every dependency is a Debian package (see README, "Dependencies").
 find_package(CLI11 REQUIRED)            # libcli11-dev
@@ -37,6 +38,9 @@ add_subdirectory(apps)
 if(DUTYCYCLE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(DUTYCYCLE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()
 
 # Installation: the tools in bin/, catalogs, schemas and the bench under share/dutycycle/ (where
