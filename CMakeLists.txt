@@ -12,6 +12,8 @@ endif()
 option(DUTYCYCLE_BUILD_TESTS "Build the test suite" ON)
 option(DUTYCYCLE_WERROR "Treat warnings as errors" OFF)
 option(DUTYCYCLE_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+option(DUTYCYCLE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DUTYCYCLE_FUZZ "Build the libFuzzer targets (clang only; implies DUTYCYCLE_SANITIZE)" OFF)
 
 # Every dependency is a Debian package (see README, "Dependencies").
 find_package(CLI11 REQUIRED)            # libcli11-dev
@@ -31,6 +33,17 @@ endif()
 if(DUTYCYCLE_WERROR)
   add_compile_options(-Werror)
 endif()
+if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
+  # -O1: fast enough to run the whole test suite, still precise reports; any UB aborts.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(DUTYCYCLE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DUTYCYCLE_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 add_subdirectory(lib)
 add_subdirectory(apps)
@@ -41,6 +54,9 @@ if(DUTYCYCLE_BUILD_TESTS)
 endif()
 if(DUTYCYCLE_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(DUTYCYCLE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Installation: the tools in bin/, catalogs, schemas and the bench under share/dutycycle/ (where

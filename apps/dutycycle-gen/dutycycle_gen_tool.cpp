@@ -78,7 +78,9 @@ nlohmann::ordered_json contact_report(const Options& o, std::istream& in, const 
   const std::string& tractor_sha = tractor_document.sha256;
   bool same = false;
   for (const auto& input : report["provenance"]["inputs"])
-    if (input["role"] == "tractor") same = input["id"] == tractor_document.value["id"] && input["sha256"] == tractor_sha;
+    if (input["role"] == "tractor")
+      same = input["id"].get<std::string>() == tractor_document.value["id"].get<std::string>() &&
+             input["sha256"].get<std::string>() == tractor_sha;
   if (!same)
     throw_data(fmt::format("{}: the contact was computed for tractor \"{}\", not for {} (\"{}\" with "
                            "these bytes); pass the same tractor catalog to both tools",

@@ -203,6 +203,11 @@ json parse_json_text(const std::string& text, const std::string& source) {
     what = printable;
     throw Error(ExitCode::data,
                 fmt::format("{}:{}:{}: malformed JSON: {}", source, line, column, what));
+  } catch (const json::out_of_range& e) {
+    // A number beyond double's range ("2.1e790"; found by fuzz_valve_calibration).
+    std::string what = e.what();
+    if (const auto bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
+    throw Error(ExitCode::data, fmt::format("{}: malformed JSON: {} (expected a finite number)", source, what));
   }
 }
 

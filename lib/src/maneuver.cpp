@@ -131,6 +131,9 @@ class LoggedManeuver : public Maneuver {
   }
 
   bool next(ManeuverSample& s) override {
+    if (index_ >= 100000000)  // as for the analytic manoeuvres: 28 hours at 1 kHz
+      throw_data(fmt::format("{}: the log spans more than 1e8 samples at {} Hz (t_s up to {} s)", reader_.where(),
+                             rate_hz_, t1_));
     const double t = first_t_ + static_cast<double>(index_) / rate_hz_;
     while (t > t1_) {  // advance to the segment [t0, t1] holding t
       t0_ = t1_;

@@ -123,6 +123,11 @@ TEST_CASE("bad soil catalogs name the file and the JSON pointer", "[catalog][err
   CHECK_THAT(error_of([&] { load_soil(truncated); }, ExitCode::data),
              Catch::Matches(".*truncated\\.json:[0-9]+:[0-9]+: malformed JSON.*"));
 
+  // Regression (fuzz_valve_calibration): a number beyond double's range was an internal error.
+  const auto overflow = scratch("overflow.json", replaced(fl, "\"k_c\": 60", "\"k_c\": 2.1e790"));
+  CHECK_THAT(error_of([&] { load_soil(overflow); }, ExitCode::data),
+             Catch::Contains("overflow.json: malformed JSON: number overflow parsing '2.1e790'"));
+
   const auto wrong_kind = data_dir + "/tractors/t6-180.json";
   CHECK_THAT(error_of([&] { load_soil(wrong_kind); }, ExitCode::data),
              Catch::Contains("/$schema: \"tractor.schema.json\" but expected \"soil.schema.json\""));

@@ -1,0 +1,28 @@
+// Catalog JSON: parsing (duplicate keys, depth), schema validation and the physical-sense checks
+// of every catalog kind, on arbitrary bytes.
+#include "dutycycle/bench.hpp"
+#include "dutycycle/error.hpp"
+#include "dutycycle/soil.hpp"
+#include "dutycycle/tractor.hpp"
+#include "dutycycle/valve_calibration.hpp"
+#include "fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  dutycycle::JsonDocument document;
+  document.source = "fuzz.json";
+  try {
+    document.value = dutycycle::parse_json_text(std::string(reinterpret_cast<const char*>(data), size), "fuzz.json");
+  } catch (const dutycycle::Error&) {
+    return 0;
+  }
+  const auto attempt = [&](auto&& load) {
+    try {
+      load();
+    } catch (const dutycycle::Error&) {
+    }
+  };
+  attempt([&] { dutycycle::soil_from_catalog(document); });
+  attempt([&] { dutycycle::tractor_from_catalog(document); });
+  attempt([&] { dutycycle::bench_from_catalog(document); });
+  return 0;
+}

@@ -1,0 +1,11 @@
+// dutycycle-gen --stream: the co-simulation reader, one row per line.
+#include "fuzz_support.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  fuzz::run_tool_on(dutycycle::apps::dutycycle_gen,
+                    {"--soil", fuzz::data_dir() + "/soils/asphalt.json", "--tractor",
+                     fuzz::data_dir() + "/tractors/t4-75-4rm.json", "--bench",
+                     fuzz::data_dir() + "/share/bench/paper-platform.json", "--stream"},
+                    data, size);
+  return 0;
+}

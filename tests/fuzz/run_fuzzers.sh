@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Runs every libFuzzer target for a bounded time, seeded from the shipped files.
+# Usage: run_fuzzers.sh FUZZ_BUILD_DIR SOURCE_DIR [SECONDS_EACH]
+# A finding leaves its input as fuzz-findings/<target>/crash-* and fails the run; reproduce it
+# with `FUZZ_BUILD_DIR/tests/fuzz/fuzz_<target> crash-...`, then add it as a regression case.
+set -u
+build=$1 src=$2 seconds=${3:-20}
+bin="$build/tests/fuzz"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+findings="$build/fuzz-findings"
+mkdir -p "$findings"
+seeds="$work/seeds"
+mkdir -p "$seeds"/{catalog_json,soil_sinkage_filter,axle_kin_filter,maneuver_log,stream_samples,duty_cycle_table,valve_calibration,table_check}
+cp "$src"/soils/*.json "$src"/tractors/*.json "$src"/share/bench/*.json "$seeds/catalog_json/"
+printf 'wheel_load_N,n,k_c\n5000,1.01,60\n9000,0.7,5270\n' > "$seeds/soil_sinkage_filter/rows.csv"
+printf 'wheel_load_N,sinkage_m,cohesion_Pa,friction_angle_deg\r\n27755,0.2,20690,6\r\n' > "$seeds/soil_sinkage_filter/crlf.csv"
+printf '0\n0.05\n-0.095\n' > "$seeds/axle_kin_filter/bare.txt"
+printf 't_s,u_m,x\n0,0.01,1\n1,0.02,2\n' > "$seeds/axle_kin_filter/column.csv"
+printf 't_s,wheel_angle_deg\n0,0\n0.5,90\n1.0,-45\n' > "$seeds/maneuver_log/log.csv"
+printf '\xef\xbb\xbft_s,wheel_angle_deg\r\n# bench log\r\n0,0\r\n2,300\r\n' > "$seeds/maneuver_log/bom.csv"
+cp "$seeds/maneuver_log/log.csv" "$seeds/stream_samples/"
+"$build/apps/dutycycle-gen" --soil "$src/soils/fertile-loam.json" --tractor "$src/tractors/t4-75-4rm.json" \
+  --bench "$src/share/bench/paper-platform.json" --return --sample-rate-hz 20 > "$seeds/duty_cycle_table/dc.csv"
+cat > "$seeds/valve_calibration/synthetic.json" <<'JSON'
+{"$schema": "valve-calibration.schema.json", "id": "synthetic-test-curve", "source": "fuzz seed, not a measurement",
+ "command_unit": "mA",
+ "A": {"rising": [{"command": 200, "pressure_Pa": 0}, {"command": 800, "pressure_Pa": 2.1e7}],
+       "falling": [{"command": 180, "pressure_Pa": 0}, {"command": 790, "pressure_Pa": 2.1e7}]},
+ "B": {"rising": [{"command": 200, "pressure_Pa": 0}, {"command": 800, "pressure_Pa": 2.1e7}],
+       "falling": [{"command": 180, "pressure_Pa": 0}, {"command": 790, "pressure_Pa": 2.1e7}]}}
+JSON
+for format in tsv csv json tdms; do
+  "$build/apps/lut-export" --input "$seeds/duty_cycle_table/dc.csv" --bench "$src/share/bench/paper-platform.json" \
+    --points 5 --format "$format" -o "$work/t.$format" 2> /dev/null
+  case $format in tsv) tag='\x00' ;; csv) tag='\x01' ;; json) tag='\x02' ;; tdms) tag='\x03' ;; esac
+  { printf "$tag"; cat "$work/t.$format"; if [ -f "$work/t.$format.json" ]; then printf '\0'; cat "$work/t.$format.json"; fi; } \
+    > "$seeds/table_check/$format.bin"
+done
+
+failed=0 passed=0
+for target in catalog_json soil_sinkage_filter axle_kin_filter maneuver_log stream_samples duty_cycle_table valve_calibration table_check; do
+  mkdir -p "$findings/$target" "$work/corpus/$target"
+  if (cd "$findings/$target" && "$bin/fuzz_$target" "$work/corpus/$target" "$seeds/$target" \
+        -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+        > "$work/$target.log" 2>&1); then
+    passed=$((passed + 1))
+    echo "ok fuzz_$target: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$work/$target.log" | grep -o '[0-9]*$') runs in ${seconds} s, no finding"
+  else
+    failed=$((failed + 1))
+    echo "FAIL fuzz_$target: finding in $findings/$target"
+    grep -E "ERROR|SUMMARY|runtime error" "$work/$target.log" | head -5
+  fi
+done
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
