@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ ninja-build libcli11-dev nlohmann-json3-dev libeigen3-dev libfmt-dev catch2
           libboost-math-dev libvalijson-dev libssl-dev python3 python3-jsonschema locales
-          make help2man gnuplot-nox librsvg2-bin libbenchmark-dev)
+          make help2man gnuplot-nox librsvg2-bin libbenchmark-dev clang-14 libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -27,7 +27,7 @@ if [ "$(id -u)" -eq 0 ] && ! locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$'
   localedef -i de_DE -f UTF-8 de_DE.UTF-8 2>/dev/null || echo "quickstart: note: no de_DE.UTF-8 locale"
 fi
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DDUTYCYCLE_WERROR=ON
 cmake --build build -j2
 
 # The default table: T4.75.4RM on fertile loam (the paper's Fig. 5.1 case), paper preset,

@@ -39,6 +39,16 @@ for format in tsv csv json tdms; do
 done
 
 failed=0 passed=0
+# Earlier findings first: each must now run clean (named <target>-<what>.<ext>).
+for input in "$src"/tests/fuzz/regressions/*; do
+  [ -e "$input" ] || continue
+  name=$(basename "$input"); target=${name%%-*}
+  if "$bin/fuzz_$target" "$input" > "$work/regression.log" 2>&1; then
+    passed=$((passed + 1)); echo "ok regression $name"
+  else
+    failed=$((failed + 1)); echo "FAIL regression $name"; grep -E "ERROR|what\(\)" "$work/regression.log" | head -3
+  fi
+done
 for target in catalog_json soil_sinkage_filter axle_kin_filter maneuver_log stream_samples duty_cycle_table valve_calibration table_check; do
   mkdir -p "$findings/$target" "$work/corpus/$target"
   if (cd "$findings/$target" && "$bin/fuzz_$target" "$work/corpus/$target" "$seeds/$target" \
