@@ -4,7 +4,7 @@
 # A finding leaves its input as fuzz-findings/<target>/crash-* and fails the run; reproduce it
 # with `FUZZ_BUILD_DIR/tests/fuzz/fuzz_<target> crash-...`, then add it as a regression case.
 set -u
-build=$1 src=$2 seconds=${3:-20}
+build=$(cd "$1" && pwd) src=$(cd "$2" && pwd) seconds=${3:-20}
 bin="$build/tests/fuzz"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
