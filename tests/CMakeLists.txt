@@ -42,6 +42,9 @@ add_test(NAME install.pipeline_from_prefix
 add_test(NAME tables.makefile
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tables/test_tables.sh" "${PROJECT_SOURCE_DIR}"
                  "$<TARGET_FILE_DIR:soil-sinkage>")
+add_test(NAME montecarlo.bands
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/test_bands.sh" "${PROJECT_SOURCE_DIR}"
+                 "$<TARGET_FILE_DIR:soil-sinkage>")
 # Byte-identical output under a comma-decimal locale; skipped (77) where none is installed
 # (share/quickstart.sh generates de_DE.UTF-8 when run as root).
 add_test(NAME cli.locale_independence

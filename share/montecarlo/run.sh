@@ -27,7 +27,7 @@ parallel --will-cite --pipepart -a "$out/samples.csv" --header 1 --block -1 -k -
 "$bin/axle-kin" --tractor "$root/tractors/$tractor.json" --points 39 > "$out/axle.csv"
 python3 "$root/share/montecarlo/reduce.py" --contacts "$out/contacts.csv" --axle "$out/axle.csv" \
   --tractor "$root/tractors/$tractor.json" > "$out/bands.csv"
-gnuplot -e "bands='$out/bands.csv'; output='$out/bands.svg.tmp'; name='$tractor on $soil, ±20 % on k_c, k_phi, n, c, phi, $samples samples'" \
+gnuplot -e "bands='$out/bands.csv'; output='$out/bands.svg.tmp'; name='$tractor on $soil: ±20 % on k_c, k_φ, n, c, φ; $samples samples'" \
   "$root/share/montecarlo/bands.gp"
 mv "$out/bands.svg.tmp" "$out/bands.svg"
 echo "montecarlo: $samples samples -> $out/bands.csv, $out/bands.svg"
