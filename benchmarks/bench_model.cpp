@@ -10,7 +10,7 @@
 #include "dutycycle/duty_cycle.hpp"
 #include "dutycycle/lookup_table.hpp"
 #include "dutycycle/maneuver.hpp"
-#include "physics/reference_model.hpp"
+#include "physics/reference_adapters.hpp"
 
 using namespace dutycycle;
 
@@ -37,18 +37,8 @@ Case make_case(int soil, int preset, const std::string& tractor = "t6-180") {
 
 /// Largest relative deviation of θs and every torque term from the long-double reference.
 double deviation_from_reference(const Case& c, const ContactSolution& k, const TorqueTerms& t) {
-  dutycycle_ref::Soil s;
-  s.rigid = c.soil.rigid;
-  s.mu = c.soil.friction_coefficient;
-  s.n = c.soil.n;
-  s.k_c = c.soil.k_c;
-  s.k_phi = c.soil.k_phi;
-  s.c = c.soil.cohesion_Pa;
-  s.phi = c.soil.friction_angle_rad;
-  s.rho = c.soil.unit_weight_N_per_m3;
-  s.f_r = c.soil.rolling_resistance_coefficient;
-  const dutycycle_ref::Wheel w{c.tractor.tyre.width_m, c.tractor.tyre.radius_m, c.tractor.kingpin_offset_m,
-                               c.tractor.kingpin_angle_rad};
+  const dutycycle_ref::Soil s = reference_adapters::to_ref(c.soil);
+  const dutycycle_ref::Wheel w = reference_adapters::to_ref(c.tractor);
   const auto ref_contact = dutycycle_ref::solve_contact(s, w, c.W);
   const auto preset = c.options.preset == ModelPreset::paper ? dutycycle_ref::Preset::paper
                       : c.options.wheel == WheelFreedom::rolling ? dutycycle_ref::Preset::rolling

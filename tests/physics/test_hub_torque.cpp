@@ -13,7 +13,7 @@
 #include "dutycycle/hub_torque.hpp"
 #include "dutycycle/soil.hpp"
 #include "dutycycle/tractor.hpp"
-#include "physics/reference_model.hpp"
+#include "physics/reference_adapters.hpp"
 
 namespace {
 
@@ -34,33 +34,9 @@ dutycycle::Tractor tractor_named(const std::string& id) {
   return dutycycle::load_tractor(data_dir + "/tractors/" + id + ".json");
 }
 
-dutycycle_ref::Soil to_ref(const dutycycle::Soil& s) {
-  dutycycle_ref::Soil r;
-  r.rigid = s.rigid;
-  r.mu = s.friction_coefficient;
-  r.n = s.rigid ? 0 : s.n;
-  r.k_c = s.k_c;
-  r.k_phi = s.k_phi;
-  r.c = s.cohesion_Pa;
-  r.phi = s.friction_angle_rad;
-  r.rho = s.unit_weight_N_per_m3;
-  r.f_r = s.rolling_resistance_coefficient;
-  return r;
-}
-dutycycle_ref::Wheel to_ref(const dutycycle::Tractor& t) {
-  return {t.tyre.width_m, t.tyre.radius_m, t.kingpin_offset_m, t.kingpin_angle_rad};
-}
-
-std::string fmt(ld v) {
-  std::ostringstream o;
-  o << std::setprecision(20) << v;
-  return o.str();
-}
-
-ld rel_diff(ld value, ld reference) {
-  if (reference == 0) return std::fabs(value);
-  return std::fabs(value - reference) / std::fabs(reference);
-}
+using reference_adapters::fmt;
+using reference_adapters::rel_diff;
+using reference_adapters::to_ref;
 
 struct Variant {
   const char* name;
