@@ -118,8 +118,12 @@ void OutputSink::flush() {
 }
 
 void OutputSink::commit() {
-  if (file_) file_->commit();
-  else out_.flush();
+  if (file_) {
+    file_->commit();
+    return;
+  }
+  out_.flush();  // a full disk shows here, before the tool reports success
+  if (!out_) throw Error(ExitCode::io_error, "cannot write to standard output");
 }
 
 InputSource::InputSource(const std::string& path, std::istream& standard_input)

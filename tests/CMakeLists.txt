@@ -45,6 +45,9 @@ add_test(NAME tables.makefile
 add_test(NAME montecarlo.bands
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/montecarlo/test_bands.sh" "${PROJECT_SOURCE_DIR}"
                  "$<TARGET_FILE_DIR:soil-sinkage>")
+add_test(NAME cli.bad_input_matrix
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_input_matrix.py"
+                 --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>" --source-dir "${PROJECT_SOURCE_DIR}")
 # Byte-identical output under a comma-decimal locale; skipped (77) where none is installed
 # (share/quickstart.sh generates de_DE.UTF-8 when run as root).
 add_test(NAME cli.locale_independence

@@ -196,11 +196,6 @@ json parse_json_text(const std::string& text, const std::string& source) {
     std::string what = e.what();
     // nlohmann prefixes "[json.exception.parse_error.101] parse error at line 1, column 2: ".
     if (const auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
-    // The message quotes the offending bytes: keep stderr printable ASCII.
-    std::string printable;
-    for (const unsigned char ch : what)
-      printable += (ch >= 0x20 && ch < 0x7f) ? std::string(1, static_cast<char>(ch)) : fmt::format("\\x{:02x}", ch);
-    what = printable;
     throw Error(ExitCode::data,
                 fmt::format("{}:{}:{}: malformed JSON: {}", source, line, column, what));
   } catch (const json::out_of_range& e) {

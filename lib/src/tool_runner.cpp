@@ -7,6 +7,26 @@
 #include "dutycycle/error.hpp"
 
 namespace dutycycle {
+namespace {
+
+/// Messages quote input (a CSV header, a bad field): bytes that are not printable ASCII are
+/// shown as \xNN, so that one message stays one line of text whatever the input held.
+std::string printable(const std::string& message) {
+  std::string out;
+  for (const unsigned char c : message) {
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      static constexpr char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 0x0f];
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 int run_tool(const std::string& tool_name, const ToolFunction& tool,
              const std::vector<std::string>& args, std::istream& in, std::ostream& out,
@@ -14,10 +34,10 @@ int run_tool(const std::string& tool_name, const ToolFunction& tool,
   try {
     return tool(args, in, out, err);
   } catch (const Error& e) {
-    err << tool_name << ": " << e.what() << '\n';
+    err << tool_name << ": " << printable(e.what()) << '\n';
     return static_cast<int>(e.code());
   } catch (const std::exception& e) {
-    err << tool_name << ": internal error: " << e.what() << '\n';
+    err << tool_name << ": internal error: " << printable(e.what()) << '\n';
     return static_cast<int>(ExitCode::software);
   }
 }
