@@ -14,6 +14,15 @@ namespace reference_adapters {
 
 using ld = long double;
 
+#ifdef DUTYCYCLE_TEST_DATA_DIR
+inline dutycycle::Soil soil_named(const std::string& id) {
+  return dutycycle::load_soil(std::string(DUTYCYCLE_TEST_DATA_DIR) + "/soils/" + id + ".json");
+}
+inline dutycycle::Tractor tractor_named(const std::string& id) {
+  return dutycycle::load_tractor(std::string(DUTYCYCLE_TEST_DATA_DIR) + "/tractors/" + id + ".json");
+}
+#endif
+
 inline dutycycle_ref::Soil to_ref(const dutycycle::Soil& s) {
   dutycycle_ref::Soil r;
   r.rigid = s.rigid;

@@ -24,12 +24,8 @@ using ld = long double;
 
 const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
 
-dutycycle::Soil soil_named(const std::string& id) {
-  return dutycycle::load_soil(data_dir + "/soils/" + id + ".json");
-}
-dutycycle::Tractor tractor_named(const std::string& id) {
-  return dutycycle::load_tractor(data_dir + "/tractors/" + id + ".json");
-}
+using reference_adapters::soil_named;
+using reference_adapters::tractor_named;
 
 using reference_adapters::fmt;
 using reference_adapters::rel_diff;
