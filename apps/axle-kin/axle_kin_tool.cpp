@@ -178,7 +178,7 @@ int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostrea
   // Filter mode: bare values, one per line, or a CSV whose header has the --from column.
   CsvReader reader(in, "<stdin>");
   std::vector<std::string> fields;
-  const auto& header = reader.read_header();
+  const auto& header = reader.read_header(/*numbers_allowed=*/true);
   int column = -1;
   double first_value = 0.0;
   const bool bare = header.size() == 1 && parse_finite_double(header[0], first_value);

@@ -174,6 +174,7 @@ int dutycycle_gen(const std::vector<std::string>& args, std::istream& in, std::o
   for (const auto& input : report["provenance"]["inputs"])
     provenance.inputs.push_back({input["role"], input["id"], input["sha256"]});
   provenance.inputs.push_back({"bench", bench.id, bench_document.sha256});
+  provenance.upstream.push_back({{"tool", report["provenance"]["tool"]}, {"version", report["provenance"]["version"]}});
   nlohmann::ordered_json maneuver = {{"kind", o.stream ? "stream" : o.maneuver}};
   if (!o.stream) {
     if (o.maneuver == "lock-to-lock")

@@ -164,6 +164,8 @@ int lut_export(const std::vector<std::string>& args, std::istream& in, std::ostr
                                  input.name(), i["id"].get<std::string>(), bench_document.source));
         provenance.inputs.push_back({i["role"], i["id"], i["sha256"]});
       }
+      if (upstream.contains("upstream")) provenance.upstream = upstream["upstream"];
+      provenance.upstream.push_back({{"tool", upstream["tool"]}, {"version", upstream["version"]}});
     } else {
       err << fmt::format("lut-export: note: {} has no '# provenance:' line; the table records only its hash\n",
                          input.name());

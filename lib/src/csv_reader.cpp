@@ -71,11 +71,16 @@ bool CsvReader::read_line(std::string& line) {
   }
 }
 
-const std::vector<std::string>& CsvReader::read_header() {
+const std::vector<std::string>& CsvReader::read_header(bool numbers_allowed) {
   std::string line;
   if (!read_line(line))
     throw_data(fmt::format("{}: empty input, expected a CSV header line", source_));
   split(line, header_);
+  double number = 0.0;
+  if (!numbers_allowed && parse_finite_double(header_.front(), number))
+    throw_data(fmt::format("{}: the first line holds numbers ({}), not column names: a header line naming the "
+                           "columns must come first",
+                           where(), line.size() > 60 ? line.substr(0, 57) + "..." : line));
   for (std::size_t i = 0; i < header_.size(); ++i) {
     if (header_[i].empty())
       throw_data(fmt::format("{}: header column {} is empty", where(), i + 1));

@@ -14,8 +14,10 @@ class CsvReader {
  public:
   CsvReader(std::istream& in, std::string source, std::size_t max_line_bytes = 1 << 20);
 
-  /// Reads the header; throws Error(data) if the input is empty or a column repeats.
-  const std::vector<std::string>& read_header();
+  /// Reads the header; throws Error(data) if the input is empty, a column repeats, or (unless
+  /// `numbers_allowed`, for readers that also take bare values) the first line holds numbers
+  /// instead of column names.
+  const std::vector<std::string>& read_header(bool numbers_allowed = false);
   const std::vector<std::string>& header() const { return header_; }
 
   /// Reads the next record into fields; false at end of input. Throws Error(data) naming

@@ -18,9 +18,12 @@ struct Provenance {
   std::string tool;
   std::vector<InputRecord> inputs;
   nlohmann::ordered_json parameters = nlohmann::ordered_json::object();
+  /// The tools earlier in the pipeline, [{"tool", "version"}, ...], first to last.
+  nlohmann::ordered_json upstream = nlohmann::ordered_json::array();
 };
 
-/// {"tool", "version", "inputs": [...], "parameters": {...}}; version is this build's.
+/// {"tool", "version", "inputs": [...], "parameters": {...}, "upstream": [...] (when there
+/// was a pipeline)}; version is this build's.
 nlohmann::ordered_json provenance_json(const Provenance& provenance);
 
 }  // namespace dutycycle
