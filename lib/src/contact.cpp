@@ -25,9 +25,17 @@ std::string prefix(const std::string& where) { return where.empty() ? "" : where
 }  // namespace
 
 double load_integral(double theta_s, double n) {
-  // In φ = θs − θ the edge factor is φ^n·(smooth); tanh-sinh takes the endpoint as it is.
+  // In φ = θs − θ the edge factor is φ^n·(smooth); tanh-sinh takes the endpoint as it is. This
+  // is the load balance's inner loop: one sincos of φ/2 gives both cos θ − cos θs =
+  // 2 sin(θs − φ/2) sin(φ/2) and cos θ = cos(θs − φ), without cancellation at the edge.
+  const double sin_s = std::sin(theta_s), cos_s = std::cos(theta_s);
   return integrate_endpoint_singular(
-      [&](double phi) { return std::pow(edge_gap(theta_s, phi), n) * std::cos(theta_s - phi); },
+      [=](double phi) {
+        const double s = std::sin(phi / 2.0), c = std::cos(phi / 2.0);
+        const double gap = 2.0 * (sin_s * c - cos_s * s) * s;                   // cos θ − cos θs
+        const double cos_theta = cos_s * (1.0 - 2.0 * s * s) + sin_s * 2.0 * s * c;  // cos(θs − φ)
+        return std::pow(gap, n) * cos_theta;
+      },
       0.0, theta_s);
 }
 
@@ -83,15 +91,40 @@ ContactSolution solve_contact(const Soil& soil, const Tyre& tyre, const ContactR
             "{}wheel load {} N exceeds the {:.1f} N that \"{}\" carries at a contact angle of "
             "90 degrees: the wheel would sink past its axle (expected W <= {:.1f} N)",
             prefix(where), W, capacity, soil.id, capacity));
-      if (W <= carried(theta_min)) {
+      const double carried_min = carried(theta_min);
+      if (W <= carried_min) {
         s.theta_s_rad = theta_min;  // balance θs would be shorter than b: minimal imprint
       } else {
+        // A first guess from the small-angle form of Eq. 3.9, cos θ − cos θs ≈ (θs² − θ²)/2:
+        // I_n ≈ 2^−n·θs^(2n+1)·√π·Γ(n+1)/(2Γ(n+3/2)). A bracket of ±10 % around it, where it
+        // holds (it is a few per cent off at 0.6 rad), spares TOMS 748 half its evaluations.
+        const double K = std::sqrt(std::numbers::pi) * std::tgamma(n + 1.0) / (2.0 * std::tgamma(n + 1.5));
+        const double guess = std::pow(W / (2.0 * b * r * bekker_C) * std::pow(2.0, n) / K, 1.0 / (2.0 * n + 1.0));
+        double lo = theta_min, hi = half_pi, f_lo = carried_min - W, f_hi = capacity - W;
+        if (std::isfinite(guess) && 0.9 * guess < half_pi) {
+          const double a = std::max(theta_min, 0.9 * guess), z = std::min(half_pi, 1.1 * guess);
+          const double f_a = a > theta_min ? carried(a) - W : f_lo;
+          if (f_a >= 0) {  // the root lies below the bracket: [θmin, a]
+            hi = a;
+            f_hi = f_a;
+          } else {
+            lo = a;
+            f_lo = f_a;
+            const double f_z = z < half_pi ? carried(z) - W : f_hi;
+            if (f_z > 0) {
+              hi = z;
+              f_hi = f_z;
+            } else {  // above it: [z, π/2]
+              lo = z;
+              f_lo = f_z;
+            }
+          }
+        }
         std::uintmax_t iterations = 200;
-        const auto [lo, hi] = boost::math::tools::toms748_solve(
-            [&](double theta_s) { return carried(theta_s) - W; }, theta_min, half_pi,
-            carried(theta_min) - W, capacity - W, boost::math::tools::eps_tolerance<double>(52),
-            iterations);
-        s.theta_s_rad = 0.5 * (lo + hi);
+        const auto root = boost::math::tools::toms748_solve(
+            [&](double theta_s) { return carried(theta_s) - W; }, lo, hi, f_lo, f_hi,
+            boost::math::tools::eps_tolerance<double>(52), iterations);
+        s.theta_s_rad = 0.5 * (root.first + root.second);
       }
     }
     if (s.theta_s_rad < theta_min) s.theta_s_rad = theta_min;  // a shallow forced sinkage
