@@ -26,6 +26,7 @@ add_library(dutycycle STATIC
   src/tractor.cpp
   src/bench.cpp
   src/bulldozing.cpp
+  src/gauss_jacobi.cpp
   src/contact.cpp
   src/hub_torque.cpp
   src/csv_reader.cpp

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "dutycycle/error.hpp"
+#include "dutycycle/gauss_jacobi.hpp"
 #include "dutycycle/quadrature.hpp"
 
 namespace dutycycle {
@@ -25,18 +26,22 @@ std::string prefix(const std::string& where) { return where.empty() ? "" : where
 }  // namespace
 
 double load_integral(double theta_s, double n) {
-  // In φ = θs − θ the edge factor is φ^n·(smooth); tanh-sinh takes the endpoint as it is. This
-  // is the load balance's inner loop: one sincos of φ/2 gives both cos θ − cos θs =
-  // 2 sin(θs − φ/2) sin(φ/2) and cos θ = cos(θs − φ), without cancellation at the edge.
+  // In φ = θs·x the edge factor is x^n times a function analytic on [0, 1] (its nearest
+  // singularity is at x = 2), so Gauss–Jacobi with the weight x^n reaches round-off with 20
+  // nodes: I_n = θs^(n+1)·Σ w_i·(gap_i/φ_i)^n·cos θ_i. This is the load balance's inner loop:
+  // one sincos of φ/2 gives both cos θ − cos θs = 2 sin(θs − φ/2) sin(φ/2) and
+  // cos θ = cos(θs − φ), without cancellation at the edge.
+  const GaussJacobiRule& rule = gauss_jacobi_rule(n);
   const double sin_s = std::sin(theta_s), cos_s = std::cos(theta_s);
-  return integrate_endpoint_singular(
-      [=](double phi) {
-        const double s = std::sin(phi / 2.0), c = std::cos(phi / 2.0);
-        const double gap = 2.0 * (sin_s * c - cos_s * s) * s;                   // cos θ − cos θs
-        const double cos_theta = cos_s * (1.0 - 2.0 * s * s) + sin_s * 2.0 * s * c;  // cos(θs − φ)
-        return std::pow(gap, n) * cos_theta;
-      },
-      0.0, theta_s);
+  double sum = 0.0;
+  for (int i = 0; i < gauss_jacobi_nodes; ++i) {
+    const double phi = theta_s * rule.x[i];
+    const double s = std::sin(phi / 2.0), c = std::cos(phi / 2.0);
+    const double gap = 2.0 * (sin_s * c - cos_s * s) * s;                         // cos θ − cos θs
+    const double cos_theta = cos_s * (1.0 - 2.0 * s * s) + sin_s * 2.0 * s * c;  // cos(θs − φ)
+    sum += rule.w[i] * std::pow(gap / phi, n) * cos_theta;
+  }
+  return std::pow(theta_s, n + 1.0) * sum;
 }
 
 double contact_pressure_Pa(const ContactSolution& contact, double theta) {

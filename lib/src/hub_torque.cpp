@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "dutycycle/bulldozing.hpp"
+#include "dutycycle/gauss_jacobi.hpp"
 #include "dutycycle/quadrature.hpp"
 
 namespace dutycycle {
@@ -39,14 +40,24 @@ std::function<double(double)> lever_width_integral(const TorqueOptions& options,
 /// c·∫_{φ*}^{θs} Λ + tan φ·(∫₀^{θs} σΛ − ∫₀^{φ*} σΛ), so that every integral has its
 /// singularities (σ's (φ)^n, Λ's x² ln x) at its endpoints only (MODEL.md §8).
 double shear_torque(const Soil& soil, const ContactSolution& s,
-                    const std::function<double(double)>& lever, double r) {
+                    const std::function<double(double)>& lever, bool smooth_lever, double r) {
   const double theta_s = s.theta_s_rad, n = s.exponent_n;
-  const auto sigma = [&](double phi) {
-    return s.pressure_coefficient_Pa * std::pow(2.0 * std::sin(theta_s - phi / 2.0) * std::sin(phi / 2.0), n);
-  };
+  const auto gap = [&](double phi) { return 2.0 * std::sin(theta_s - phi / 2.0) * std::sin(phi / 2.0); };
+  const auto sigma = [&](double phi) { return s.pressure_coefficient_Pa * std::pow(gap(phi), n); };
+  // ∫₀^Φ σΛ dφ. With the paper's lever, analytic, Gauss–Jacobi with the weight (φ/Φ)^n takes the
+  // edge exactly (as in load_integral); the extended levers have x² ln x at the centre (φ = θs),
+  // which tanh-sinh absorbs at an endpoint.
+  const GaussJacobiRule& rule = gauss_jacobi_rule(n);
   const auto edge_part = [&](double phi_end) {
-    return integrate_endpoint_singular([&](double phi) { return sigma(phi) * lever(theta_s - phi); },
-                                       0.0, phi_end);
+    if (!smooth_lever)
+      return integrate_endpoint_singular([&](double phi) { return sigma(phi) * lever(theta_s - phi); }, 0.0,
+                                         phi_end);
+    double sum = 0.0;
+    for (int i = 0; i < gauss_jacobi_nodes; ++i) {
+      const double phi = phi_end * rule.x[i];
+      sum += rule.w[i] * std::pow(gap(phi) / phi, n) * lever(theta_s - phi);
+    }
+    return s.pressure_coefficient_Pa * std::pow(phi_end, n + 1.0) * sum;
   };
   const double mu = soil.friction_coefficient;
   const double tan_phi = std::tan(soil.friction_angle_rad), c = soil.cohesion_Pa;
@@ -63,8 +74,9 @@ double shear_torque(const Soil& soil, const ContactSolution& s,
   const double whole = edge_part(theta_s);
   if (phi_kink >= theta_s) return 2.0 * r * mu * whole;
   const double edge = phi_kink > 0.0 ? edge_part(phi_kink) : 0.0;
-  const double centre_lever =
-      integrate_endpoint_singular([&](double phi) { return lever(theta_s - phi); }, phi_kink, theta_s);
+  const auto lever_of_phi = [&](double phi) { return lever(theta_s - phi); };
+  const double centre_lever = smooth_lever ? integrate_smooth(lever_of_phi, phi_kink, theta_s)
+                                           : integrate_endpoint_singular(lever_of_phi, phi_kink, theta_s);
   return 2.0 * r * (mu * edge + c * centre_lever + tan_phi * (whole - edge));
 }
 
@@ -129,7 +141,8 @@ TorqueTerms compute_torque_terms(const Soil& soil, const Tractor& tractor,
   t.kingpin_ground_offset_m = tractor.kingpin_offset_m + (r - contact.sinkage_m) * std::tan(delta);
   const double d = t.kingpin_ground_offset_m;
 
-  t.shear_Nm = shear_torque(soil, contact, lever_width_integral(options, b, r, d), r);
+  t.shear_Nm = shear_torque(soil, contact, lever_width_integral(options, b, r, d),
+                            options.preset == ModelPreset::paper, r);
   const bool paper = options.preset == ModelPreset::paper;
   if (!soil.rigid)
     t.bulldozing_Nm = paper ? bulldozing_torque_paper(soil, contact, r)
