@@ -15,7 +15,7 @@ struct GaussJacobiRule {
 
 /// The rule for weight x^β (β > −1), by Golub–Welsch from the Jacobi recurrence (Eigen's
 /// tridiagonal eigensolver). The last few rules are cached per thread: a catalog soil's n
-/// costs the eigensolve once.
+/// costs the eigensolve once. The reference stays valid until rules for four other β were asked.
 const GaussJacobiRule& gauss_jacobi_rule(double beta);
 
 }  // namespace dutycycle
