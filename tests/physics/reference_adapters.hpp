@@ -54,3 +54,16 @@ inline ld rel_diff(ld value, ld reference) {
 }
 
 }  // namespace reference_adapters
+
+// Relative comparison (absolute where the reference is exactly 0), both values printed to 20
+// digits on failure. For Catch2 test files.
+#define CHECK_REL(lib_expr, ref_expr, tol)                                                   \
+  do {                                                                                       \
+    const reference_adapters::ld ref_ = (ref_expr);                                          \
+    const reference_adapters::ld lib_ = (lib_expr);                                          \
+    const reference_adapters::ld rel_ = reference_adapters::rel_diff(lib_, ref_);            \
+    INFO(#lib_expr << " = " << reference_adapters::fmt(lib_) << ", reference = "             \
+                   << reference_adapters::fmt(ref_) << ", rel diff "                         \
+                   << reference_adapters::fmt(rel_) << " (tolerance " << (tol) << ")");      \
+    CHECK(rel_ <= (tol));                                                                    \
+  } while (false)

@@ -44,17 +44,6 @@ std::optional<ExitCode> error_code_of(F f) {
 
 }  // namespace
 
-// Relative comparison with both values printed to 20 digits on failure.
-#define CHECK_REL(lib_expr, ref_expr, tol)                                                  \
-  do {                                                                                      \
-    const ld ref_ = (ref_expr);                                                             \
-    const ld lib_ = (lib_expr);                                                             \
-    const ld rel_ = rel_diff(lib_, ref_);                                                   \
-    INFO(#lib_expr << " = " << fmt(lib_) << ", reference = " << fmt(ref_) << ", rel diff " \
-                   << fmt(rel_) << " (tolerance " << (tol) << ")");                         \
-    CHECK(rel_ <= (tol));                                                                   \
-  } while (false)
-
 TEST_CASE("load_integral: n = 1 and n = 0 against their closed forms", "[contact][reference]") {
   const ld theta_s = GENERATE(0.02L, 0.1L, 0.3166L, 0.5L, 0.9L, 1.3L, 1.5707963267948966L);
   CAPTURE(fmt(theta_s));

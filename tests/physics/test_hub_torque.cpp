@@ -50,18 +50,6 @@ const Variant variants[] = {
 
 }  // namespace
 
-// Relative comparison with both values printed to 20 digits on failure (absolute where the
-// reference is exactly 0).
-#define CHECK_REL(lib_expr, ref_expr, tol)                                                  \
-  do {                                                                                      \
-    const ld ref_ = (ref_expr);                                                             \
-    const ld lib_ = (lib_expr);                                                             \
-    const ld rel_ = rel_diff(lib_, ref_);                                                   \
-    INFO(#lib_expr << " = " << fmt(lib_) << ", reference = " << fmt(ref_) << ", rel diff " \
-                   << fmt(rel_) << " (tolerance " << (tol) << ")");                         \
-    CHECK(rel_ <= (tol));                                                                   \
-  } while (false)
-
 TEST_CASE("hegedus_coefficients: D1 is the Rankine passive coefficient 2·√Nφ", "[torque][reference]") {
   const double phi_deg = GENERATE(0.0, 6.0, 15.0, 29.0, 29.8, 35.0, 45.0);
   CAPTURE(phi_deg);

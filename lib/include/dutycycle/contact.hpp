@@ -28,7 +28,8 @@ struct ContactSolution {
 };
 
 /// I_n(θs) = ∫₀^θs (cos θ − cos θs)^n cos θ dθ, so that Eq. 3.9 reads W = 2·b·r·C·I_n(θs).
-/// The (θs − θ)^n edge behaviour is integrated in the variable φ = θs − θ with tanh-sinh.
+/// In the variable φ = θs − θ the (θs − θ)^n edge becomes the weight of a 20-node Gauss–Jacobi
+/// rule (gauss_jacobi.hpp), so the smooth rest is integrated to round-off.
 double load_integral(double theta_s_rad, double n);
 
 /// σ(θ) = C·(cos θ − cos θs)^n evaluated as C·(2 sin(θs − φ/2) sin(φ/2))^n, φ = θs − |θ|,
