@@ -49,6 +49,35 @@ double TableBranch::at(double q) const {
   return force_N[i - 1] + w * (force_N[i] - force_N[i - 1]);
 }
 
+namespace {
+
+/// The '# provenance:' line is copied into the table's provenance: it must have the shape
+/// provenance_json writes (found by fuzz_duty_cycle_table: a missing "version" reached an
+/// unchecked lookup).
+void check_upstream_provenance(const nlohmann::ordered_json& p, const std::string& source) {
+  const auto bad = [&](const std::string& what) {
+    throw_data(fmt::format("{}: the '# provenance:' line is not a dutycycle provenance: {}", source, what));
+  };
+  if (!p.is_object()) bad("expected a JSON object");
+  for (const char* key : {"tool", "version"})
+    if (!p.contains(key) || !p[key].is_string()) bad(fmt::format("\"{}\" must be a string", key));
+  if (!p.contains("parameters") || !p["parameters"].is_object()) bad("\"parameters\" must be an object");
+  if (!p.contains("inputs") || !p["inputs"].is_array()) bad("\"inputs\" must be an array");
+  for (const auto& input : p["inputs"])
+    for (const char* key : {"role", "id", "sha256"})
+      if (!input.is_object() || !input.contains(key) || !input[key].is_string())
+        bad(fmt::format("every input needs a string \"{}\"", key));
+  if (p.contains("upstream")) {
+    if (!p["upstream"].is_array()) bad("\"upstream\" must be an array");
+    for (const auto& stage : p["upstream"])
+      for (const char* key : {"tool", "version"})
+        if (!stage.is_object() || !stage.contains(key) || !stage[key].is_string())
+          bad(fmt::format("every upstream stage needs a string \"{}\"", key));
+  }
+}
+
+}  // namespace
+
 DutyCycleBranches read_duty_cycle(std::istream& in, const std::string& source, TableIndex index) {
   CsvReader reader(in, source);
   reader.read_header();
@@ -70,6 +99,7 @@ DutyCycleBranches read_duty_cycle(std::istream& in, const std::string& source, T
       } catch (const nlohmann::json::exception&) {
         throw_data(fmt::format("{}: the '# provenance:' line is not valid JSON", source));
       }
+      check_upstream_provenance(b.upstream_provenance, source);
     }
   }
   const double scale = index == TableIndex::rod_position ? 1000.0 : 1.0;  // m → mm

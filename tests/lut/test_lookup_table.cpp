@@ -135,3 +135,23 @@ TEST_CASE("valve calibration inverts each branch and refuses to extrapolate", "[
   CHECK(offset.command_for(0.0, below) == 200.0);  // below the lowest pressure: fully open
   CHECK(below);
 }
+
+TEST_CASE("a malformed provenance line is refused, not copied", "[lut][errors]") {
+  // Regression (fuzz_duty_cycle_table): a '# provenance:' object without "version" reached an
+  // unchecked lookup. Every field lut-export copies must have provenance_json's shape.
+  const std::string rows =
+      "t_s,u_m,u_dot_m_per_s,force_N\n0,-0.01,0.01,100\n1,0,0.01,120\n2,0.01,0.01,140\n"
+      "3,0.01,-0.01,-90\n4,0,-0.01,-80\n5,-0.01,-0.01,-70\n";
+  for (const std::string& line :
+       {std::string(R"({"tool":"dutycycle-gen","tractor":"0.1.0","inputs":[],"parameters":{}})"),
+        std::string(R"({"tool":"dutycycle-gen","version":"0.1.0","inputs":[{"role":1}],"parameters":{}})"),
+        std::string(R"([1,2])")}) {
+    const std::string input = "# provenance: " + line + "\n" + rows;
+    std::istringstream in(input);
+    CHECK_THROWS_WITH(read_duty_cycle(in, "dc.csv", TableIndex::rod_position),
+                      Catch::Contains("dc.csv: the '# provenance:' line is not a dutycycle provenance"));
+  }
+  std::istringstream good("# provenance: {\"tool\":\"dutycycle-gen\",\"version\":\"0.1.0\",\"inputs\":[],"
+                          "\"parameters\":{}}\n" + rows);
+  CHECK(read_duty_cycle(good, "dc.csv", TableIndex::rod_position).positive.x.size() == 3);
+}
