@@ -22,6 +22,7 @@ add_library(dutycycle STATIC
   src/model/bench.cpp
   src/model/soil.cpp
   src/model/tractor.cpp
+  src/model/trapezoid_linkages.cpp
   src/model/valve_calibration.cpp
   src/io/catalog_path.cpp
   src/io/catalogs.cpp
@@ -36,12 +37,22 @@ add_library(dutycycle STATIC
   src/terramechanics/contact.cpp
   src/terramechanics/gauss_jacobi.cpp
   src/terramechanics/hub_torque.cpp
+  src/kinematics/ackermann.cpp
   src/kinematics/axle_statics.cpp
   src/kinematics/axle_table.cpp
+  src/kinematics/constraint_model.cpp
   src/kinematics/end_stops.cpp
+  src/kinematics/hub_kinematics.cpp
+  src/kinematics/knuckle_cylinder.cpp
+  src/kinematics/knuckle_point.cpp
   src/kinematics/linkage_kinematics.cpp
   src/kinematics/multibody_axle.cpp
+  src/kinematics/multibody_trapezoid.cpp
+  src/kinematics/steering_axle.cpp
   src/kinematics/steering_unit.cpp
+  src/kinematics/through_rod_axle.cpp
+  src/kinematics/track_rod_closure.cpp
+  src/kinematics/trapezoid_axle.cpp
   src/chain/duty_cycle.cpp
   src/chain/duty_cycle_stream.cpp
   src/chain/load_generator.cpp

@@ -6,7 +6,7 @@
 
 namespace dutycycle {
 
-double actuator_force_N(const AxleKinematicState& st, double M_R, double M_L) {
+double actuator_force_N(const HubKinematics& st, double M_R, double M_L) {
   return M_R * st.dgamma_R_du + M_L * st.dgamma_L_du;
 }
 

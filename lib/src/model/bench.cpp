@@ -24,6 +24,8 @@ double HydraulicCylinder::annulus_area_m2() const {
   return std::numbers::pi / 4.0 * (bore_m * bore_m - rod_m * rod_m);
 }
 
+double HydraulicCylinder::bore_area_m2() const { return std::numbers::pi / 4.0 * bore_m * bore_m; }
+
 void check_bench(const Bench& b, const std::string& where) {
   check_cylinder(b.steering_cylinder, where, "steering_cylinder");
   check_cylinder(b.load_cylinder, where, "load_cylinder");

@@ -7,8 +7,9 @@
 namespace dutycycle {
 
 /// F = M_R·dγR/du + M_L·dγL/du by virtual work: M_side is the torque about that hub's kingpin
-/// that the linkage supplies in the +γ sense; F > 0 pushes the rod toward +u.
-double actuator_force_N(const AxleKinematicState& state, double M_R_Nm, double M_L_Nm);
+/// that the linkage supplies in the +γ sense; F > 0 pushes the rod toward +u. For any axle type
+/// (model.md §13) F is the generalised force along its coordinate u.
+double actuator_force_N(const HubKinematics& state, double M_R_Nm, double M_L_Nm);
 
 /// One side's share in the form of Eq. 3.6 with the sign virtual work requires:
 /// F_side = −M·sin β/(a·cos(α + β)) at that side's crank angle α. The sign is the same on both

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "dutycycle/kinematics/end_stops.hpp"
+#include "dutycycle/kinematics/hub_kinematics.hpp"
 #include "dutycycle/model/tractor.hpp"
 
 namespace dutycycle {
@@ -29,14 +30,11 @@ struct SliderCrank {
   int branch_through(double alpha) const;
 };
 
-/// Both sides at one rod position u (m, from centre; u > 0 toward the right wheel).
-struct AxleKinematicState {
-  double u_m = 0.0;
-  double alpha_R_rad = 0.0, alpha_L_rad = 0.0;
-  double gamma_R_rad = 0.0, gamma_L_rad = 0.0;      ///< hub angles, > 0 steering right
-  double beta_R_rad = 0.0, beta_L_rad = 0.0;        ///< tie-rod angles (Eq. 3.5)
-  double dgamma_R_du = 0.0, dgamma_L_du = 0.0;      ///< rad/m
-  double d2gamma_R_du2 = 0.0, d2gamma_L_du2 = 0.0;  ///< rad/m²
+/// Both sides at one rod position u (m, from centre; u > 0 toward the right wheel): the hubs
+/// (HubKinematics) and the slider-cranks' own angles.
+struct AxleKinematicState : HubKinematics {
+  double alpha_R_rad = 0.0, alpha_L_rad = 0.0;  ///< crank angles
+  double beta_R_rad = 0.0, beta_L_rad = 0.0;    ///< tie-rod angles (Eq. 3.5)
 };
 
 /// The axle's closed-form kinematics: s_R = s0 − u, s_L = s0 + u; γR = α_R − α0,
@@ -66,12 +64,5 @@ class AxleKinematics {
   EndStops stops_;
   int branch_ = 1;
 };
-
-/// Hub angular velocity and acceleration from the rod's: γ̇ = γ'·u̇, γ̈ = γ''·u̇² + γ'·ü.
-struct HubRates {
-  double gamma_dot_R = 0.0, gamma_dot_L = 0.0;    ///< rad/s
-  double gamma_ddot_R = 0.0, gamma_ddot_L = 0.0;  ///< rad/s²
-};
-HubRates hub_rates(const AxleKinematicState& state, double u_dot, double u_ddot);
 
 }  // namespace dutycycle

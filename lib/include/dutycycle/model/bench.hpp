@@ -12,6 +12,8 @@ struct HydraulicCylinder {
   bool through_rod = true;
   /// Annulus area π/4·(D² − d²), the same on both sides of a through-rod cylinder.
   double annulus_area_m2() const;
+  /// Bore (piston) area π/4·D²: the head side of a differential cylinder, which fills as it extends.
+  double bore_area_m2() const;
 };
 
 struct ReliefValve {
