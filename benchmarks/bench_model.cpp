@@ -9,6 +9,7 @@
 #include "dutycycle/chain/duty_cycle.hpp"
 #include "dutycycle/chain/maneuver.hpp"
 #include "dutycycle/io/catalogs.hpp"
+#include "dutycycle/kinematics/through_rod_axle.hpp"
 #include "dutycycle/tables/lookup_table.hpp"
 #include "dutycycle/usecases/contact_case.hpp"
 #include "terramechanics/reference_adapters.hpp"
@@ -77,12 +78,13 @@ BENCHMARK(BM_ContactAndTorque)->ArgsProduct({{0, 1, 2, 3}, {0, 1, 2}})->Unit(ben
 void BM_LockToLockDutyCycle(benchmark::State& state) {
   const Tractor tractor = load_tractor(data_dir + "/tractors/t4-75-4rm.json");
   const Bench bench = load_bench(data_dir + "/share/bench/paper-platform.json");
-  const AxleKinematics kinematics(tractor.linkage, bench.steering_cylinder.stroke_m);
+  const ThroughRodAxle axle(tractor.linkage, bench.steering_cylinder);
+  const AxleKinematics& kinematics = axle.kinematics();
   const SteeringUnit unit(bench);
   const TorqueTerms terms = solve_contact_case(read_json_document(data_dir + "/soils/fertile-loam.json"),
                                                read_json_document(data_dir + "/tractors/t4-75-4rm.json"), {})
                                 .terms;
-  const DutyCycleChain chain(kinematics, unit, bench, terms, 0.5 * std::numbers::pi / 180);
+  const DutyCycleChain chain(axle, unit, bench, terms, 0.5 * std::numbers::pi / 180);
   const double lock = unit.wheel_angle_rad(kinematics.half_stroke());
   std::int64_t samples = 0;
   for (auto _ : state) {
@@ -104,7 +106,8 @@ void BM_CatalogTables(benchmark::State& state) {
   for (auto _ : state) {
     for (const char* tractor_id : {"t4-75-4rm", "t6-180"}) {
       const Tractor tractor = load_tractor(data_dir + "/tractors/" + tractor_id + ".json");
-      const AxleKinematics kinematics(tractor.linkage, bench.steering_cylinder.stroke_m);
+      const ThroughRodAxle axle(tractor.linkage, bench.steering_cylinder);
+      const AxleKinematics& kinematics = axle.kinematics();
       for (const char* soil : soils)
         for (ModelPreset preset : {ModelPreset::paper, ModelPreset::extended}) {
           ContactCaseOptions options;
@@ -113,7 +116,7 @@ void BM_CatalogTables(benchmark::State& state) {
               solve_contact_case(read_json_document(data_dir + "/soils/" + soil + ".json"),
                                  read_json_document(data_dir + "/tractors/" + tractor_id + ".json"), options)
                   .terms;
-          const DutyCycleChain chain(kinematics, unit, bench, terms, 0.5 * std::numbers::pi / 180);
+          const DutyCycleChain chain(axle, unit, bench, terms, 0.5 * std::numbers::pi / 180);
           auto m = lock_to_lock(unit.wheel_angle_rad(kinematics.half_stroke()), std::numbers::pi, true, false,
                                 1000.0);
           DutyCycleBranches branches;

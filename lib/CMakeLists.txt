@@ -48,7 +48,9 @@ add_library(dutycycle STATIC
   src/kinematics/linkage_kinematics.cpp
   src/kinematics/multibody_axle.cpp
   src/kinematics/multibody_trapezoid.cpp
+  src/kinematics/plan_view.cpp
   src/kinematics/steering_axle.cpp
+  src/kinematics/steering_axles.cpp
   src/kinematics/steering_unit.cpp
   src/kinematics/through_rod_axle.cpp
   src/kinematics/track_rod_closure.cpp

@@ -17,6 +17,10 @@ OUT      ?= $(ROOT)/build/tables
 GNUPLOT  ?= gnuplot
 PLOTS    := $(ROOT)/share/plots
 BENCH    := $(CATALOG)/share/bench/paper-platform.json
+# A tractor whose steering system has a differential cylinder is tested on a bench that
+# describes it (share/doc/model.md section 13); every other tractor on the paper's platform.
+BENCH_t6-180-trapezoid := $(CATALOG)/share/bench/differential-platform.json
+bench_of = $(or $(BENCH_$(1)),$(BENCH))
 TRACTORS := $(sort $(basename $(notdir $(wildcard $(CATALOG)/tractors/*.json))))
 SOILS    := $(sort $(basename $(notdir $(wildcard $(CATALOG)/soils/*.json))))
 PRESETS  := paper extended
@@ -26,6 +30,12 @@ DUTYCYCLE_GEN := $(BIN)/dutycycle-gen
 LUT_EXPORT    := $(BIN)/lut-export
 AXLE_KIN      := $(BIN)/axle-kin
 
+# Tractors with a steering trapezoid get a plan view of their linkage (share/doc/axles.md).
+TRAPEZOIDS := $(sort $(basename $(notdir $(shell grep -lE '"type": *"(single|twin)-cylinder"' $(CATALOG)/tractors/*.json))))
+# The library of axles compared on one soil (the T6.180 with each layout).
+AXLES_SOIL := fertile-loam
+AXLES      := t6-180 t6-180-trapezoid t6-180-twin-cylinder
+
 CASES := $(foreach t,$(TRACTORS),$(foreach s,$(SOILS),$(foreach p,$(PRESETS),$(t)_$(s)_$(p))))
 
 .PHONY: all tables figures clean
@@ -33,23 +43,27 @@ CASES := $(foreach t,$(TRACTORS),$(foreach s,$(SOILS),$(foreach p,$(PRESETS),$(t
 
 all: tables figures
 tables: $(foreach c,$(CASES),$(OUT)/$(c).tsv $(OUT)/$(c).tdms $(OUT)/$(c).svg)
-figures: $(OUT)/fig5.1.svg $(OUT)/fig5.2.svg
+figures: $(OUT)/fig5.1.svg $(OUT)/fig5.2.svg $(OUT)/axles.svg $(foreach t,$(TRAPEZOIDS),$(OUT)/plan-$(t).svg)
 
 $(OUT):
 	mkdir -p $@
 
 # case tractor soil preset
 define CASE
-$(OUT)/$(1)_$(2)_$(3).dc.csv: $(CATALOG)/tractors/$(1).json $(CATALOG)/soils/$(2).json $(BENCH) $(DUTYCYCLE_GEN) | $(OUT)
+$(OUT)/$(1)_$(2)_$(3).dc.csv: $(CATALOG)/tractors/$(1).json $(CATALOG)/soils/$(2).json $(call bench_of,$(1)) $(DUTYCYCLE_GEN) | $(OUT)
 	$(DUTYCYCLE_GEN) --soil $(CATALOG)/soils/$(2).json --tractor $(CATALOG)/tractors/$(1).json \
-	  --bench $(BENCH) --model $(3) --maneuver lock-to-lock --return -o $$@
-$(OUT)/$(1)_$(2)_$(3).tsv: $(OUT)/$(1)_$(2)_$(3).dc.csv $(BENCH) $(LUT_EXPORT)
-	$(LUT_EXPORT) --input $$< --bench $(BENCH) --format tsv -o $$@ 2> $$@.summary.txt
-$(OUT)/$(1)_$(2)_$(3).tdms: $(OUT)/$(1)_$(2)_$(3).dc.csv $(BENCH) $(LUT_EXPORT)
-	$(LUT_EXPORT) --input $$< --bench $(BENCH) --format tdms -o $$@ 2> /dev/null
+	  --bench $(call bench_of,$(1)) --model $(3) --maneuver lock-to-lock --return -o $$@
+$(OUT)/$(1)_$(2)_$(3).tsv: $(OUT)/$(1)_$(2)_$(3).dc.csv $(call bench_of,$(1)) $(LUT_EXPORT)
+	$(LUT_EXPORT) --input $$< --bench $(call bench_of,$(1)) --format tsv -o $$@ 2> $$@.summary.txt
+$(OUT)/$(1)_$(2)_$(3).tdms: $(OUT)/$(1)_$(2)_$(3).dc.csv $(call bench_of,$(1)) $(LUT_EXPORT)
+	$(LUT_EXPORT) --input $$< --bench $(call bench_of,$(1)) --format tdms -o $$@ 2> /dev/null
 $(OUT)/$(1)_$(2)_$(3).svg: $(OUT)/$(1)_$(2)_$(3).tsv $(PLOTS)/table.gp
 	area=$$$$(sed -n 's/.*"load_cylinder_area_m2": *\([0-9.eE+-]*\).*/\1/p' $$<.json); \
-	$(GNUPLOT) -e "table='$$<'; area=$$$$area; output='$$@.tmp'; name='$(1) on $(2), $(3) preset'" $(PLOTS)/table.gp
+	if [ -n "$$$$area" ]; then areas="area=$$$$area"; else \
+	  set -- $$$$(sed -n 's/.*"area_m2": *\([0-9.eE+-]*\).*/\1/p' $$<.json) \
+	    $$$$(sed -n 's/.*"chamber": *"\([a-z]*\)".*/\1/p' $$<.json); \
+	  areas="areaA=$$$$1; areaB=$$$$2; chamberA='$$$$3'; chamberB='$$$$4'"; fi; \
+	$(GNUPLOT) -e "table='$$<'; $$$$areas; output='$$@.tmp'; name='$(1) on $(2), $(3) preset'" $(PLOTS)/table.gp
 	mv $$@.tmp $$@
 endef
 $(foreach t,$(TRACTORS),$(foreach s,$(SOILS),$(foreach p,$(PRESETS),$(eval $(call CASE,$(t),$(s),$(p))))))
@@ -65,6 +79,16 @@ $(OUT)/fig5.1.svg: $(FIG51) $(OUT)/fig5.1.multibody.csv $(PLOTS)/fig51.gp
 
 $(OUT)/fig5.2.svg: $(foreach t,$(TRACTORS),$(foreach s,$(SOILS),$(OUT)/$(t)_$(s)_paper.dc.csv)) $(PLOTS)/fig52.gp
 	$(GNUPLOT) -e "dir='$(OUT)'; output='$@.tmp'" $(PLOTS)/fig52.gp
+	mv $@.tmp $@
+
+# The library of axles: the T6.180's three layouts on one soil, and each trapezoid in plan view.
+$(OUT)/axles.svg: $(foreach t,$(AXLES),$(OUT)/$(t)_$(AXLES_SOIL)_paper.dc.csv) $(PLOTS)/axles.gp
+	$(GNUPLOT) -e "dir='$(OUT)'; soil='$(AXLES_SOIL)'; output='$@.tmp'" $(PLOTS)/axles.gp
+	mv $@.tmp $@
+$(OUT)/plan-%.csv: $(CATALOG)/tractors/%.json $(AXLE_KIN) | $(OUT)
+	$(AXLE_KIN) --tractor $< --plan-view -o $@
+$(OUT)/plan-%.svg: $(OUT)/plan-%.csv $(PLOTS)/plan_view.gp
+	$(GNUPLOT) -e "segments='$<'; output='$@.tmp'; name='$*'" $(PLOTS)/plan_view.gp
 	mv $@.tmp $@
 
 clean:

@@ -12,6 +12,7 @@
 #include "dutycycle/io/catalogs.hpp"
 #include "dutycycle/io/csv_reader.hpp"
 #include "dutycycle/kinematics/axle_statics.hpp"
+#include "dutycycle/kinematics/through_rod_axle.hpp"
 #include "dutycycle/usecases/contact_case.hpp"
 #include "dutycycle_apps/tool_runner.hpp"
 #include "dutycycle_apps/tools.hpp"
@@ -56,6 +57,7 @@ struct Case {
   Tractor tractor = load_tractor(data_dir + "/tractors/t4-75-4rm.json");
   Bench bench = load_bench(data_dir + "/share/bench/paper-platform.json");
   AxleKinematics kinematics{tractor.linkage, bench.steering_cylinder.stroke_m};
+  ThroughRodAxle axle{tractor.linkage, bench.steering_cylinder};
   SteeringUnit unit{bench};
   TorqueTerms terms;
   explicit Case(const std::string& soil, ModelPreset preset = ModelPreset::paper) {
@@ -70,7 +72,7 @@ struct Case {
 /// ∫F du and Σ∫M dγ over a manoeuvre, both by the trapezoidal rule on the samples (in u for
 /// the actuator, in each hub angle for the hubs).
 std::pair<double, double> work_balance(const Case& c, Maneuver& m) {
-  const DutyCycleChain chain(c.kinematics, c.unit, c.bench, c.terms, 0.5 * deg);
+  const DutyCycleChain chain(c.axle, c.unit, c.bench, c.terms, 0.5 * deg);
   ManeuverSample sample;
   REQUIRE(m.next(sample));
   DutyCycleSample previous = chain.at(sample.t_s, sample.wheel_angle_rad, sample.wheel_rate_rad_per_s);

@@ -10,15 +10,15 @@
 #include "dutycycle/kinematics/axle_statics.hpp"
 
 namespace dutycycle {
-DutyCycleChain::DutyCycleChain(const AxleKinematics& kinematics, const SteeringUnit& unit, const Bench& bench,
+DutyCycleChain::DutyCycleChain(const SteeringAxle& axle, const SteeringUnit& unit, const Bench& bench,
                                const TorqueTerms& terms, double omega_eps)
-    : kinematics_(kinematics), unit_(unit), bench_(bench), terms_(terms), omega_eps_(omega_eps) {}
+    : axle_(axle), unit_(unit), bench_(bench), terms_(terms), omega_eps_(omega_eps) {}
 
 RodDemand DutyCycleChain::rod_demand(double wheel_angle, double wheel_rate) const {
   RodDemand rod;
-  rod.u_m = kinematics_.end_stops().clamp(unit_.rod_position_m(wheel_angle), rod.clamped);
+  rod.u_m = axle_.end_stops().clamp(unit_.rod_position_m(wheel_angle), rod.clamped);
   // Resting on the stop while the wheel asks for more.
-  rod.u_dot_m_per_s = rod.clamped ? 0.0 : unit_.rod_position_m(wheel_rate);
+  rod.u_dot_m_per_s = rod.clamped ? 0.0 : unit_.rod_rate(wheel_rate, rod.u_m);
   return rod;
 }
 
@@ -29,7 +29,7 @@ DutyCycleSample DutyCycleChain::at(double t, double wheel_angle, double wheel_ra
 
 DutyCycleSample DutyCycleChain::at_rod(double t, double wheel_angle, double u, double u_dot,
                                        bool clamped) const {
-  const AxleKinematicState st = kinematics_.at(u);
+  const AxleState st = axle_.at(u);
   const HubRates rates = hub_rates(st, u_dot, 0.0);
   DutyCycleSample s;
   s.t_s = t;

@@ -17,7 +17,8 @@ LoadSetPoint load_set_point(const Bench& bench, double force_N, double u_dot) {
   const double direction = u_dot > 0 ? 1.0 : -1.0;
   p.valve = u_dot > 0 ? Valve::A : Valve::B;
   p.resisting_force_N = direction * force_N;
-  const double delta_p = load_pressure_Pa(p.resisting_force_N, bench.load_cylinder.annulus_area_m2());
+  // The load cylinder's chamber that resists this direction (a differential one's differ).
+  const double delta_p = load_pressure_Pa(p.resisting_force_N, bench.load_area_m2(u_dot > 0 ? 1 : -1));
   if (delta_p < 0) {
     p.passive_limited = true;
     p.delta_p_Pa = 0.0;

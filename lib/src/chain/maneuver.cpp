@@ -58,25 +58,33 @@ double whole_periods(double duration_s, double sample_rate_hz) {
 
 }  // namespace
 
-std::unique_ptr<Maneuver> lock_to_lock(double lock, double rate, bool return_trip, bool start_positive,
-                                       double sample_rate_hz) {
-  require_resolved(2.0 * lock / rate, sample_rate_hz, "lock-to-lock sweep");
-  const double sweep_s = whole_periods(2.0 * lock / rate, sample_rate_hz);
-  rate = 2.0 * lock / sweep_s;
-  const double from = start_positive ? lock : -lock, direction = start_positive ? -1.0 : 1.0;
+std::unique_ptr<Maneuver> lock_to_lock(const WheelLocks& locks, double rate, bool return_trip,
+                                       bool start_positive, double sample_rate_hz) {
+  const double span = locks.right_rad - locks.left_rad;  // 2·θ_lock exactly when symmetric
+  require_resolved(span / rate, sample_rate_hz, "lock-to-lock sweep");
+  const double sweep_s = whole_periods(span / rate, sample_rate_hz);
+  rate = span / sweep_s;
+  const double from = start_positive ? locks.right_rad : locks.left_rad,
+               to = start_positive ? locks.left_rad : locks.right_rad,
+               direction = start_positive ? -1.0 : 1.0;
   const double duration = return_trip ? 2.0 * sweep_s : sweep_s;
   return std::make_unique<AnalyticManeuver>(duration, sample_rate_hz, [=](double t, double& a, double& w) {
     if (t < sweep_s) {
       a = from + direction * rate * t;
       w = direction * rate;
     } else if (std::abs(t - sweep_s) * sample_rate_hz < 1e-6) {
-      a = -from;  // on the far stop: at rest for an instant (the turning point, or the end)
+      a = to;  // on the far stop: at rest for an instant (the turning point, or the end)
       w = 0.0;
     } else {
-      a = -from - direction * rate * (t - sweep_s);
+      a = to - direction * rate * (t - sweep_s);
       w = -direction * rate;
     }
   });
+}
+
+std::unique_ptr<Maneuver> lock_to_lock(double lock, double rate, bool return_trip, bool start_positive,
+                                       double sample_rate_hz) {
+  return lock_to_lock(WheelLocks{-lock, lock}, rate, return_trip, start_positive, sample_rate_hz);
 }
 
 std::unique_ptr<Maneuver> sine(double amplitude, double frequency, double cycles, double sample_rate_hz) {
@@ -160,11 +168,12 @@ std::unique_ptr<Maneuver> from_log(std::istream& in, const std::string& source, 
   return std::make_unique<LoggedManeuver>(in, source, sample_rate_hz);
 }
 
-std::unique_ptr<Maneuver> make_maneuver(const ManeuverSpec& spec, double lock_angle, double sample_rate_hz,
-                                        std::istream& log, const std::string& log_name) {
+std::unique_ptr<Maneuver> make_maneuver(const ManeuverSpec& spec, const WheelLocks& locks,
+                                        double sample_rate_hz, std::istream& log,
+                                        const std::string& log_name) {
   const double rate = units::deg_to_rad(spec.wheel_rate_deg_per_s);
   if (spec.kind == "lock-to-lock")
-    return lock_to_lock(lock_angle, rate, spec.return_trip, spec.from_right, sample_rate_hz);
+    return lock_to_lock(locks, rate, spec.return_trip, spec.from_right, sample_rate_hz);
   if (spec.kind == "sine")
     return sine(units::deg_to_rad(spec.amplitude_deg), spec.frequency_hz, spec.cycles, sample_rate_hz);
   if (spec.kind == "ramp-hold")

@@ -45,6 +45,74 @@ HydraulicCylinder cylinder_from_json(const nlohmann::json& v) {
   return c;
 }
 
+PlanPoint point_from_json(const nlohmann::json& v) { return {v.at(0).get<double>(), v.at(1).get<double>()}; }
+
+SteeringTrapezoid trapezoid_from_json(const nlohmann::json& v) {
+  SteeringTrapezoid t;
+  t.kingpin_R = point_from_json(v.at("kingpin_R_m"));
+  t.kingpin_L = point_from_json(v.at("kingpin_L_m"));
+  t.arm_R = point_from_json(v.at("arm_R_m"));
+  t.arm_L = point_from_json(v.at("arm_L_m"));
+  t.track_rod_length_m = v.at("track_rod_length_m").get<double>();
+  t.inner_lock_angle_rad = units::deg_to_rad(v.at("inner_lock_angle_deg").get<double>());
+  return t;
+}
+
+KnuckleCylinderGeometry knuckle_cylinder_from_json(const nlohmann::json& v) {
+  KnuckleCylinderGeometry c;
+  c.cylinder.model = v.at("model").get<std::string>();
+  c.cylinder.bore_m = v.at("bore_m").get<double>();
+  c.cylinder.rod_m = v.at("rod_m").get<double>();
+  c.cylinder.stroke_m = v.at("stroke_m").get<double>();
+  c.cylinder.through_rod = false;
+  c.retracted_length_m = v.at("retracted_length_m").get<double>();
+  c.base = point_from_json(v.at("base_m"));
+  c.rod_end = point_from_json(v.at("rod_end_m"));
+  return c;
+}
+
+/// The steering linkage of the catalog's type (model.md §3, §13; the schema has checked it).
+void linkage_from_json(const nlohmann::json& v, Tractor& t) {
+  const std::string type = v.value("type", "through-rod");
+  const bool representative = v.at("representative").get<bool>();
+  if (type == "single-cylinder") {
+    t.linkage_type = LinkageType::single_cylinder;
+    const nlohmann::json& c = v.at("cylinder");
+    t.single_cylinder =
+        SingleCylinderLinkage{trapezoid_from_json(v), c.at("side") == "left" ? Side::left : Side::right,
+                              knuckle_cylinder_from_json(c), representative};
+    return;
+  }
+  if (type == "twin-cylinder") {
+    t.linkage_type = LinkageType::twin_cylinder;
+    const nlohmann::json& c = v.at("cylinders");
+    t.twin_cylinder = TwinCylinderLinkage{trapezoid_from_json(v), knuckle_cylinder_from_json(c.at("right")),
+                                          knuckle_cylinder_from_json(c.at("left")), representative};
+    return;
+  }
+  t.linkage_type = LinkageType::through_rod;
+  t.linkage.crank_length_m = v.at("crank_length_m").get<double>();
+  t.linkage.tie_rod_length_m = v.at("tie_rod_length_m").get<double>();
+  t.linkage.cylinder_axis_offset_m = v.at("cylinder_axis_offset_m").get<double>();
+  t.linkage.straight_ahead_crank_angle_rad =
+      units::deg_to_rad(v.at("straight_ahead_crank_angle_deg").get<double>());
+  t.linkage.representative = representative;
+}
+
+/// An unknown linkage type gets a message naming the types before the schema's oneOf message.
+void check_linkage_type(const nlohmann::json& value, const std::string& source) {
+  if (!value.is_object() || !value.contains("steering_linkage") || !value["steering_linkage"].is_object())
+    return;
+  const nlohmann::json& linkage = value["steering_linkage"];
+  if (!linkage.contains("type")) return;
+  const nlohmann::json& type = linkage["type"];
+  if (!type.is_string() || (type != "through-rod" && type != "single-cylinder" && type != "twin-cylinder"))
+    throw_data(
+        fmt::format("{}: /steering_linkage/type = {}: expected \"through-rod\" (the default), "
+                    "\"single-cylinder\" or \"twin-cylinder\"",
+                    source, type.dump()));
+}
+
 CalibrationBranch branch_from_json(const nlohmann::json& points, const std::string& where) {
   CalibrationBranch b;
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -87,6 +155,7 @@ Soil soil_from_catalog(const JsonDocument& document) {
 Soil load_soil(const std::string& path) { return soil_from_catalog(read_json_document(path)); }
 
 Tractor tractor_from_catalog(const JsonDocument& document) {
+  check_linkage_type(document.value, document.source);
   validate_json(document.value, "tractor.schema.json", document.source);
   const nlohmann::json& v = document.value;
   Tractor t;
@@ -97,13 +166,8 @@ Tractor tractor_from_catalog(const JsonDocument& document) {
   t.tyre.radius_m = v.at("tyre").at("radius_m").get<double>();
   t.kingpin_offset_m = v.at("kingpin_offset_m").get<double>();
   t.kingpin_angle_rad = units::deg_to_rad(v.at("kingpin_angle_deg").get<double>());
-  const nlohmann::json& linkage = v.at("steering_linkage");
-  t.linkage.crank_length_m = linkage.at("crank_length_m").get<double>();
-  t.linkage.tie_rod_length_m = linkage.at("tie_rod_length_m").get<double>();
-  t.linkage.cylinder_axis_offset_m = linkage.at("cylinder_axis_offset_m").get<double>();
-  t.linkage.straight_ahead_crank_angle_rad =
-      units::deg_to_rad(linkage.at("straight_ahead_crank_angle_deg").get<double>());
-  t.linkage.representative = linkage.at("representative").get<bool>();
+  if (v.contains("wheelbase_m")) t.wheelbase_m = v.at("wheelbase_m").get<double>();
+  linkage_from_json(v.at("steering_linkage"), t);
   check_tractor(t, document.source);
   return t;
 }
@@ -120,6 +184,9 @@ Bench bench_from_catalog(const JsonDocument& document) {
   b.steering_unit_displacement_m3_per_rev = v.at("steering_unit").at("displacement_m3_per_rev").get<double>();
   b.steering_cylinder = cylinder_from_json(v.at("steering_cylinder"));
   b.load_cylinder = cylinder_from_json(v.at("load_cylinder"));
+  if (v.at("load_cylinder").contains("valve_A_chamber"))
+    b.valve_A_chamber =
+        v.at("load_cylinder").at("valve_A_chamber") == "bore" ? Chamber::bore : Chamber::annulus;
   b.valve_A = {v.at("valves").at("A").at("model").get<std::string>(), "+u"};
   b.valve_B = {v.at("valves").at("B").at("model").get<std::string>(), "-u"};
   b.pressure_limit_Pa = v.at("pressure_limit_Pa").get<double>();

@@ -2,10 +2,6 @@
 
 #include <cmath>
 
-#include <fmt/format.h>
-
-#include "dutycycle/core/error.hpp"
-
 namespace dutycycle {
 
 CylinderChambers cylinder_chambers(const HydraulicCylinder& c, const std::string& name) {
@@ -14,11 +10,12 @@ CylinderChambers cylinder_chambers(const HydraulicCylinder& c, const std::string
   return {c.bore_area_m2(), c.annulus_area_m2(), prefix + "bore", prefix + "annulus"};
 }
 
-double SteeringAxle::checked_u(double u) const {
-  const double lo = u_min(), hi = u_max();
-  if (!(std::isfinite(u) && u >= lo * (1 + 1e-12) && u <= hi * (1 + 1e-12)))
-    throw_data(fmt::format("actuator travel u = {} m is beyond the end stops ({} <= u <= {} m)", u, lo, hi));
-  return u < lo ? lo : (u > hi ? hi : u);
+double fed_area_m2(const SteeringAxle& axle, const std::array<double, 2>& dtravel_du, int cylinders,
+                   int direction) {
+  AxleState st;
+  st.cylinder_count = cylinders;
+  for (int i = 0; i < cylinders; ++i) st.cylinders[i].dtravel_du = dtravel_du[i];
+  return fed_chambers(axle, st, direction).fed_area_m2;
 }
 
 FedChambers fed_chambers(const SteeringAxle& axle, const AxleState& st, int direction) {

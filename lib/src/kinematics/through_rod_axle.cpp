@@ -1,10 +1,20 @@
 #include "dutycycle/kinematics/through_rod_axle.hpp"
 
+#include <fmt/format.h>
+
+#include "dutycycle/core/error.hpp"
+
 namespace dutycycle {
 
 ThroughRodAxle::ThroughRodAxle(const SteeringLinkage& linkage, const HydraulicCylinder& cylinder,
                                const std::string& where)
     : kinematics_(linkage, cylinder.stroke_m, where) {
+  if (!cylinder.through_rod)
+    throw_data(fmt::format(
+        "{}a through-rod axle's cylinder pushes both tie rods and needs a rod through both ends, "
+        "but the bench's steering cylinder ({}) is differential (its /steering_cylinder/through_rod "
+        "is false; share/doc/model.md section 13)",
+        where.empty() ? "" : where + ": ", cylinder.model));
   chambers_ = {cylinder_chambers(cylinder, "")};
 }
 

@@ -127,12 +127,13 @@ void TrapezoidAxle::finish() {
           "cylinder retracts: it is too long for the lock range",
           where_, keys_[c], retracted, L_min[c]));
   }
-  u_min_ = u_at_gamma_R(gamma_R_min_);
-  u_max_ = u_at_gamma_R(gamma_R_max_);
+  stops_ = EndStops(u_at_gamma_R(gamma_R_min_), u_at_gamma_R(gamma_R_max_));
 }
 
 AxleState TrapezoidAxle::at(double u) const {
-  const double uc = checked_u(u);
+  stops_.require(u);
+  bool beyond = false;
+  const double uc = stops_.clamp(u, beyond);  // a rounding hair past a stop is the stop
   AxleState st;
   st.u_m = u;
   st.gamma_R_rad = gamma_R_at(uc);
@@ -158,7 +159,7 @@ double TrapezoidAxle::u_from_gamma_R(double gamma_R) const {
   if (!(std::isfinite(gamma_R) && gamma_R >= gamma_R_min_ - slack && gamma_R <= gamma_R_max_ + slack))
     throw_data(fmt::format("right hub angle {:.9f} deg is outside the lock range [{:.9f}, {:.9f}] deg",
                            degrees(gamma_R), degrees(gamma_R_min_), degrees(gamma_R_max_)));
-  return std::clamp(u_at_gamma_R(std::clamp(gamma_R, gamma_R_min_, gamma_R_max_)), u_min_, u_max_);
+  return std::clamp(u_at_gamma_R(std::clamp(gamma_R, gamma_R_min_, gamma_R_max_)), u_min(), u_max());
 }
 
 TrapezoidPose TrapezoidAxle::pose(double gamma_R) const {
@@ -253,9 +254,9 @@ double TwinCylinderAxle::gamma_R_at(double u) const {
   // u(γR) rises monotonically between the locks (no toggle inside, both travels toward steering
   // right): Newton's method, kept inside a shrinking bracket by bisection.
   double lo = gamma_R_min_, hi = gamma_R_max_;
-  if (u <= u_min_) return lo;
-  if (u >= u_max_) return hi;
-  double gamma = std::clamp(u / (u_max_ - u_min_) * (hi - lo), lo, hi);
+  if (u <= u_min()) return lo;
+  if (u >= u_max()) return hi;
+  double gamma = std::clamp(u / (u_max() - u_min()) * (hi - lo), lo, hi);
   for (int i = 0; i < 100; ++i) {
     const double f = u_at_gamma_R(gamma) - u;
     if (f == 0.0) return gamma;

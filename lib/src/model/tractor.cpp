@@ -22,6 +22,12 @@ void check_tractor(const Tractor& t, const std::string& where) {
   if (!(delta_deg >= 0 && delta_deg < 30))
     throw_data(
         fmt::format("{}: /kingpin_angle_deg = {}: expected 0 <= delta < 30 degrees", where, delta_deg));
+  if (t.wheelbase_m && !(*t.wheelbase_m > 0 && std::isfinite(*t.wheelbase_m)))
+    throw_data(fmt::format("{}: /wheelbase_m = {}: expected a positive length in m", where, *t.wheelbase_m));
+  if (t.linkage_type == LinkageType::single_cylinder)
+    return check_single_cylinder_linkage(*t.single_cylinder, where);
+  if (t.linkage_type == LinkageType::twin_cylinder)
+    return check_twin_cylinder_linkage(*t.twin_cylinder, where);
   // Straight ahead the tie rod must close the triangle OAB (Eq. 3.3): l > |h − a sin α0|,
   // strictly, or the linkage sits at its toggle point and cannot transmit force.
   const SteeringLinkage& k = t.linkage;

@@ -140,16 +140,17 @@ std::vector<double> sample_branch(const Grid& g, const TableBranch& branch) {
 }
 
 void fill_set_points(LookupTable& t, const Bench& bench) {
-  const double area = bench.load_cylinder.annulus_area_m2(),
+  // Each direction's own chamber of the load cylinder (a differential one's differ, model.md §13).
+  const double area_A = bench.load_area_m2(+1), area_B = bench.load_area_m2(-1),
                limit_bar = units::Pa_to_bar(bench.pressure_limit_Pa);
-  const auto set_point = [&](double force, std::vector<double>& p, std::vector<int>& limited) {
+  const auto set_point = [&](double force, double area, std::vector<double>& p, std::vector<int>& limited) {
     const double bar = units::Pa_to_bar(load_pressure_Pa(force, area));
     limited.push_back(bar > limit_bar ? 1 : 0);
     p.push_back(std::min(bar, limit_bar));
   };
   for (std::size_t k = 0; k < t.x.size(); ++k) {
-    set_point(t.force_pos_N[k], t.p_A_bar, t.limited_A);
-    set_point(t.force_neg_N[k], t.p_B_bar, t.limited_B);
+    set_point(t.force_pos_N[k], area_A, t.p_A_bar, t.limited_A);
+    set_point(t.force_neg_N[k], area_B, t.p_B_bar, t.limited_B);
   }
 }
 
@@ -215,11 +216,12 @@ LookupTable constant_pressure_table(const Bench& bench, TableIndex index, double
   const Grid g{from, (to - from) / (points - 1), points, to};
   t.x0 = g.x0;
   t.dx = g.dx;
-  const double force = load_force_N(units::bar_to_Pa(bar), bench.load_cylinder.annulus_area_m2());
+  const double force_A = load_force_N(units::bar_to_Pa(bar), bench.load_area_m2(+1)),
+               force_B = load_force_N(units::bar_to_Pa(bar), bench.load_area_m2(-1));
   for (int k = 0; k < points; ++k) {
     t.x.push_back(g.at(k));
-    t.force_pos_N.push_back(force);
-    t.force_neg_N.push_back(force);
+    t.force_pos_N.push_back(force_A);
+    t.force_neg_N.push_back(force_B);
     t.passive_pos.push_back(0);
     t.passive_neg.push_back(0);
   }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -161,6 +162,19 @@ std::string to_string(TableFormat f) {
   return "tdms";
 }
 
+/// The bench's limit and the load cylinder's area; a differential load cylinder names the
+/// chamber and area each valve's set-point refers to (p_A_bar: valve A, the rod toward +u).
+oj bench_metadata(const Bench& bench) {
+  oj b = {{"id", bench.id}, {"pressure_limit_bar", units::Pa_to_bar(bench.pressure_limit_Pa)}};
+  if (bench.load_cylinder.through_rod) {
+    b["load_cylinder_area_m2"] = bench.load_cylinder.annulus_area_m2();
+    return b;
+  }
+  b["load_chambers"] = {{"A", {{"chamber", bench.load_chamber(+1)}, {"area_m2", bench.load_area_m2(+1)}}},
+                        {"B", {{"chamber", bench.load_chamber(-1)}, {"area_m2", bench.load_area_m2(-1)}}}};
+  return b;
+}
+
 oj table_metadata(const LookupTable& t, const Bench& bench, const oj& provenance) {
   oj summary = {{"points", t.x.size()},
                 {"passive_limited_pos", count(t.passive_pos)},
@@ -178,10 +192,7 @@ oj table_metadata(const LookupTable& t, const Bench& bench, const oj& provenance
         {"tolerance_N", t.grid_rule == "tolerance" ? oj(t.tolerance_N) : oj(nullptr)},
         {"max_error_N", t.max_error_N},
         {"max_error_at", t.max_error_at}}},
-      {"bench",
-       {{"id", bench.id},
-        {"pressure_limit_bar", units::Pa_to_bar(bench.pressure_limit_Pa)},
-        {"load_cylinder_area_m2", bench.load_cylinder.annulus_area_m2()}}},
+      {"bench", bench_metadata(bench)},
       {"command_unit", t.command_unit ? oj(*t.command_unit) : oj(nullptr)},
       {"summary", summary},
       {"provenance", provenance}};
@@ -274,8 +285,12 @@ std::string check_table_file(const std::string& path) {
       throw_data(fmt::format("{}: row {}: {} = {} but an even grid x0 + k*dx gives {:.6f}: not evenly spaced",
                              path, k + 2, index_column, x[k], expected));
   }
-  const double limit = r.metadata["bench"]["pressure_limit_bar"],
-               area = r.metadata["bench"]["load_cylinder_area_m2"];
+  const oj& bench = r.metadata["bench"];
+  const double limit = bench["pressure_limit_bar"];
+  const auto area_of = [&](const char* valve) -> double {
+    return bench.contains("load_chambers") ? bench["load_chambers"][valve]["area_m2"]
+                                           : bench["load_cylinder_area_m2"];
+  };
   const auto column = [&](const std::string& name) -> const std::vector<double>& {
     for (std::size_t c = 0; c < r.columns.size(); ++c)
       if (r.columns[c] == name) return r.values[c];
@@ -298,9 +313,11 @@ std::string check_table_file(const std::string& path) {
       if (column_decimals(name) == 0 && v != 0 && v != 1) bad("a flag, 0 or 1");
     }
   }
-  for (const auto& [p, f] : {std::pair{"p_A_bar", "force_pos_N"}, std::pair{"p_B_bar", "force_neg_N"}}) {
+  for (const auto& [p, f, valve] :
+       {std::tuple{"p_A_bar", "force_pos_N", "A"}, std::tuple{"p_B_bar", "force_neg_N", "B"}}) {
     const auto& pressure = column(p);
     const auto& force = column(f);
+    const double area = area_of(valve);
     for (std::size_t k = 0; k < x.size(); ++k) {
       const double expected = std::min(units::Pa_to_bar(load_pressure_Pa(force[k], area)), limit);
       if (std::abs(pressure[k] - expected) > 1e-3)  // 4 printed decimals and a 1e-3 N force rounding

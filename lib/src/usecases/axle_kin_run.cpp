@@ -6,10 +6,13 @@
 #include <fmt/format.h>
 
 #include "dutycycle/core/error.hpp"
+#include "dutycycle/core/number_format.hpp"
 #include "dutycycle/core/units.hpp"
 #include "dutycycle/io/catalog_path.hpp"
 #include "dutycycle/io/catalogs.hpp"
 #include "dutycycle/io/csv_reader.hpp"
+#include "dutycycle/kinematics/plan_view.hpp"
+#include "dutycycle/kinematics/steering_axles.hpp"
 
 namespace dutycycle {
 namespace {
@@ -27,40 +30,36 @@ AxleKinRun::AxleKinRun(const AxleKinRequest& r)
       tractor_source_(resolve_catalog(r.tractor, "tractors")),
       tractor_(tractor_with_kingpin(tractor_source_, r.kingpin_angle_deg)),
       bench_(bench_from_catalog(read_json_document(resolve_catalog(r.bench, "bench")))),
-      kinematics_(tractor_.linkage, bench_.steering_cylinder.stroke_m, tractor_source_),
-      unit_(bench_),
-      multibody_(tractor_.linkage, tractor_.kingpin_angle_rad, bench_.steering_cylinder.stroke_m),
-      multibody_data_(multibody_.make_data()) {}
+      axle_(make_steering_axle(tractor_, bench_, tractor_source_)),
+      unit_(bench_, *axle_),
+      table_(make_axle_table(tractor_, bench_, *axle_, unit_)) {}
 
-AxleSample AxleKinRun::sample(bool multibody, double u, double M_R, double M_L) {
-  return multibody ? multibody_sample(multibody_, multibody_data_, unit_, u, M_R, M_L)
-                   : closed_form_sample(kinematics_, unit_, u, M_R, M_L);
+AxleRow AxleKinRun::sample(bool multibody, double u, double M_R, double M_L) {
+  return multibody ? table_->multibody(u, M_R, M_L) : table_->closed_form(u, M_R, M_L);
 }
 
-namespace {
-/// The k-th of `points` rod positions evenly across the stroke; the last is the stop exactly.
-double sweep_u(double half, int k, int points) {
-  return k == points - 1 ? half : -half + 2.0 * half * k / (points - 1);
+double AxleKinRun::sweep_u(int k, int points) const {
+  const double lo = axle_->u_min(), hi = axle_->u_max();
+  return k == points - 1 ? hi : lo + (hi - lo) * k / (points - 1);
 }
-}  // namespace
 
 void AxleKinRun::write_sweep(int points, TextSink& out) {
-  const double half = kinematics_.half_stroke(), M = request_.hub_torque_Nm;
-  out.write(axle_csv_header());
+  const double M = request_.hub_torque_Nm;
+  out.write(table_->csv_header());
   for (int k = 0; k < points; ++k)
-    out.write(axle_csv_row(sample(request_.multibody, sweep_u(half, k, points), M, M)));
+    out.write(table_->csv_row(sample(request_.multibody, sweep_u(k, points), M, M)));
 }
 
 void AxleKinRun::write_comparison(int points, TextSink& out) {
-  const auto& columns = axle_columns();
-  const double half = kinematics_.half_stroke(), M = request_.hub_torque_Nm;
+  const auto& columns = table_->columns();
+  const double M = request_.hub_torque_Nm;
   std::vector<double> worst(columns.size(), 0.0), at_u(columns.size(), 0.0);
   for (int k = 0; k < points; ++k) {
-    const double u = sweep_u(half, k, points);
-    const AxleSample c = sample(false, u, M, M), m = sample(true, u, M, M);
+    const double u = sweep_u(k, points);
+    const AxleRow c = sample(false, u, M, M), m = sample(true, u, M, M);
     for (std::size_t i = 1; i < columns.size(); ++i) {
-      double d = std::abs(axle_column_value(c, i) - axle_column_value(m, i));
-      if (columns[i] == "force_N") d /= std::max(std::abs(axle_column_value(c, i)), 1e-300);
+      double d = std::abs(c[i] - m[i]);
+      if (columns[i].unit == "relative") d /= std::max(std::abs(c[i]), 1e-300);
       if (d > worst[i]) {
         worst[i] = d;
         at_u[i] = u;
@@ -68,27 +67,44 @@ void AxleKinRun::write_comparison(int points, TextSink& out) {
     }
   }
   out.write("column,max_deviation,unit,at_u_m\n");
-  for (std::size_t i = 1; i < columns.size(); ++i) {
-    const char* unit =
-        columns[i] == "force_N" ? "relative" : (columns[i].ends_with("_deg") ? "deg" : "rad/m");
-    out.write(fmt::format("{},{:.3e},{},{:.6f}\n", columns[i], worst[i], unit, at_u[i]));
-  }
+  for (std::size_t i = 1; i < columns.size(); ++i)
+    out.write(fmt::format("{},{:.3e},{},{:.6f}\n", columns[i].name, worst[i], columns[i].unit, at_u[i]));
+}
+
+void AxleKinRun::write_plan_view(TextSink& out) {
+  if (axle_->type() == LinkageType::through_rod)
+    throw_data(
+        fmt::format("{}: a plan view needs a trapezoid axle (steering_linkage.type single-cylinder or "
+                    "twin-cylinder); a through-rod catalog does not place the kingpins",
+                    tractor_source_));
+  const auto& axle = static_cast<const TrapezoidAxle&>(*axle_);
+  out.write("pose,element,x1_m,y1_m,x2_m,y2_m\n");
+  for (const auto& [pose, gamma] :
+       {std::pair{"left-lock", axle.gamma_R_min()}, std::pair{"straight-ahead", 0.0},
+        std::pair{"right-lock", axle.gamma_R_max()}})
+    for (const PlanSegment& s : plan_view(axle, gamma, tractor_))
+      out.write(fmt::format("{},{},{},{},{},{}\n", pose, s.element, format_fixed(s.from.x(), 6),
+                            format_fixed(s.from.y(), 6), format_fixed(s.to.x(), 6),
+                            format_fixed(s.to.y(), 6)));
 }
 
 double AxleKinRun::u_from(const std::string& column, double value, const std::string& where) {
   if (column == "gamma_R_deg") {
     const double gamma = units::deg_to_rad(value);
     try {
-      return request_.multibody ? multibody_.u_from_gamma_R(multibody_data_, gamma)
-                                : kinematics_.u_from_gamma_R(gamma);
+      return request_.multibody ? table_->multibody_u_from_gamma_R(gamma) : axle_->u_from_gamma_R(gamma);
     } catch (const Error& e) {
       throw_data(fmt::format("{}: {}", where, e.what()));
     }
   }
   const double u = column == "wheel_angle_deg" ? unit_.rod_position_m(units::deg_to_rad(value)) : value;
-  if (!kinematics_.end_stops().reach(u))
-    throw_data(fmt::format("{}: {} = {} gives u = {:.6f} m, beyond the end stops (|u| <= {} m)", where,
-                           column, value, u, kinematics_.half_stroke()));
+  if (!axle_->end_stops().reach(u)) {
+    if (axle_->type() == LinkageType::through_rod)
+      throw_data(fmt::format("{}: {} = {} gives u = {:.6f} m, beyond the end stops (|u| <= {} m)", where,
+                             column, value, u, axle_->u_max()));
+    throw_data(fmt::format("{}: {} = {} gives u = {:.6f} m, beyond the end stops ({} <= u <= {} m)", where,
+                           column, value, u, axle_->u_min(), axle_->u_max()));
+  }
   return u;
 }
 
@@ -104,7 +120,7 @@ void AxleKinRun::write_filter(std::istream& in, const std::string& source, const
         fmt::format("{}:{}: no column \"{}\" in the header ({}); give one value per line or a CSV with "
                     "that column",
                     source, reader.line_number(), column, fmt::join(header, ",")));
-  out.write(axle_csv_header());  // only once the input's header was accepted
+  out.write(table_->csv_header());  // only once the input's header was accepted
   // A CSV with M_R_Nm and M_L_Nm (dutycycle-gen's output) gives each row its own hub torques.
   const int M_R_column = bare ? -1 : reader.column("M_R_Nm"),
             M_L_column = bare ? -1 : reader.column("M_L_Nm");
@@ -113,8 +129,9 @@ void AxleKinRun::write_filter(std::istream& in, const std::string& source, const
     const double u = u_from(column, value, reader.where());
     const double M = request_.hub_torque_Nm;
     const auto torque = [&](int c) { return reader.number(*row, static_cast<std::size_t>(c)); };
-    out.write(axle_csv_row(row_torques ? sample(request_.multibody, u, torque(M_R_column), torque(M_L_column))
-                                       : sample(request_.multibody, u, M, M)));
+    out.write(table_->csv_row(row_torques
+                                  ? sample(request_.multibody, u, torque(M_R_column), torque(M_L_column))
+                                  : sample(request_.multibody, u, M, M)));
     out.flush();
   };
   if (bare) emit(first_value, nullptr);

@@ -10,6 +10,7 @@
 #include "dutycycle/io/catalog_path.hpp"
 #include "dutycycle/io/catalogs.hpp"
 #include "dutycycle/io/provenance.hpp"
+#include "dutycycle/kinematics/steering_axles.hpp"
 
 namespace dutycycle {
 namespace {
@@ -36,10 +37,10 @@ DutyCycleRun::DutyCycleRun(const DutyCycleRequest& r)
       bench_document_(read_json_document(resolve_catalog(r.bench, "bench"))),
       tractor_(tractor_from_catalog(tractor_document_)),
       bench_(bench_from_catalog(bench_document_)),
-      kinematics_(tractor_.linkage, bench_.steering_cylinder.stroke_m, tractor_document_.source),
-      unit_(bench_),
+      axle_(make_steering_axle(tractor_, bench_, tractor_document_.source)),
+      unit_(bench_, *axle_),
       contact_(contact_of(r, tractor_document_)),
-      chain_(kinematics_, unit_, bench_, contact_.terms, units::deg_to_rad(r.omega_eps_deg_per_s)) {
+      chain_(*axle_, unit_, bench_, contact_.terms, units::deg_to_rad(r.omega_eps_deg_per_s)) {
   const oj& upstream = contact_.document["provenance"];
   Provenance provenance = downstream_provenance("dutycycle-gen", upstream);
   provenance.inputs.push_back({"bench", bench_.id, bench_document_.sha256});
@@ -71,8 +72,8 @@ oj DutyCycleRun::maneuver_parameters() const {
 }
 
 std::unique_ptr<Maneuver> DutyCycleRun::maneuver(std::istream& log) const {
-  const double lock_angle = unit_.wheel_angle_rad(kinematics_.half_stroke());
-  return make_maneuver(request_.maneuver, lock_angle, request_.sample_rate_hz, log, request_.log_name);
+  const WheelLocks locks{unit_.wheel_angle_rad(axle_->u_min()), unit_.wheel_angle_rad(axle_->u_max())};
+  return make_maneuver(request_.maneuver, locks, request_.sample_rate_hz, log, request_.log_name);
 }
 
 std::string DutyCycleRun::preamble() const {

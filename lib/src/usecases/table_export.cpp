@@ -12,7 +12,7 @@
 #include "dutycycle/io/catalogs.hpp"
 #include "dutycycle/io/output_file.hpp"
 #include "dutycycle/io/provenance.hpp"
-#include "dutycycle/kinematics/linkage_kinematics.hpp"
+#include "dutycycle/kinematics/steering_axles.hpp"
 #include "dutycycle/kinematics/steering_unit.hpp"
 
 namespace dutycycle {
@@ -37,9 +37,10 @@ std::pair<double, double> stroke_range(TableIndex index, const Bench& bench,
     const double lock = units::rad_to_deg(SteeringUnit(bench).wheel_angle_rad(half));
     return {-lock, lock};
   }
-  const AxleKinematics kinematics(tractor->linkage, bench.steering_cylinder.stroke_m);
-  return {units::rad_to_deg(kinematics.at(-half).gamma_R_rad),
-          units::rad_to_deg(kinematics.at(half).gamma_R_rad)};
+  // The hub angles at the tractor's own end stops (any axle type, model.md §13).
+  const std::unique_ptr<SteeringAxle> axle = make_steering_axle(*tractor, bench, "");
+  return {units::rad_to_deg(axle->at(axle->u_min()).gamma_R_rad),
+          units::rad_to_deg(axle->at(axle->u_max()).gamma_R_rad)};
 }
 
 /// The paper's first scenario: fixed pressure thresholds over the whole stroke.

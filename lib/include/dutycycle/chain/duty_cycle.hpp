@@ -4,7 +4,7 @@
 #include <string>
 
 #include "dutycycle/chain/load_generator.hpp"
-#include "dutycycle/kinematics/linkage_kinematics.hpp"
+#include "dutycycle/kinematics/steering_axle.hpp"
 #include "dutycycle/kinematics/steering_unit.hpp"
 #include "dutycycle/model/bench.hpp"
 #include "dutycycle/terramechanics/hub_torque.hpp"
@@ -34,7 +34,8 @@ struct RodDemand {
 class DutyCycleChain {
  public:
   /// `omega_eps_rad_per_s` regularises the direction sign: s = tanh(γ̇/ω_ε) (model.md §6).
-  DutyCycleChain(const AxleKinematics& kinematics, const SteeringUnit& unit, const Bench& bench,
+  /// Any axle of the library (model.md §13); u is its generalised coordinate.
+  DutyCycleChain(const SteeringAxle& axle, const SteeringUnit& unit, const Bench& bench,
                  const TorqueTerms& terms, double omega_eps_rad_per_s);
 
   /// The rod for a wheel angle and rate through the steering unit, within the end stops.
@@ -48,7 +49,7 @@ class DutyCycleChain {
   DutyCycleSample at_rod(double t_s, double wheel_angle_rad, double u_m, double u_dot, bool clamped) const;
 
  private:
-  const AxleKinematics& kinematics_;
+  const SteeringAxle& axle_;
   const SteeringUnit& unit_;
   const Bench& bench_;
   TorqueTerms terms_;

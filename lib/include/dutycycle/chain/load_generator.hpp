@@ -18,7 +18,8 @@ struct LoadSetPoint {
   bool bench_limited = false;      ///< above the bench's pressure limit: clamped to it
 };
 
-/// Δp = F_resist/A_load with F_resist = sgn(u̇)·F; F is the actuator force toward +u. A passive
+/// Δp = F_resist/A_load with F_resist = sgn(u̇)·F; F is the actuator force toward +u, A_load the
+/// load cylinder's area that resists that direction (Bench::load_area_m2, model.md §13). A passive
 /// generator cannot assist the motion (F_resist < 0 gives 0, flagged); a set-point above the
 /// bench's limit is clamped to it (flagged). With the rod at rest no valve is active.
 LoadSetPoint load_set_point(const Bench& bench, double force_N, double u_dot_m_per_s);

@@ -20,10 +20,19 @@ class Maneuver {
   virtual bool next(ManeuverSample& sample) = 0;
 };
 
-/// Lock to lock at a constant wheel rate: from −θ_lock to +θ_lock (or the reverse when
-/// `start_positive`), and back again with `return_trip`. θ_lock is the end-stop wheel angle.
-/// The rate is adjusted (by less than half a sample over the sweep) so that the sweep lasts a
-/// whole number of sample periods: the end stops and the turning point fall on samples.
+/// The steering-wheel angles of the end stops: the left lock (< 0) and the right lock (> 0); not
+/// symmetric for every axle (model.md §13).
+struct WheelLocks {
+  double left_rad = 0.0, right_rad = 0.0;
+};
+
+/// Lock to lock at a constant wheel rate: from the left lock to the right one (or the reverse
+/// when `start_positive`), and back again with `return_trip`. The rate is adjusted (by less than
+/// half a sample over the sweep) so that the sweep lasts a whole number of sample periods: the
+/// end stops and the turning point fall on samples.
+std::unique_ptr<Maneuver> lock_to_lock(const WheelLocks& locks, double rate_rad_per_s, bool return_trip,
+                                       bool start_positive, double sample_rate_hz);
+/// The same between ±θ_lock.
 std::unique_ptr<Maneuver> lock_to_lock(double lock_angle_rad, double rate_rad_per_s, bool return_trip,
                                        bool start_positive, double sample_rate_hz);
 /// θw = A·sin(2π f t) for `cycles` periods.
@@ -51,9 +60,9 @@ struct ManeuverSpec {
   double hold_s = 2.0;                  ///< ramp-hold
 };
 
-/// The manoeuvre of a spec, sampled at `sample_rate_hz`; `lock_angle_rad` is the steering-wheel
-/// angle of the end stops. A `file` manoeuvre reads its log from `log` (named `log_name`).
-std::unique_ptr<Maneuver> make_maneuver(const ManeuverSpec& spec, double lock_angle_rad,
+/// The manoeuvre of a spec, sampled at `sample_rate_hz`; `locks` are the steering-wheel angles
+/// of the end stops. A `file` manoeuvre reads its log from `log` (named `log_name`).
+std::unique_ptr<Maneuver> make_maneuver(const ManeuverSpec& spec, const WheelLocks& locks,
                                         double sample_rate_hz, std::istream& log,
                                         const std::string& log_name);
 

@@ -1,13 +1,21 @@
 #pragma once
-// The rod's end stops (model.md §3): |u| ≤ stroke/2, the rod centred straight ahead.
+// The actuator's end stops (model.md §3, §13): u_min ≤ u ≤ u_max. The through-rod axle's are
+// ±stroke/2, the rod centred straight ahead; a trapezoid axle's are the locks, which need not
+// be symmetric (a single cylinder on one knuckle).
 #include <string>
 
 namespace dutycycle {
 
 class EndStops {
  public:
-  explicit EndStops(double stroke_m) : half_stroke_m_(stroke_m / 2.0) {}
-  double half_stroke_m() const { return half_stroke_m_; }
+  /// Symmetric stops ±stroke/2.
+  explicit EndStops(double stroke_m) : u_min_m_(-stroke_m / 2.0), u_max_m_(stroke_m / 2.0), rod_(true) {}
+  /// The stops at the locks of a trapezoid axle (u is then a cylinder travel).
+  EndStops(double u_min_m, double u_max_m) : u_min_m_(u_min_m), u_max_m_(u_max_m), rod_(false) {}
+  /// The +u stop (half the stroke when the stops are symmetric).
+  double half_stroke_m() const { return u_max_m_; }
+  double u_min_m() const { return u_min_m_; }
+  double u_max_m() const { return u_max_m_; }
 
   /// Whether the rod can be at u. A rounding hair past a stop (1e-12 relative, e.g. k/rate at
   /// the last sample of a sweep) is the stop itself; NaN and infinity are not positions.
@@ -19,7 +27,8 @@ class EndStops {
   void require(double u_m) const;
 
  private:
-  double half_stroke_m_;
+  double u_min_m_, u_max_m_;
+  bool rod_;  ///< the through rod's ±stroke/2 (its messages speak of the rod position)
 };
 
 }  // namespace dutycycle

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "dutycycle/kinematics/end_stops.hpp"
 #include "dutycycle/kinematics/hub_kinematics.hpp"
 #include "dutycycle/model/bench.hpp"
 #include "dutycycle/model/trapezoid_linkages.hpp"
@@ -54,8 +55,9 @@ class SteeringAxle {
   virtual ~SteeringAxle() = default;
   virtual LinkageType type() const = 0;
   /// The end stops: u at the left lock (< 0) and at the right lock (> 0).
-  virtual double u_min() const = 0;
-  virtual double u_max() const = 0;
+  virtual const EndStops& end_stops() const = 0;
+  double u_min() const { return end_stops().u_min_m(); }
+  double u_max() const { return end_stops().u_max_m(); }
   /// The state at u; throws Error(data) naming u beyond the end stops (a rounding hair, 1e-12
   /// relative, past a stop is the stop).
   virtual AxleState at(double u_m) const = 0;
@@ -66,8 +68,6 @@ class SteeringAxle {
 
  protected:
   std::vector<CylinderChambers> chambers_;
-  /// The end-stop check shared by the types: u, or the stop it is a rounding hair beyond.
-  double checked_u(double u_m) const;
 };
 
 /// Which chamber of each cylinder the steering unit feeds moving in `direction` (+1: u grows,
@@ -80,6 +80,9 @@ struct FedChambers {
   std::string description;              ///< e.g. "right annulus + left bore"
 };
 FedChambers fed_chambers(const SteeringAxle& axle, const AxleState& state, int direction);
+/// A_fed from the cylinders' travel rates dx_i/du alone (for a model that has its own rates).
+double fed_area_m2(const SteeringAxle& axle, const std::array<double, 2>& dtravel_du, int cylinders,
+                   int direction);
 
 /// The fed line's pressure for the generalised force F (toward +u) while moving in `direction`,
 /// and each cylinder's force along its travel. p < 0 means the load assists the motion.

@@ -13,8 +13,7 @@ class ThroughRodAxle final : public SteeringAxle {
                  const std::string& where = "");
 
   LinkageType type() const override { return LinkageType::through_rod; }
-  double u_min() const override { return -kinematics_.half_stroke(); }
-  double u_max() const override { return kinematics_.half_stroke(); }
+  const EndStops& end_stops() const override { return kinematics_.end_stops(); }
   /// The hubs exactly as AxleKinematics::at gives them; one cylinder, the rod (x = u).
   AxleState at(double u_m) const override;
   double u_from_gamma_R(double gamma_R_rad) const override { return kinematics_.u_from_gamma_R(gamma_R_rad); }

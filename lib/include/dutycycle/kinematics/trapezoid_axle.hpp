@@ -35,8 +35,7 @@ struct TrapezoidPose {
 
 class TrapezoidAxle : public SteeringAxle {
  public:
-  double u_min() const override { return u_min_; }
-  double u_max() const override { return u_max_; }
+  const EndStops& end_stops() const override { return stops_; }
   AxleState at(double u_m) const override;
   double u_from_gamma_R(double gamma_R_rad) const override;
 
@@ -78,7 +77,8 @@ class TrapezoidAxle : public SteeringAxle {
 
   TrackRodClosure closure_;
   double lock_ = 0.0;
-  double gamma_R_min_ = 0.0, gamma_R_max_ = 0.0, u_min_ = 0.0, u_max_ = 0.0;
+  double gamma_R_min_ = 0.0, gamma_R_max_ = 0.0;
+  EndStops stops_{0.0};
   std::string where_;
   std::vector<KnuckleCylinder> cylinders_;
   std::vector<KnuckleCylinderGeometry> geometry_;

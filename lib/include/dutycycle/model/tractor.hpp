@@ -1,6 +1,9 @@
 #pragma once
-// A tractor's front axle from the catalog (paper Table 4.2; linkage of model.md §2–3).
+// A tractor's front axle from the catalog (paper Table 4.2; linkage of model.md §2–3, §13).
+#include <optional>
 #include <string>
+
+#include "dutycycle/model/trapezoid_linkages.hpp"
 
 namespace dutycycle {
 
@@ -25,7 +28,12 @@ struct Tractor {
   Tyre tyre;
   double kingpin_offset_m = 0.0;   ///< e (Eq. 3.17)
   double kingpin_angle_rad = 0.0;  ///< δ (Eq. 3.1, 3.17)
-  SteeringLinkage linkage;
+  /// The catalog's steering_linkage.type (model.md §13); exactly the matching linkage is set.
+  LinkageType linkage_type = LinkageType::through_rod;
+  SteeringLinkage linkage;  ///< through-rod (model.md §3)
+  std::optional<SingleCylinderLinkage> single_cylinder;
+  std::optional<TwinCylinderLinkage> twin_cylinder;
+  std::optional<double> wheelbase_m;  ///< ℓ, for the Ackermann condition (model.md §13)
 };
 
 /// Physical-sense checks beyond the schema; `where` prefixes messages (the catalog file).

@@ -1,7 +1,8 @@
 #pragma once
-// axle-kin's use case: the linkage's kinematics and statics over the bench's stroke, from the
-// closed form (model.md §3–4) or the independent multibody model.
+// axle-kin's use case: the linkage's kinematics and statics between the end stops, from the
+// closed form (model.md §3–4, §13) or the independent multibody model, for any axle type.
 #include <istream>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -22,30 +23,35 @@ struct AxleKinRequest {
 
 class AxleKinRun {
  public:
-  /// Reads and checks the catalogs; Error(data) for a linkage that cannot sweep the stroke.
+  /// Reads and checks the catalogs; Error(data) for a linkage that cannot sweep its stroke.
   explicit AxleKinRun(const AxleKinRequest& request);
 
-  /// `points` rows evenly spaced across the full stroke, both ends included.
+  /// `points` rows evenly spaced between the end stops, both included.
   void write_sweep(int points, TextSink& out);
   /// The largest deviation of each column between the closed form and the multibody model over
   /// that sweep (force relative), and where it occurs.
   void write_comparison(int points, TextSink& out);
+  /// A trapezoid axle's plan view (kinematics/plan_view.hpp) at the left lock, straight ahead
+  /// and the right lock: CSV pose,element,x1_m,y1_m,x2_m,y2_m. Error(data) for a through-rod
+  /// axle, whose catalog does not place its kingpins.
+  void write_plan_view(TextSink& out);
   /// One row per input row: bare values, one per line, or a CSV with `column` (u_m,
   /// wheel_angle_deg or gamma_R_deg); a CSV with M_R_Nm and M_L_Nm gives each row its torques.
   void write_filter(std::istream& in, const std::string& source, const std::string& column, TextSink& out);
 
  private:
-  AxleSample sample(bool multibody, double u, double M_R, double M_L);
+  AxleRow sample(bool multibody, double u, double M_R, double M_L);
   double u_from(const std::string& column, double value, const std::string& where);
+  /// The k-th of `points` positions evenly across [u_min, u_max]; the last is the stop exactly.
+  double sweep_u(int k, int points) const;
 
   AxleKinRequest request_;
   std::string tractor_source_;
   Tractor tractor_;
   Bench bench_;
-  AxleKinematics kinematics_;
+  std::unique_ptr<SteeringAxle> axle_;  ///< the tractor's layout (model.md §13)
   SteeringUnit unit_;
-  MultibodyAxle multibody_;
-  MultibodyAxle::Data multibody_data_;
+  std::unique_ptr<AxleTable> table_;  ///< its closed form and multibody model, row by row
 };
 
 }  // namespace dutycycle

@@ -65,7 +65,7 @@ class DutyCycleRun {
   JsonDocument tractor_document_, bench_document_;
   Tractor tractor_;
   Bench bench_;
-  AxleKinematics kinematics_;
+  std::unique_ptr<SteeringAxle> axle_;  ///< the tractor's layout (model.md §13)
   SteeringUnit unit_;
   ContactReport contact_;
   DutyCycleChain chain_;
