@@ -17,6 +17,7 @@ configure_file(include/dutycycle/core/version.hpp.in
 
 add_library(dutycycle STATIC
   src/core/error.cpp
+  src/core/monotone_inverse.cpp
   src/core/number_format.cpp
   src/core/sha256.cpp
   src/model/bench.cpp

@@ -106,9 +106,27 @@ class Schemas:
         except (jsonschema.exceptions.UnknownType, jsonschema.RefResolutionError) as e:
             raise BrokenSchema("%s cannot be used: %s" % (name, str(e).splitlines()[0])) from None
         for error in found:
-            pointer = "/" + "/".join(str(p) for p in error.absolute_path)
-            out.append("%s: %s" % (pointer, error.message))
+            for e in discriminated(error):
+                pointer = "/" + "/".join(str(p) for p in e.absolute_path)
+                out.append("%s: %s" % (pointer, e.message))
         return out
+
+
+def discriminated(error):
+    """A oneOf over a discriminator (the tractor's steering_linkage.type) reports one error at its
+    object; report instead the errors of the alternatives whose discriminator the document meets,
+    so that a broken linkage of one type is named by its key."""
+    if error.validator != "oneOf" or not error.context:
+        return [error]
+    by_branch = {}
+    for sub in error.context:
+        by_branch.setdefault(sub.schema_path[0], []).append(sub)
+    matching = [errors for errors in by_branch.values()
+                if not any(list(e.relative_path) in ([], ["type"]) and e.validator in ("const", "required")
+                           and ("type" in list(e.relative_path) or "'type'" in e.message) for e in errors)]
+    if len(matching) != 1:
+        return [error]
+    return [e for sub in matching[0] for e in discriminated(sub)]
 
 
 class BrokenSchema(Exception):
@@ -336,13 +354,51 @@ def check_broken_documents(results, schemas, source_dir):
                 edit(tractor, steering_linkage=dict(tractor["steering_linkage"], tie_rod_length_m=0)),
                 "/steering_linkage/tie_rod_length_m")
 
+    must_accept(results, schemas, "a through-rod linkage that names its type", tr,
+                edit(tractor, steering_linkage=dict(tractor["steering_linkage"], type="through-rod")))
+    single = catalog("tractors/t6-180-trapezoid.json")
+    twin = catalog("tractors/t6-180-twin-cylinder.json")
+    sl, tl = single["steering_linkage"], twin["steering_linkage"]
+    must_reject(results, schemas, "a linkage of an unknown type", tr,
+                edit(single, steering_linkage=dict(sl, type="rack-and-pinion")), "/steering_linkage")
+    must_reject(results, schemas, "a single-cylinder linkage with a zero track rod", tr,
+                edit(single, steering_linkage=dict(sl, track_rod_length_m=0)), "/steering_linkage/track_rod_length_m")
+    must_reject(results, schemas, "a single-cylinder linkage without its cylinder", tr,
+                edit(single, steering_linkage={k: v for k, v in sl.items() if k != "cylinder"}), "/steering_linkage")
+    must_reject(results, schemas, "a cylinder on a third side", tr,
+                edit(single, steering_linkage=dict(sl, cylinder=dict(sl["cylinder"], side="front"))),
+                "/steering_linkage/cylinder/side")
+    must_reject(results, schemas, "a cylinder point with three coordinates", tr,
+                edit(single, steering_linkage=dict(sl, cylinder=dict(sl["cylinder"], base_m=[0.1, 0, 0]))),
+                "/steering_linkage/cylinder/base_m")
+    must_reject(results, schemas, "a lock angle of 90 degrees", tr,
+                edit(single, steering_linkage=dict(sl, inner_lock_angle_deg=90)), "/steering_linkage/inner_lock_angle_deg")
+    must_reject(results, schemas, "a twin-cylinder linkage with one cylinder", tr,
+                edit(twin, steering_linkage=dict(tl, cylinders={"right": tl["cylinders"]["right"]})),
+                "/steering_linkage/cylinders")
+    must_reject(results, schemas, "a twin cylinder that names a side", tr,
+                edit(twin, steering_linkage=dict(tl, cylinders=dict(tl["cylinders"], left=dict(
+                    tl["cylinders"]["left"], side="left")))), "/steering_linkage/cylinders/left")
+    must_reject(results, schemas, "a single-cylinder linkage with the through-rod keys", tr,
+                edit(single, steering_linkage=dict(sl, crank_length_m=0.19)), "/steering_linkage")
+    must_reject(results, schemas, "a negative wheelbase", tr, edit(single, wheelbase_m=-2.6), "/wheelbase_m")
+
     be = "bench.schema.json"
     must_reject(results, schemas, "a bench whose valve A works in -u", be,
                 edit(bench, valves=dict(bench["valves"], A=dict(bench["valves"]["A"], direction="-u"))),
                 "/valves/A/direction")
-    must_reject(results, schemas, "a bench with a single-rod cylinder", be,
-                edit(bench, steering_cylinder=dict(bench["steering_cylinder"], through_rod=False)),
-                "/steering_cylinder/through_rod")
+    must_accept(results, schemas, "a bench testing a differential steering cylinder", be,
+                edit(bench, steering_cylinder=dict(bench["steering_cylinder"], through_rod=False)))
+    must_reject(results, schemas, "a differential load cylinder that names no chamber for valve A", be,
+                edit(bench, load_cylinder=dict(bench["load_cylinder"], through_rod=False)), "/load_cylinder")
+    must_reject(results, schemas, "a through-rod load cylinder naming valve A's chamber", be,
+                edit(bench, load_cylinder=dict(bench["load_cylinder"], valve_A_chamber="bore")), "/load_cylinder")
+    must_reject(results, schemas, "a steering cylinder naming a valve chamber", be,
+                edit(bench, steering_cylinder=dict(bench["steering_cylinder"], through_rod=False,
+                                                   valve_A_chamber="bore")), "/steering_cylinder")
+    must_reject(results, schemas, "a load cylinder's chamber that is neither bore nor annulus", be,
+                edit(bench, load_cylinder=dict(bench["load_cylinder"], through_rod=False, valve_A_chamber="rod")),
+                "/load_cylinder/valve_A_chamber")
     must_reject(results, schemas, "a bench above 210 bar", be, edit(bench, pressure_limit_Pa=2.2e7), "/pressure_limit_Pa")
 
     out = "soil-sinkage.schema.json"

@@ -20,24 +20,47 @@ if run_make "$work/a" -j2 > "$work/make-a.log" 2>&1; then ok "make -j2 builds ev
 n_tsv=$(ls "$work/a"/*.tsv 2>/dev/null | wc -l)
 n_tdms=$(ls "$work/a"/*.tdms 2>/dev/null | wc -l)
 n_svg=$(ls "$work/a"/*.svg 2>/dev/null | wc -l)
-# 2 tractors x 4 soils x 2 presets = 16 tables, each as tsv, tdms and svg, plus two figures.
-[ "$n_tsv" -eq 16 ] && [ "$n_tdms" -eq 16 ] && [ "$n_svg" -eq 18 ] && ok "16 tables (tsv, tdms, svg) and 2 figures" \
-  || fail "expected 16 tsv, 16 tdms, 18 svg; found $n_tsv, $n_tdms, $n_svg"
-if run_make "$work/b" -j1 > "$work/make-b.log" 2>&1 && diff -r "$work/a" "$work/b" > "$work/diff.txt"; then
-  ok "a second run from clean (at -j1) gives identical bytes"
+# 4 tractors x 4 soils x 2 presets = 32 tables, each as tsv, tdms and svg, plus Fig. 5.1, Fig. 5.2,
+# the axles figure and the plan views of the two trapezoid tractors.
+[ "$n_tsv" -eq 32 ] && [ "$n_tdms" -eq 32 ] && [ "$n_svg" -eq 37 ] && ok "32 tables (tsv, tdms, svg) and 5 figures" \
+  || fail "expected 32 tsv, 32 tdms, 37 svg; found $n_tsv, $n_tdms, $n_svg"
+# share/doc/axles.md shows the figures as the Makefile makes them from the catalog.
+stale=""
+for f in axles.svg plan-t6-180-trapezoid.svg plan-t6-180-twin-cylinder.svg; do
+  cmp -s "$work/a/$f" "$src/share/doc/axles/$f" || stale="$stale $f"
+done
+[ -z "$stale" ] && ok "share/doc/axles/ holds the figures the Makefile makes" \
+  || fail "share/doc/axles/ is stale:$stale (copy them from make -C share/tables OUT=...)"
+# The second run from clean, at -j1, makes the tables of every tractor on two of the soils (the
+# rigid surface and the softest): the same code paths at half the CI time of the whole catalog.
+mkdir -p "$work/half/soils" "$work/half/share"
+cp -r "$work/catalog/tractors" "$work/half/"
+cp -r "$work/catalog/share/bench" "$work/half/share/"
+cp "$work/catalog/soils/asphalt.json" "$work/catalog/soils/moist-heavy-clay.json" "$work/half/soils/"
+if make -s -C "$src/share/tables" BIN="$bin" CATALOG="$work/half" OUT="$work/b" -j1 tables > "$work/make-b.log" 2>&1; then
+  differ=""
+  for f in "$work/b"/*; do cmp -s "$f" "$work/a/$(basename "$f")" || differ="$differ $(basename "$f")"; done
+  n_b=$(ls "$work/b"/*.tsv | wc -l)
+  if [ -z "$differ" ] && [ "$n_b" -eq 16 ]; then
+    ok "a second run from clean (at -j1) gives identical bytes (16 tables of 2 soils)"
+  else
+    fail "second run differs:$(echo "$differ" | cut -c1-200) ($n_b tables)"
+  fi
 else
-  fail "second run differs: $(head -5 "$work/diff.txt")"
+  fail "second run: $(tail -3 "$work/make-b.log")"
 fi
 if [ -z "$(run_make "$work/a" -n)" ]; then ok "nothing to do when nothing changed"; else fail "make -n is not empty after a full build"; fi
 sleep 1
 touch "$work/catalog/soils/standard-sandy-loam.json"
 run_make "$work/a" -n > "$work/dry.txt" 2>&1
-# Exactly the 4 duty cycles of that soil (2 tractors x 2 presets), their 12 outputs, and
-# Fig. 5.2 (which shows every soil) are remade; nothing of another soil.
+# Exactly the 8 duty cycles of that soil (4 tractors x 2 presets), their 24 outputs, and
+# Fig. 5.2 (which shows every soil) are remade; nothing of another soil (the axles figure shows
+# fertile loam only).
 others=$(grep -E -o '[a-z0-9-]+_(asphalt|fertile-loam|moist-heavy-clay)_(paper|extended)\.(tsv|tdms|svg)\.tmp|-o [^ ]*_(asphalt|fertile-loam|moist-heavy-clay)_[a-z]+\.[a-z.]+' "$work/dry.txt" | head -3)
 remade=$(grep -c -- "--maneuver lock-to-lock" "$work/dry.txt")
-if [ -z "$others" ] && [ "$remade" -eq 4 ] && grep -q "fig5.2.svg" "$work/dry.txt" && ! grep -q "fig5.1.svg" "$work/dry.txt"; then
-  ok "touching one soil rebuilds only its 4 cases and Fig. 5.2"
+if [ -z "$others" ] && [ "$remade" -eq 8 ] && grep -q "fig5.2.svg" "$work/dry.txt" && ! grep -q "fig5.1.svg" "$work/dry.txt" &&
+   ! grep -q "axles.svg" "$work/dry.txt"; then
+  ok "touching one soil rebuilds only its 8 cases and Fig. 5.2"
 else
   fail "after touching standard-sandy-loam: $remade duty cycles remade, others: '$others'"
 fi

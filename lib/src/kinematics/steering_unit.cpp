@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 namespace dutycycle {
 
@@ -24,6 +25,19 @@ SteeringUnit::SteeringUnit(const Bench& bench, const SteeringAxle& axle)
   }
   axle_ = &axle;
   centre_ = axle.at(0.0);
+  // u(θw) per side on 17 nodes from straight ahead to the stop, as the root's start.
+  constexpr int nodes = 17;
+  for (int side : {1, -1}) {
+    std::vector<double> angle(nodes), u(nodes), slope(nodes);
+    const double stop = side > 0 ? u_max_m_ : u_min_m_;
+    for (int k = 0; k < nodes; ++k) {
+      const int j = side > 0 ? k : nodes - 1 - k;  // θw rising along the table
+      u[j] = stop * k / (nodes - 1);
+      angle[j] = wheel_angle_rad(u[j]);
+      slope[j] = metres_per_rad(u[j], side);
+    }
+    guess_[side > 0 ? 0 : 1] = HermiteTable(angle, u, slope);
+  }
 }
 
 double SteeringUnit::metres_per_rad(double u, int side) const {
@@ -41,23 +55,20 @@ double SteeringUnit::wheel_angle_rad(double u) const {
 double SteeringUnit::rod_position_m(double wheel_angle) const {
   if (!axle_) return wheel_angle * metres_per_rad_;
   if (!std::isfinite(wheel_angle)) return wheel_angle;
-  // θw(u) rises monotonically on each side: Newton's method inside a shrinking bracket.
-  const double stop = wheel_angle > 0 ? u_max_m_ : u_min_m_;
+  const int side = wheel_angle > 0 ? 1 : -1;
+  const double stop = side > 0 ? u_max_m_ : u_min_m_;
   const double at_stop = wheel_angle_rad(stop);
   if (std::abs(wheel_angle) >= std::abs(at_stop))
-    return stop + (wheel_angle - at_stop) * metres_per_rad(stop, wheel_angle > 0 ? 1 : -1);
-  double lo = wheel_angle > 0 ? 0.0 : stop, hi = wheel_angle > 0 ? stop : 0.0;
-  double u = wheel_angle / at_stop * stop;
-  for (int i = 0; i < 100; ++i) {
-    const double f = wheel_angle_rad(u) - wheel_angle;
-    if (f == 0.0) return u;
-    (f < 0 ? lo : hi) = u;
-    double next = u - f * metres_per_rad(u, u != 0 ? (u > 0 ? 1 : -1) : (wheel_angle > 0 ? 1 : -1));
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - u) <= 4 * std::numeric_limits<double>::epsilon() * std::abs(stop)) return next;
-    u = next;
-  }
-  return u;
+    return stop + (wheel_angle - at_stop) * metres_per_rad(stop, side);
+  // θw(u) rises on each side: a root from the Hermite table of u(θw), one state of the axle
+  // per step giving θw (from the travels) and its slope (from the fed area).
+  const auto evaluate = [&](double u, double& angle, double& slope) {
+    const AxleState st = axle_->at(u);
+    angle = side * metered_volume_m3(*axle_, centre_, st) / displacement_m3_per_rad_;
+    slope = fed_chambers(*axle_, st, side).fed_area_m2 / displacement_m3_per_rad_;
+  };
+  const double lo = side > 0 ? 0.0 : stop, hi = side > 0 ? stop : 0.0;
+  return solve_rising(evaluate, wheel_angle, lo, hi, guess_[side > 0 ? 0 : 1](wheel_angle), std::abs(stop));
 }
 
 double SteeringUnit::rod_rate(double wheel_rate, double u) const {

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "dutycycle/core/error.hpp"
+#include "dutycycle/core/monotone_inverse.hpp"
 #include "dutycycle/core/units.hpp"
 
 namespace dutycycle {
@@ -230,13 +231,21 @@ TwinCylinderAxle::TwinCylinderAxle(const TwinCylinderLinkage& k, const std::stri
         "bore of one with the annulus of the other) needs one to extend while the other retracts",
         where_, signs_[0] > 0 ? "extend" : "retract"));
   finish();
+  tabulate();
+}
+
+void TwinCylinderAxle::u_and_slope(double gamma_R, double& u, double& du_dgR) const {
+  const double gamma_L = other_angle(Side::right, gamma_R);
+  const KnuckleCylinder::Length R = cylinders_[0].at(gamma_R), L = cylinders_[1].at(gamma_L);
+  u = 0.5 * (signs_[0] * (R.L - cylinders_[0].straight_ahead_length()) +
+             signs_[1] * (L.L - cylinders_[1].straight_ahead_length()));
+  du_dgR = 0.5 * (signs_[0] * R.dL + signs_[1] * L.dL * closure_.derivatives(gamma_R, gamma_L).dgL_dgR);
 }
 
 double TwinCylinderAxle::u_at_gamma_R(double gamma_R) const {
-  const double gamma_L = other_angle(Side::right, gamma_R);
-  const double xR = cylinders_[0].at(gamma_R).L - cylinders_[0].straight_ahead_length();
-  const double xL = cylinders_[1].at(gamma_L).L - cylinders_[1].straight_ahead_length();
-  return 0.5 * (signs_[0] * xR + signs_[1] * xL);
+  double u = 0.0, slope = 0.0;
+  u_and_slope(gamma_R, u, slope);
+  return u;
 }
 
 void TwinCylinderAxle::right_hub_derivatives(double gamma_R, double gamma_L,
@@ -252,25 +261,28 @@ void TwinCylinderAxle::right_hub_derivatives(double gamma_R, double gamma_L,
 
 double TwinCylinderAxle::gamma_R_at(double u) const {
   // u(γR) rises monotonically between the locks (no toggle inside, both travels toward steering
-  // right): Newton's method, kept inside a shrinking bracket by bisection.
-  double lo = gamma_R_min_, hi = gamma_R_max_;
+  // right): a one-dimensional root, started from the Hermite table of γR(u).
+  const double lo = gamma_R_min_, hi = gamma_R_max_;
   if (u <= u_min()) return lo;
   if (u >= u_max()) return hi;
-  double gamma = std::clamp(u / (u_max() - u_min()) * (hi - lo), lo, hi);
-  for (int i = 0; i < 100; ++i) {
-    const double f = u_at_gamma_R(gamma) - u;
-    if (f == 0.0) return gamma;
-    (f < 0 ? lo : hi) = gamma;
-    const double gamma_L = other_angle(Side::right, gamma);
-    double dgR = 0.0, d2gR = 0.0;
-    right_hub_derivatives(gamma, gamma_L, closure_.derivatives(gamma, gamma_L), dgR, d2gR);
-    double next = gamma - f * dgR;  // f/u'(γ), u' = 1/(dγR/du)
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - gamma) <= 4 * std::numeric_limits<double>::epsilon() * (1 + std::abs(gamma)))
-      return next;
-    gamma = next;
+  const double guess = guess_.empty() ? lo + (u - u_min()) / (u_max() - u_min()) * (hi - lo) : guess_(u);
+  return solve_rising([&](double g, double& v, double& slope) { u_and_slope(g, v, slope); }, u, lo, hi, guess,
+                      hi - lo);
+}
+
+void TwinCylinderAxle::tabulate() {
+  // 33 nodes across the stroke: the cubic's error, ~(du)^4 times the fourth derivative over 384,
+  // is far inside the bracket, so Newton's method needs one or two steps.
+  constexpr int nodes = 33;
+  std::vector<double> u(nodes), gamma(nodes), slope(nodes);
+  for (int k = 0; k < nodes; ++k) {
+    u[k] = k == nodes - 1 ? u_max() : u_min() + (u_max() - u_min()) * k / (nodes - 1);
+    gamma[k] = gamma_R_at(u[k]);
+    double v = 0.0, du = 0.0;
+    u_and_slope(gamma[k], v, du);
+    slope[k] = 1.0 / du;
   }
-  return gamma;
+  guess_ = HermiteTable(u, gamma, slope);
 }
 
 }  // namespace dutycycle

@@ -7,6 +7,7 @@
 //    cylinder this map has a kink at straight ahead (bore one way, annulus the other). It is
 //    exact while the axle moves away from straight ahead; moving back, a real unit feeds the
 //    other line and the wheel's position relative to the hubs drifts (model.md §13).
+#include "dutycycle/core/monotone_inverse.hpp"
 #include "dutycycle/kinematics/steering_axle.hpp"
 #include "dutycycle/model/bench.hpp"
 
@@ -38,6 +39,7 @@ class SteeringUnit {
   double u_min_m_ = 0.0, u_max_m_ = 0.0;
   const SteeringAxle* axle_ = nullptr;  ///< set for a trapezoid axle: the map is the oil's
   AxleState centre_;
+  HermiteTable guess_[2];  ///< u(θw) toward +u and toward −u, the inverse's start
 };
 
 }  // namespace dutycycle

@@ -19,6 +19,7 @@
 #include <memory>
 #include <string>
 
+#include "dutycycle/core/monotone_inverse.hpp"
 #include "dutycycle/kinematics/knuckle_cylinder.hpp"
 #include "dutycycle/kinematics/steering_axle.hpp"
 #include "dutycycle/kinematics/track_rod_closure.hpp"
@@ -106,6 +107,9 @@ class TwinCylinderAxle final : public TrapezoidAxle {
   double u_at_gamma_R(double gamma_R_rad) const override;
 
  private:
+  void u_and_slope(double gamma_R, double& u, double& du_dgR) const;
+  void tabulate();
+  HermiteTable guess_;  ///< γR(u), the root's start
   double gamma_R_at(double u_m) const override;
   void right_hub_derivatives(double gamma_R, double gamma_L, const TrackRodClosure::Derivatives& g,
                              double& dgR, double& d2gR) const override;
