@@ -26,6 +26,9 @@ add_test(NAME cli.axle_kin
                  --bin-dir "$<TARGET_FILE_DIR:axle-kin>" --tool axle-kin --specials none
                  --source-dir "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_CURRENT_SOURCE_DIR}/cli/axle_kin_cases.json")
+add_test(NAME cli.axle_kin_trapezoid_reference
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_trapezoid_reference.py"
+                 --bin-dir "$<TARGET_FILE_DIR:axle-kin>" --source-dir "${PROJECT_SOURCE_DIR}")
 add_test(NAME cli.dutycycle_gen
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_cases.py"
                  --bin-dir "$<TARGET_FILE_DIR:dutycycle-gen>" --tool dutycycle-gen --specials none

@@ -126,6 +126,10 @@ class TrapezoidTable final : public AxleTable {
   double multibody_u_from_gamma_R(double gamma_R) override {
     const auto f = [&](double u) { return multibody_.solve(workspace_, u, 0, 0).gamma_R_rad - gamma_R; };
     const double lo = axle_.u_min(), hi = axle_.u_max(), f_lo = f(lo), f_hi = f(hi);
+    // A value printed to 1e-9 degree and read back is still the end stop (as the closed form).
+    constexpr double slack = 1e-9 * units::rad_per_deg;
+    if (std::abs(f_hi) <= slack) return hi;
+    if (std::abs(f_lo) <= slack) return lo;
     if (f_lo * f_hi > 0)
       throw_data(
           fmt::format("right hub angle {:.6f} deg is outside the lock range", units::rad_to_deg(gamma_R)));

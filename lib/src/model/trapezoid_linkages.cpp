@@ -64,8 +64,8 @@ void check_trapezoid(const SteeringTrapezoid& t, const std::string& where) {
         where, key, t.track_rod_length_m, joined));
   const double lock_deg = units::rad_to_deg(t.inner_lock_angle_rad);
   if (!(lock_deg > 0 && lock_deg < 90))
-    throw_data(fmt::format("{}: {}/inner_lock_angle_deg = {:.10g}: expected 0 < lock < 90 degrees", where, key,
-                           lock_deg));
+    throw_data(fmt::format("{}: {}/inner_lock_angle_deg = {:.10g}: expected 0 < lock < 90 degrees", where,
+                           key, lock_deg));
 }
 
 void check_knuckle_cylinder(const KnuckleCylinderGeometry& c, const PlanPoint& kingpin,
