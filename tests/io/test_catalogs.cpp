@@ -95,6 +95,49 @@ TEST_CASE("shipped tractors and bench load", "[catalog][tractor][bench]") {
   CHECK(bench.valve_B.direction == "-u");
 }
 
+TEST_CASE("the trapezoid tractors and the differential bench load as their JSON says", "[catalog][axles]") {
+  const Tractor through = load_tractor(data_dir + "/tractors/t6-180.json");
+  CHECK(through.linkage_type == LinkageType::through_rod);  // no type: the default
+  CHECK_FALSE(through.single_cylinder);
+  CHECK_FALSE(through.wheelbase_m);
+  const Tractor single = load_tractor(data_dir + "/tractors/t6-180-trapezoid.json");
+  REQUIRE(single.linkage_type == LinkageType::single_cylinder);
+  REQUIRE(single.single_cylinder);
+  CHECK_FALSE(single.twin_cylinder);
+  const SingleCylinderLinkage& k = *single.single_cylinder;
+  CHECK(k.representative);
+  CHECK(k.trapezoid.kingpin_R.x_m == 0.725);
+  CHECK(k.trapezoid.kingpin_L.x_m == -0.725);
+  CHECK(k.trapezoid.arm_R.y_m == -0.193);
+  CHECK(k.trapezoid.track_rod_length_m == 1.344);
+  CHECK(k.trapezoid.inner_lock_angle_rad == 50 * deg);  // the same product of two doubles
+  CHECK(k.cylinder_side == Side::right);
+  CHECK(k.cylinder.cylinder.bore_m == 0.070);
+  CHECK(k.cylinder.cylinder.rod_m == 0.040);
+  CHECK_FALSE(k.cylinder.cylinder.through_rod);
+  CHECK(k.cylinder.retracted_length_m == 0.430);
+  CHECK(k.cylinder.base.x_m == 0.155);
+  CHECK(k.cylinder.rod_end.y_m == -0.145);
+  CHECK(*single.wheelbase_m == 2.64);
+  const Tractor twin = load_tractor(data_dir + "/tractors/t6-180-twin-cylinder.json");
+  REQUIRE(twin.linkage_type == LinkageType::twin_cylinder);
+  CHECK(twin.twin_cylinder->cylinder_R.base.x_m == 0.155);
+  CHECK(twin.twin_cylinder->cylinder_L.base.x_m == -0.155);
+  CHECK(twin.twin_cylinder->cylinder_L.cylinder.bore_m == 0.050);
+
+  const Bench bench = load_bench(data_dir + "/share/bench/differential-platform.json");
+  CHECK_FALSE(bench.load_cylinder.through_rod);
+  CHECK(bench.valve_A_chamber == Chamber::annulus);
+  // π/4·(0.070² − 0.040²) = 2591.8 mm² toward +u (valve A), π/4·0.070² = 3848.5 mm² toward −u.
+  CHECK_THAT(bench.load_area_m2(+1) * 1e6, Catch::Matchers::WithinAbs(2591.81393921158, 1e-9));
+  CHECK_THAT(bench.load_area_m2(-1) * 1e6, Catch::Matchers::WithinAbs(3848.45100064750, 1e-9));
+  CHECK(std::string(bench.load_chamber(+1)) == "annulus");
+  CHECK(std::string(bench.load_chamber(-1)) == "bore");
+  const Bench paper = load_bench(data_dir + "/share/bench/paper-platform.json");
+  CHECK(paper.load_area_m2(+1) == paper.load_cylinder.annulus_area_m2());  // bit for bit
+  CHECK(paper.load_area_m2(-1) == paper.load_cylinder.annulus_area_m2());
+}
+
 TEST_CASE("bad soil catalogs name the file and the JSON pointer", "[catalog][errors]") {
   const std::string fl = read(data_dir + "/soils/fertile-loam.json");
   const std::string asphalt = read(data_dir + "/soils/asphalt.json");
