@@ -65,7 +65,9 @@ include(GNUInstallDirs)
 install(TARGETS soil-sinkage axle-kin dutycycle-gen lut-export RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY soils tractors schemas DESTINATION ${CMAKE_INSTALL_DATADIR}/dutycycle)
 install(DIRECTORY share/bench DESTINATION ${CMAKE_INSTALL_DATADIR}/dutycycle)
-install(FILES README.md share/doc/model.md share/doc/architecture.md share/doc/bench-operator.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md share/doc/model.md share/doc/architecture.md share/doc/bench-operator.md share/doc/axles.md
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY share/doc/axles DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # Manual pages from each tool's --help and --version (help2man, Debian package help2man).
 find_program(HELP2MAN help2man)

@@ -19,7 +19,11 @@ constexpr const char* description =
     "Duty cycle of the steering cylinder for a steering manoeuvre: at every sample the steering-\n"
     "wheel angle becomes the rod position (clamped at the end stops), the hub angles and rates, the\n"
     "hub torque per wheel from the contact model, the actuator force, and the load generator's\n"
-    "set-point, active valve and limit flags (share/doc/model.md sections 0, 6, 7).\n\n"
+    "set-point, active valve and limit flags (share/doc/model.md sections 0, 6, 7). Any axle of the\n"
+    "library (section 13, the tractor's steering_linkage.type): for a trapezoid u is the cylinder's\n"
+    "travel toward steering right (the twins' mean), the stops are the locks, and the steering\n"
+    "wheel meters its oil into the chambers that grow (a differential cylinder's bore one way, its\n"
+    "annulus the other); each direction's set-point uses the load cylinder's area for it.\n\n"
     "The contact comes from soil-sinkage's JSON (--contact FILE, or - for stdin) or is computed\n"
     "directly from --soil and --tractor with the same options as soil-sinkage; both give identical\n"
     "bytes. Output: CSV, preceded by '#' lines with the provenance (one JSON object).\n\n"
@@ -40,9 +44,11 @@ void add_options(CLI::App& app, Options& o) {
   ManeuverSpec& m = r.maneuver;
   app.add_option("--contact", o.contact, "soil-sinkage JSON result: a file, or - for stdin");
   app.add_option("--soil", r.soil, "Soil catalog, to compute the contact directly (file or id)");
-  app.add_option("--tractor", r.tractor, "Tractor catalog (linkage, and the contact's tractor)")
+  app.add_option("--tractor", r.tractor, "Tractor catalog (linkage of any type, and the contact's tractor)")
       ->capture_default_str();
-  app.add_option("--bench", r.bench, "Bench catalog (steering unit, cylinders, pressure limit)")
+  app.add_option("--bench", r.bench,
+                 "Bench catalog (steering unit, cylinders, pressure limit; a differential load cylinder's "
+                 "chamber per valve)")
       ->capture_default_str();
   add_contact_options(app, o.contact_options);
   app.add_option("--maneuver", m.kind, "lock-to-lock, sine, ramp-hold, or file (a t_s,wheel_angle_deg log)")

@@ -17,7 +17,9 @@ namespace {
 constexpr const char* description =
     "Look-up tables for the bench's DAQ from a duty cycle (dutycycle-gen's CSV on stdin or --input):\n"
     "per point of an evenly spaced index, the resisting force while the rod moves toward +u and\n"
-    "toward -u, and the set-points of the valve active in each direction (A for +u, B for -u).\n"
+    "toward -u, and the set-points of the valve active in each direction (A for +u, B for -u), each\n"
+    "on the load cylinder's chamber for that direction (a differential one's differ: the sidecar's\n"
+    "bench.load_chambers names them; share/doc/model.md sections 7 and 13).\n"
     "Passive-limited points (the model asks the generator to assist) are set to 0 and flagged;\n"
     "set-points above the bench's limit are clamped and flagged; both are summarised on stderr.\n"
     "tsv (default) and csv tables get a provenance sidecar <file>.json next to them with -o.\n"
@@ -51,7 +53,7 @@ void add_options(CLI::App& app, Options& o) {
   points->excludes(tolerance);
   add_number_option(app, "--from", r.from, "Grid start, index units (default: where both directions begin)");
   add_number_option(app, "--to", r.to, "Grid end, index units (default: where both directions end)");
-  app.add_option("--bench", r.bench, "Bench catalog: load-cylinder area and pressure limit")
+  app.add_option("--bench", r.bench, "Bench catalog: load-cylinder areas per direction and pressure limit")
       ->capture_default_str();
   app.add_option("--tractor", r.tractor,
                  "Tractor catalog (only for --constant-pressure with --index hub-angle)")
