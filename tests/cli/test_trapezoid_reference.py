@@ -133,9 +133,14 @@ def main():
     for tractor_id in ("t6-180-trapezoid", "t6-180-twin-cylinder"):
         path = os.path.join(args.source_dir, "tractors", tractor_id + ".json")
         ref = Reference(json.load(open(path)), bench)
-        out = subprocess.run([os.path.join(args.bin_dir, "axle-kin"), "--tractor", path, "--points", "9",
-                              "--hub-torque-Nm", "1000"], capture_output=True, text=True, check=True).stdout
-        lines = out.strip().split("\n")
+        name = "%s: every column of the sweep equals the 40-digit reference" % tractor_id
+        run = subprocess.run([os.path.join(args.bin_dir, "axle-kin"), "--tractor", path, "--points", "9",
+                              "--hub-torque-Nm", "1000"], capture_output=True, text=True)
+        lines = run.stdout.strip().split("\n")
+        if run.returncode != 0 or len(lines) != 10 or any(x in run.stdout for x in ("nan", "inf")):
+            failed += 1
+            print("FAIL %s: axle-kin exit %d, %d lines: %s" % (name, run.returncode, len(lines), run.stderr.strip()))
+            continue
         header = lines[0].split(",")
         problems = []
         # The stops: the inner wheel at the lock on each side.
@@ -161,7 +166,6 @@ def main():
                     bad = abs(got - want) > 1e-8 * max(abs(want), mp.mpf(1e-300)) + (1e-12 if want == 0 else 0)
                 if bad:
                     problems.append("u = %s: %s = %s, reference %s" % (values[0], name, got, mp.nstr(want, 15)))
-        name = "%s: every column of the sweep equals the 40-digit reference" % tractor_id
         if problems:
             failed += 1
             print("FAIL %s: %s" % (name, "; ".join(problems[:5])))

@@ -108,7 +108,9 @@ TEST_CASE("the trapezoid tractors and the differential bench load as their JSON 
   CHECK(k.representative);
   CHECK(k.trapezoid.kingpin_R.x_m == 0.725);
   CHECK(k.trapezoid.kingpin_L.x_m == -0.725);
+  CHECK(k.trapezoid.arm_R.x_m == 0.672);
   CHECK(k.trapezoid.arm_R.y_m == -0.193);
+  CHECK(k.trapezoid.arm_L.x_m == -0.672);
   CHECK(k.trapezoid.track_rod_length_m == 1.344);
   CHECK(k.trapezoid.inner_lock_angle_rad == 50 * deg);  // the same product of two doubles
   CHECK(k.cylinder_side == Side::right);
