@@ -21,6 +21,12 @@ BENCH    := $(CATALOG)/share/bench/paper-platform.json
 # describes it (share/doc/model.md section 13); every other tractor on the paper's platform.
 BENCH_t6-180-trapezoid := $(CATALOG)/share/bench/differential-platform.json
 bench_of = $(or $(BENCH_$(1)),$(BENCH))
+# Lock to lock at 180 deg/s of steering wheel sweeps the paper's axle (3.78 turns) in 7.6 s. The
+# trapezoids need about 8 turns: at 360 deg/s their sweep takes about as long (and the tables,
+# which depend on the direction of motion, not its speed, come out the same at half the samples).
+RATE_t6-180-trapezoid     := 360
+RATE_t6-180-twin-cylinder := 360
+rate_of = $(or $(RATE_$(1)),180)
 TRACTORS := $(sort $(basename $(notdir $(wildcard $(CATALOG)/tractors/*.json))))
 SOILS    := $(sort $(basename $(notdir $(wildcard $(CATALOG)/soils/*.json))))
 PRESETS  := paper extended
@@ -52,7 +58,8 @@ $(OUT):
 define CASE
 $(OUT)/$(1)_$(2)_$(3).dc.csv: $(CATALOG)/tractors/$(1).json $(CATALOG)/soils/$(2).json $(call bench_of,$(1)) $(DUTYCYCLE_GEN) | $(OUT)
 	$(DUTYCYCLE_GEN) --soil $(CATALOG)/soils/$(2).json --tractor $(CATALOG)/tractors/$(1).json \
-	  --bench $(call bench_of,$(1)) --model $(3) --maneuver lock-to-lock --return -o $$@
+	  --bench $(call bench_of,$(1)) --model $(3) --maneuver lock-to-lock --return \
+	  --wheel-rate-deg-per-s $(call rate_of,$(1)) -o $$@
 $(OUT)/$(1)_$(2)_$(3).tsv: $(OUT)/$(1)_$(2)_$(3).dc.csv $(call bench_of,$(1)) $(LUT_EXPORT)
 	$(LUT_EXPORT) --input $$< --bench $(call bench_of,$(1)) --format tsv -o $$@ 2> $$@.summary.txt
 $(OUT)/$(1)_$(2)_$(3).tdms: $(OUT)/$(1)_$(2)_$(3).dc.csv $(call bench_of,$(1)) $(LUT_EXPORT)

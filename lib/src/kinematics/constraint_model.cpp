@@ -199,7 +199,10 @@ bool march(const ConstraintModel& model, ConstraintWorkspace& ws, double from, d
 }  // namespace
 
 void solve_positions(const ConstraintModel& model, ConstraintWorkspace& ws, double u) {
-  if (!std::isfinite(u)) throw_data(fmt::format("multibody linkage: driver value u = {} is not finite", u));
+  // Ten metres is beyond any axle's stroke, and keeps the number of 5 mm steps small.
+  if (!(std::abs(u) <= 10.0))
+    throw_data(
+        fmt::format("multibody linkage: driver value u = {} m is not a position of a steering actuator", u));
   const double from = ws.u;
   ws.u = u;
   if (march(model, ws, from, u)) return;
