@@ -1,6 +1,7 @@
 # Every table of the catalogs: for each tractor x soil x preset, the duty cycle (lock to lock and
 # back at 1 kHz), its look-up table as tsv (+ provenance sidecar) and tdms, and the table's plot;
-# plus the paper's Fig. 5.1 and Fig. 5.2.
+# plus the paper's Fig. 5.1 and Fig. 5.2, the flexible tyre across the inflation pressure, and the
+# library of axles (the T6.180's three layouts, each trapezoid in plan view).
 #
 #   make -C share/tables -j2                      # with the tools of build/apps
 #   make -C share/tables BIN=/usr/local/bin       # with installed tools
@@ -30,6 +31,9 @@ rate_of = $(or $(RATE_$(1)),180)
 TRACTORS := $(sort $(basename $(notdir $(wildcard $(CATALOG)/tractors/*.json))))
 SOILS    := $(sort $(basename $(notdir $(wildcard $(CATALOG)/soils/*.json))))
 PRESETS  := paper extended
+# The paper's two tractors, which Fig. 5.2 and the inflation figure show (the axle variants of
+# the T6.180 carry its load and tyre, so their sweeps would be the T6.180's).
+PAPER_TRACTORS := t4-75-4rm t6-180
 
 SOIL_SINKAGE  := $(BIN)/soil-sinkage
 DUTYCYCLE_GEN := $(BIN)/dutycycle-gen
@@ -49,7 +53,8 @@ CASES := $(foreach t,$(TRACTORS),$(foreach s,$(SOILS),$(foreach p,$(PRESETS),$(t
 
 all: tables figures
 tables: $(foreach c,$(CASES),$(OUT)/$(c).tsv $(OUT)/$(c).tdms $(OUT)/$(c).svg)
-figures: $(OUT)/fig5.1.svg $(OUT)/fig5.2.svg $(OUT)/axles.svg $(foreach t,$(TRAPEZOIDS),$(OUT)/plan-$(t).svg)
+figures: $(OUT)/fig5.1.svg $(OUT)/fig5.2.svg $(OUT)/inflation.svg $(OUT)/axles.svg \
+  $(foreach t,$(TRAPEZOIDS),$(OUT)/plan-$(t).svg)
 
 $(OUT):
 	mkdir -p $@
@@ -84,7 +89,7 @@ $(OUT)/fig5.1.svg: $(FIG51) $(OUT)/fig5.1.multibody.csv $(PLOTS)/fig51.gp
 	$(GNUPLOT) -e "dutycycle='$(FIG51)'; multibody='$(OUT)/fig5.1.multibody.csv'; dt=0.001; output='$@.tmp'" $(PLOTS)/fig51.gp
 	mv $@.tmp $@
 
-$(OUT)/fig5.2.svg: $(foreach t,$(TRACTORS),$(foreach s,$(SOILS),$(OUT)/$(t)_$(s)_paper.dc.csv)) $(PLOTS)/fig52.gp
+$(OUT)/fig5.2.svg: $(foreach t,$(PAPER_TRACTORS),$(foreach s,$(SOILS),$(OUT)/$(t)_$(s)_paper.dc.csv)) $(PLOTS)/fig52.gp
 	$(GNUPLOT) -e "dir='$(OUT)'; output='$@.tmp'" $(PLOTS)/fig52.gp
 	mv $@.tmp $@
 
@@ -96,6 +101,27 @@ $(OUT)/plan-%.csv: $(CATALOG)/tractors/%.json $(AXLE_KIN) | $(OUT)
 	$(AXLE_KIN) --tractor $< --plan-view -o $@
 $(OUT)/plan-%.svg: $(OUT)/plan-%.csv $(PLOTS)/plan_view.gp
 	$(GNUPLOT) -e "segments='$<'; output='$@.tmp'; name='$*'" $(PLOTS)/plan_view.gp
+	mv $@.tmp $@
+
+# The flexible tyre across the inflation pressure (share/doc/model.md section 11): each tractor x
+# soil x preset swept from 0.8 to 2.4 bar through soil-sinkage's filter mode (the input column
+# pasted in front of the result), and one figure of torque and sinkage with the mode switch. The
+# paper's two tractors only.
+INFLATION_IN := $(OUT)/inflation.in.csv
+$(INFLATION_IN): | $(OUT)
+	awk 'BEGIN { print "inflation_pressure_Pa"; for (i = 0; i <= 80; i++) print 80000 + 2000 * i }' > $@.tmp
+	mv $@.tmp $@
+define INFLATION
+$(OUT)/inflation_$(1)_$(2)_$(3).csv: $(INFLATION_IN) $(CATALOG)/tractors/$(1).json $(CATALOG)/soils/$(2).json $(SOIL_SINKAGE)
+	$(SOIL_SINKAGE) --soil $(CATALOG)/soils/$(2).json --tractor $(CATALOG)/tractors/$(1).json --model $(3) \
+	  --from $$< -o $$@.out.tmp
+	paste -d, $$< $$@.out.tmp > $$@.tmp
+	rm $$@.out.tmp
+	mv $$@.tmp $$@
+endef
+$(foreach t,$(PAPER_TRACTORS),$(foreach s,$(SOILS),$(foreach p,$(PRESETS),$(eval $(call INFLATION,$(t),$(s),$(p))))))
+$(OUT)/inflation.svg: $(foreach t,$(PAPER_TRACTORS),$(foreach s,$(SOILS),$(foreach p,$(PRESETS),$(OUT)/inflation_$(t)_$(s)_$(p).csv))) $(PLOTS)/inflation.gp
+	$(GNUPLOT) -e "dir='$(OUT)'; output='$@.tmp'" $(PLOTS)/inflation.gp
 	mv $@.tmp $@
 
 clean:

@@ -48,6 +48,9 @@ class DutyCycleChain {
   /// force and the set-point at rod position u, moving at u̇.
   DutyCycleSample at_rod(double t_s, double wheel_angle_rad, double u_m, double u_dot, bool clamped) const;
 
+  const SteeringAxle& axle() const { return axle_; }
+  const SteeringUnit& steering_unit() const { return unit_; }
+
  private:
   const SteeringAxle& axle_;
   const SteeringUnit& unit_;
