@@ -124,3 +124,7 @@ endforeach()
 add_test(NAME cli.pipes_and_locale
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pipes_and_locale.py"
                  --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>" --source-dir "${PROJECT_SOURCE_DIR}")
+
+# Tests that read only the source tree (no compiled code): the sanitizer build's run skips them
+# (.ci/run, `ctest -LE source-only`), since instrumenting the tools cannot change their result.
+set_tests_properties(structure.layers structure.format reference.selftest PROPERTIES LABELS source-only)

@@ -13,6 +13,7 @@
 #include "dutycycle/model/bench.hpp"
 #include "dutycycle/model/soil.hpp"
 #include "dutycycle/model/tractor.hpp"
+#include "support/scratch_dir.hpp"
 #include "terramechanics/reference_catalog.hpp"
 
 using namespace dutycycle;
@@ -30,8 +31,7 @@ std::string read(const std::string& path) {
 
 /// Writes `text` to a scratch file and returns its path.
 std::string scratch(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "dutycycle-test-catalogs";
-  std::filesystem::create_directories(dir);
+  const auto dir = dutycycle::test::scratch_dir("dutycycle-test-catalogs", /*fresh=*/false);
   const auto path = (dir / name).string();
   std::ofstream(path) << text;
   return path;

@@ -5,6 +5,7 @@
 
 #include "dutycycle/core/error.hpp"
 #include "dutycycle/io/output_file.hpp"
+#include "support/scratch_dir.hpp"
 
 using namespace dutycycle;
 namespace fs = std::filesystem;
@@ -20,9 +21,7 @@ std::size_t entries(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE("atomic output: all or nothing", "[output]") {
-  const fs::path dir = fs::temp_directory_path() / "dutycycle-test-output";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = dutycycle::test::scratch_dir("dutycycle-test-output");
   const fs::path target = dir / "table.tsv";
   std::ofstream(target) << "old";
 

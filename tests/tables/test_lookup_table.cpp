@@ -19,6 +19,7 @@
 #include "dutycycle_apps/tool_runner.hpp"
 #include "dutycycle_apps/tools.hpp"
 #include "support/independent_chain.hpp"
+#include "support/scratch_dir.hpp"
 
 using namespace dutycycle;
 using Catch::Matchers::WithinAbs;
@@ -50,9 +51,7 @@ TEST_CASE("Fig. 5.1 table: every grid point is the model at that position, per d
       {"--soil", data_dir + "/soils/fertile-loam.json", "--tractor", data_dir + "/tractors/t4-75-4rm.json",
        "--bench", data_dir + "/share/bench/paper-platform.json", "--maneuver", "lock-to-lock", "--return"},
       "");
-  const fs::path dir = fs::temp_directory_path() / "dutycycle-test-lut";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = dutycycle::test::scratch_dir("dutycycle-test-lut");
   const std::string table_path = (dir / "fig51.tsv").string();
   run_tool_text(apps::lut_export,
                 {"--bench", data_dir + "/share/bench/paper-platform.json", "-o", table_path}, duty_cycle);
