@@ -125,6 +125,10 @@ add_test(NAME cli.pipes_and_locale
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pipes_and_locale.py"
                  --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>" --source-dir "${PROJECT_SOURCE_DIR}")
 
-# Tests that read only the source tree (no compiled code): the sanitizer build's run skips them
-# (.ci/run, `ctest -LE source-only`), since instrumenting the tools cannot change their result.
+# The sanitizer build's run (.ci/run: `ctest -LE 'source-only|makefile'`) skips the tests that read
+# only the source tree (no compiled code: instrumenting the tools cannot change their result)
+# and the table Makefile's test (its dependency graph and the catalog's reproducibility; the
+# tools it runs are exercised case by case by the CLI and unit tests of that build, and under
+# instrumentation it alone took longer than the rest of that run).
 set_tests_properties(structure.layers structure.format reference.selftest PROPERTIES LABELS source-only)
+set_tests_properties(tables.makefile PROPERTIES LABELS makefile)
