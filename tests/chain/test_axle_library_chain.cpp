@@ -24,6 +24,7 @@
 #include "dutycycle/usecases/contact_case.hpp"
 #include "dutycycle_apps/tool_runner.hpp"
 #include "dutycycle_apps/tools.hpp"
+#include "support/scratch_dir.hpp"
 
 using namespace dutycycle;
 using Catch::Matchers::WithinAbs;
@@ -196,9 +197,7 @@ TEST_CASE("dutycycle-gen and lut-export for the differential single-cylinder axl
                     data_dir + "/tractors/t6-180-trapezoid.json", "--bench", bench, "--maneuver",
                     "lock-to-lock", "--return"},
                    none, duty, err) == 0);
-  const fs::path dir = fs::temp_directory_path() / "dutycycle-test-axles-lut";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::scratch_dir("dutycycle-test-axles-lut");
   const std::string table = (dir / "t.tsv").string();
   std::istringstream in(duty.str());
   std::ostringstream out;
