@@ -3,7 +3,8 @@
 
 Usage: test_flexible_tyre_pipeline.py --bin-dir DIR --source-dir SRC
 
-For every tractor x surface of the catalogs and both presets, at --inflation-bar 1.0:
+For every tractor x surface of the catalogs and both presets, at --inflation-bar 1.0 (the
+T6.180's axle variants on asphalt and fertile loam only: their tyre and contact are the T6.180's):
   * soil-sinkage reports the tyre mode; its JSON piped into dutycycle-gen --contact - gives the
     same bytes as dutycycle-gen computing the contact itself with the same options;
   * the duty cycle's provenance carries the tyre model, the pressures and the mode, and so does
@@ -126,7 +127,11 @@ def main():
     modes = {}
     with tempfile.TemporaryDirectory() as tmp:
         for tractor in names("tractors"):
-            for soil in names("soils"):
+            # The T6.180's axle variants (model.md section 13) carry its tyre and load, so their
+            # contact is the T6.180's: two surfaces (the tyre flattens on both at 1.0 bar with the
+            # paper preset) cover their chain at half the time (the sanitizer run has this test).
+            paper_tractor = tractor in ("t4-75-4rm", "t6-180")
+            for soil in names("soils") if paper_tractor else ["asphalt", "fertile-loam"]:
                 for preset in ("paper", "extended"):
                     problems, mode = check_case(ctx, tmp, tractor, soil, preset)
                     modes[(tractor, soil, preset)] = mode
