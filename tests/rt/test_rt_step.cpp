@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -56,7 +57,7 @@ std::vector<RtInput> sweep(double lock_deg) {
 
 double lock_deg(const RtStep& step) {
   const DutyCycleChain& chain = step.run().chain();
-  return units::rad_to_deg(chain.steering_unit().wheel_angle_rad(chain.kinematics().half_stroke()));
+  return units::rad_to_deg(chain.steering_unit().wheel_angle_rad(chain.axle().u_max()));
 }
 
 bool same_bits(const RtOutput& a, const RtOutput& b) {
@@ -160,12 +161,71 @@ TEST_CASE("rt step: a rod position gives what the wheel angle that puts the rod 
     CHECK(r.status == w.status);
   }
   // Beyond a stop a measured rod position is impossible: an input error, not a clamp.
-  const double half = by_rod.run().chain().kinematics().half_stroke();
+  const double half = by_rod.run().chain().axle().u_max();
   const RtOutput beyond = by_rod.step({2.0, half * 1.001, RtInputKind::rod_position_m, 0.0});
   CHECK(beyond.status == (rt_status::input_error | rt_status::not_integrated));
   const RtOutput at_stop = by_rod.step({2.001, half, RtInputKind::rod_position_m, 0.0});
   CHECK(at_stop.status == 0);
   CHECK(at_stop.u_m == half);
+}
+
+TEST_CASE("rt step: the trapezoid axles through the same step, each valve on its own chamber",
+          "[rt][axles]") {
+  // model.md §12, §13: the step is the chain's for any axle of the library. The single cylinder
+  // on the differential bench (valve A on the load cylinder's annulus, B on its bore), the twin
+  // pair on the paper's platform; wheel input and rod input alike.
+  for (const auto& [tractor, bench_id] : {std::pair{"t6-180-trapezoid", "differential-platform"},
+                                          std::pair{"t6-180-twin-cylinder", "paper-platform"}}) {
+    DutyCycleRequest r = request(ModelPreset::paper, data_dir + "/share/bench/" + bench_id + ".json");
+    r.tractor = data_dir + "/tractors/" + tractor + ".json";
+    RtStep step(r), by_rod(r);
+    const DutyCycleRun run(r);
+    DutyCycleStream stream(run.chain());
+    const Bench bench = load_bench(r.bench);
+    const DutyCycleChain& chain = step.run().chain();
+    const SteeringUnit& unit = chain.steering_unit();
+    // The locks' wheel angles differ in size for a single cylinder (model.md §13): sweep past both.
+    const double lock = units::rad_to_deg(
+        std::max(unit.wheel_angle_rad(chain.axle().u_max()), -unit.wheel_angle_rad(chain.axle().u_min())));
+    int valves_A = 0, valves_B = 0, clamped = 0;
+    for (const RtInput& in : sweep(lock)) {
+      const RtOutput out = step.step(in);
+      const DutyCycleSample s = stream.step(in.t_s, units::deg_to_rad(in.value));
+      CHECK_THAT(out.force_N, WithinRel(s.force_N, 1e-12) || WithinAbs(s.force_N, 1e-12));
+      CHECK_THAT(out.u_m, WithinAbs(s.u_m, 1e-15));
+      CHECK_THAT(out.gamma_L_deg, WithinAbs(s.gamma_L_deg, 1e-12));
+      CHECK(out.valve == s.set_point.valve);
+      CHECK(((out.status & rt_status::end_stop_clamp) != 0) == s.clamped);
+      const bool limited = out.status & (rt_status::passive_limited | rt_status::bench_limited);
+      // Δp·A of that valve's chamber is the resisting force (model.md §7, §13), the area taken
+      // from the bench here, not through load_set_point.
+      if (out.valve == Valve::A) {
+        ++valves_A;
+        if (!limited)
+          CHECK_THAT(units::bar_to_Pa(out.p_A_bar) * bench.load_area_m2(+1), WithinRel(out.force_N, 1e-12));
+      } else if (out.valve == Valve::B) {
+        ++valves_B;
+        if (!limited)
+          CHECK_THAT(units::bar_to_Pa(out.p_B_bar) * bench.load_area_m2(-1), WithinRel(-out.force_N, 1e-12));
+      }
+      if (s.clamped) ++clamped;
+      // A rod-position input at the same u (the stop itself where the wheel is beyond it) gives
+      // the same force and valve: the same u and backward-difference rate.
+      const RtOutput rod = by_rod.step({in.t_s, s.u_m, RtInputKind::rod_position_m, 0.0});
+      CHECK_THAT(rod.force_N, WithinRel(out.force_N, 1e-12) || WithinAbs(out.force_N, 1e-12));
+      CHECK(rod.valve == out.valve);
+    }
+    CHECK(valves_A > 1000);
+    CHECK(valves_B > 1000);
+    CHECK(clamped > 100);
+    // Beyond either stop a measured position is an input error.
+    for (const double u : {chain.axle().u_max() + 1e-4, chain.axle().u_min() - 1e-4})
+      CHECK(by_rod.step({10.0, u, RtInputKind::rod_position_m, 0.0}).status ==
+            (rt_status::input_error | rt_status::not_integrated));
+  }
+  // The two chambers of the differential load cylinder differ, so the check above tells them apart.
+  const Bench differential = load_bench(data_dir + "/share/bench/differential-platform.json");
+  CHECK(differential.load_area_m2(+1) < 0.8 * differential.load_area_m2(-1));
 }
 
 TEST_CASE("rt step: the bench's pressure limit clamps and flags the set-point", "[rt]") {

@@ -23,15 +23,40 @@ n_tsv=$(ls "$work/a"/*.tsv 2>/dev/null | wc -l)
 n_tdms=$(ls "$work/a"/*.tdms 2>/dev/null | wc -l)
 n_svg=$(ls "$work/a"/*.svg 2>/dev/null | wc -l)
 n_sweep=$(ls "$work/a"/inflation_*.csv 2>/dev/null | wc -l)
-# 2 tractors x 4 soils x 2 presets = 16 tables, each as tsv, tdms and svg, plus three figures
-# (Fig. 5.1, Fig. 5.2 and the inflation-pressure figure from 16 sweeps).
-[ "$n_tsv" -eq 16 ] && [ "$n_tdms" -eq 16 ] && [ "$n_svg" -eq 19 ] && [ "$n_sweep" -eq 16 ] &&
-  ok "16 tables (tsv, tdms, svg), 16 inflation sweeps and 3 figures" \
-  || fail "expected 16 tsv, 16 tdms, 19 svg, 16 sweeps; found $n_tsv, $n_tdms, $n_svg, $n_sweep"
-if run_make "$work/b" -j1 > "$work/make-b.log" 2>&1 && diff -r "$work/a" "$work/b" > "$work/diff.txt"; then
-  ok "a second run from clean (at -j1) gives identical bytes"
+# 4 tractors x 4 soils x 2 presets = 32 tables, each as tsv, tdms and svg, plus six figures
+# (Fig. 5.1, Fig. 5.2, the inflation-pressure figure from 16 sweeps of the paper's two tractors,
+# the axles figure and the plan views of the two trapezoid tractors).
+[ "$n_tsv" -eq 32 ] && [ "$n_tdms" -eq 32 ] && [ "$n_svg" -eq 38 ] && [ "$n_sweep" -eq 16 ] &&
+  ok "32 tables (tsv, tdms, svg), 16 inflation sweeps and 6 figures" \
+  || fail "expected 32 tsv, 32 tdms, 38 svg, 16 sweeps; found $n_tsv, $n_tdms, $n_svg, $n_sweep"
+# Every table of every tractor passes lut-export --check (the new axles' included).
+unchecked=""
+for f in "$work/a"/*.tsv; do "$bin/lut-export" --check "$f" > /dev/null 2>&1 || unchecked="$unchecked $(basename "$f")"; done
+[ -z "$unchecked" ] && ok "all 32 tables pass lut-export --check" || fail "--check rejects:$unchecked"
+# share/doc/axles.md shows the figures as the Makefile makes them from the catalog.
+stale=""
+for f in axles.svg plan-t6-180-trapezoid.svg plan-t6-180-twin-cylinder.svg; do
+  cmp -s "$work/a/$f" "$src/share/doc/axles/$f" || stale="$stale $f"
+done
+[ -z "$stale" ] && ok "share/doc/axles/ holds the figures the Makefile makes" \
+  || fail "share/doc/axles/ is stale:$stale (copy them from make -C share/tables OUT=...)"
+# The second run from clean, at -j1, makes the tables of every tractor on two of the soils (the
+# rigid surface and the softest): the same code paths at half the CI time of the whole catalog.
+mkdir -p "$work/half/soils" "$work/half/share"
+cp -r "$work/catalog/tractors" "$work/half/"
+cp -r "$work/catalog/share/bench" "$work/half/share/"
+cp "$work/catalog/soils/asphalt.json" "$work/catalog/soils/moist-heavy-clay.json" "$work/half/soils/"
+if make -s -C "$src/share/tables" BIN="$work/bin" CATALOG="$work/half" OUT="$work/b" -j1 tables > "$work/make-b.log" 2>&1; then
+  differ=""
+  for f in "$work/b"/*; do cmp -s "$f" "$work/a/$(basename "$f")" || differ="$differ $(basename "$f")"; done
+  n_b=$(ls "$work/b"/*.tsv | wc -l)
+  if [ -z "$differ" ] && [ "$n_b" -eq 16 ]; then
+    ok "a second run from clean (at -j1) gives identical bytes (16 tables of 2 soils)"
+  else
+    fail "second run differs:$(echo "$differ" | cut -c1-200) ($n_b tables)"
+  fi
 else
-  fail "second run differs: $(head -5 "$work/diff.txt")"
+  fail "second run: $(tail -3 "$work/make-b.log")"
 fi
 if [ -z "$(run_make "$work/a" -n)" ]; then ok "nothing to do when nothing changed"; else fail "make -n is not empty after a full build"; fi
 
@@ -50,7 +75,7 @@ remade_after_touching() {
   grep -o -E -- "-o [^ ]+|output='[^']+'" "$work/dry.txt" | sed -E "s/^-o //; s/^output='//; s/'$//; s/(\.out)?\.tmp$//" |
     xargs -r -n1 basename | sort
 }
-tractors="t4-75-4rm t6-180"
+tractors="t4-75-4rm t6-180 t6-180-trapezoid t6-180-twin-cylinder"
 soils="asphalt fertile-loam moist-heavy-clay standard-sandy-loam"
 # The expected names: the outputs of the given kinds (dc.csv, tsv, tdms, svg; sweep for the
 # inflation sweep) of the cases TRACTOR x SOIL (patterns, '*' for all), and the figures given.
@@ -61,7 +86,10 @@ expected() {
       case "$t" in $tractor_pattern) ;; *) continue ;; esac
       case "$s" in $soil_pattern) ;; *) continue ;; esac
       for k in $kinds; do
-        if [ "$k" = sweep ]; then echo "inflation_${t}_${s}_${p}.csv"; else echo "${t}_${s}_${p}.$k"; fi
+        # Only the paper's two tractors are swept in the inflation pressure.
+        if [ "$k" = sweep ]; then
+          case "$t" in t4-75-4rm | t6-180) echo "inflation_${t}_${s}_${p}.csv" ;; esac
+        else echo "${t}_${s}_${p}.$k"; fi
       done
     done; done; done
     for f in "$@"; do echo "$f"; done
@@ -77,9 +105,9 @@ check_touch() {  # name file expected-list
   fi
 }
 all_kinds="dc.csv tsv tdms svg"
-# A soil: its 4 duty cycles (2 tractors x 2 presets) with their tables and plots, its 4
+# A soil: its 8 duty cycles (4 tractors x 2 presets) with their tables and plots, its 4
 # inflation sweeps, Fig. 5.2 and the inflation figure (which show every soil); Fig. 5.1 is the
-# T4.75.4RM on fertile loam and stays.
+# T4.75.4RM on fertile loam and the axles figure shows fertile loam: both stay.
 check_touch "a soil (standard-sandy-loam)" "$work/catalog/soils/standard-sandy-loam.json" \
   "$(expected '*' standard-sandy-loam "$all_kinds sweep" fig5.2.svg inflation.svg)"
 # A tractor: its 8 cases and sweeps, and all three figures (Fig. 5.1's multibody run reads the
@@ -87,14 +115,25 @@ check_touch "a soil (standard-sandy-loam)" "$work/catalog/soils/standard-sandy-l
 check_touch "a tractor (t4-75-4rm)" "$work/catalog/tractors/t4-75-4rm.json" \
   "$(expected t4-75-4rm '*' "$all_kinds sweep" fig5.1.multibody.csv fig5.1.svg fig5.2.svg inflation.svg)"
 check_touch "the other tractor (t6-180)" "$work/catalog/tractors/t6-180.json" \
-  "$(expected t6-180 '*' "$all_kinds sweep" fig5.2.svg inflation.svg)"
-# The bench: every duty cycle and table reads it, so all of those; the sweeps do not.
+  "$(expected t6-180 '*' "$all_kinds sweep" fig5.2.svg inflation.svg axles.svg)"
+# A trapezoid: its 8 cases, the axles figure and its plan view; not the paper's figures.
+check_touch "a trapezoid tractor (t6-180-trapezoid)" "$work/catalog/tractors/t6-180-trapezoid.json" \
+  "$(expected t6-180-trapezoid '*' "$all_kinds" axles.svg plan-t6-180-trapezoid.csv plan-t6-180-trapezoid.svg)"
+# The paper's bench: every duty cycle and table on it (all but the single-cylinder trapezoid's,
+# which is tested on the differential bench) and the figures made from them; the sweeps do not.
+tractors="t4-75-4rm t6-180 t6-180-twin-cylinder"
 check_touch "the bench" "$work/catalog/share/bench/paper-platform.json" \
-  "$(expected '*' '*' "$all_kinds" fig5.1.multibody.csv fig5.1.svg fig5.2.svg)"
+  "$(expected '*' '*' "$all_kinds" fig5.1.multibody.csv fig5.1.svg fig5.2.svg axles.svg)"
+tractors="t6-180-trapezoid"
+check_touch "the differential bench" "$work/catalog/share/bench/differential-platform.json" \
+  "$(expected '*' '*' "$all_kinds" axles.svg)"
+tractors="t4-75-4rm t6-180 t6-180-trapezoid t6-180-twin-cylinder"
 # Tools: lut-export makes every table (and so every plot) but no duty cycle, sweep or figure;
-# axle-kin only Fig. 5.1's multibody curve; soil-sinkage the sweeps and their figure.
+# axle-kin only Fig. 5.1's multibody curve and the plan views; soil-sinkage the sweeps and their
+# figure.
 check_touch "lut-export" "$work/bin/lut-export" "$(expected '*' '*' "tsv tdms svg")"
-check_touch "axle-kin" "$work/bin/axle-kin" "$(printf '%s\n' fig5.1.multibody.csv fig5.1.svg)"
+check_touch "axle-kin" "$work/bin/axle-kin" "$(printf '%s\n' fig5.1.multibody.csv fig5.1.svg \
+  plan-t6-180-trapezoid.csv plan-t6-180-trapezoid.svg plan-t6-180-twin-cylinder.csv plan-t6-180-twin-cylinder.svg | sort)"
 check_touch "soil-sinkage" "$work/bin/soil-sinkage" "$(expected '*' '*' sweep inflation.svg)"
 if [ -z "$(run_make "$work/a" -n)" ]; then ok "and the tree is up to date again"; else fail "make -n is not empty after the touches"; fi
 
@@ -104,6 +143,5 @@ if rsvg-convert -w 800 "$work/a/fig5.1.svg" -o "$work/fig5.1.png" && [ -s "$work
 else
   fail "rsvg-convert could not render fig5.1.svg"
 fi
-if "$bin/lut-export" --check "$work/a/t6-180_moist-heavy-clay_paper.tsv" > /dev/null; then ok "a generated table passes --check"; else fail "--check rejects a generated table"; fi
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

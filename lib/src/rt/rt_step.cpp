@@ -42,7 +42,7 @@ void RtStep::reset() {
 
 bool RtStep::accepts(const RtInput& in) const {
   return within(in.t_s, RtInputLimits::time_s) && within(in.v_m_per_s, RtInputLimits::speed_m_per_s) &&
-         (in.kind == RtInputKind::rod_position_m ? run_->chain().kinematics().end_stops().reach(in.value)
+         (in.kind == RtInputKind::rod_position_m ? run_->chain().axle().end_stops().reach(in.value)
                                                  : within(in.value, RtInputLimits::wheel_angle_deg));
 }
 
@@ -61,7 +61,7 @@ RtOutput RtStep::step(const RtInput& in) {
   DutyCycleSample s;
   if (rod_input) {
     bool beyond = false;  // reach() passed: at most a rounding hair past a stop, which is the stop
-    const double u = chain.kinematics().end_stops().clamp(in.value, beyond);
+    const double u = chain.axle().end_stops().clamp(in.value, beyond);
     s = stream_.step_at_rod(in.t_s, chain.steering_unit().wheel_angle_rad(u), u, false);
   } else {
     s = stream_.step(in.t_s, units::deg_to_rad(in.value));
