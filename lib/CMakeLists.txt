@@ -34,8 +34,11 @@ add_library(dutycycle STATIC
   src/io/text_input.cpp
   src/terramechanics/bulldozing.cpp
   src/terramechanics/contact.cpp
+  src/terramechanics/edge_pressure.cpp
   src/terramechanics/gauss_jacobi.cpp
   src/terramechanics/hub_torque.cpp
+  src/terramechanics/quadrature.cpp
+  src/terramechanics/quadrature_rules.cpp
   src/kinematics/axle_statics.cpp
   src/kinematics/axle_table.cpp
   src/kinematics/linkage_kinematics.cpp
@@ -55,3 +58,9 @@ target_compile_definitions(dutycycle PRIVATE
 target_link_libraries(dutycycle
   PUBLIC nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen Boost::headers
   PRIVATE valijson OpenSSL::Crypto)
+
+# The contact model's quadrature node loops (model.md §8) vectorise only where sqrt need not set
+# errno (the library never reads errno); the results are the same bits either way.
+set_source_files_properties(
+  src/terramechanics/contact.cpp src/terramechanics/edge_pressure.cpp src/terramechanics/hub_torque.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

@@ -1,10 +1,13 @@
 // Hub torque terms (model.md §6) against the independent long-double reference
 // (tests/terramechanics/reference_model.hpp: nested adaptive Gauss–Kronrod 61 in long double, the
-// two-dimensional terms as genuine 2-D quadratures, kink of min() found by bisection).
+// two-dimensional terms as genuine 2-D quadratures, kink of min() found by bisection). The
+// library uses closed forms and fixed rules instead (model.md §8); 1e-12 relative on every term
+// is the target, about 1e-15 what it reaches.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <iomanip>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -17,6 +20,8 @@
 
 namespace {
 
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
 using dutycycle::ContactRequest;
 using dutycycle::ContactSolution;
 using dutycycle::ModelPreset;
@@ -96,23 +101,22 @@ void check_terms_against_reference(const dutycycle::Soil& soil, const dutycycle:
   CHECK(t.preset == v.options.preset);
   if (v.options.preset == ModelPreset::extended) CHECK(t.wheel == v.options.wheel);
   CHECK(t.kingpin_angle_rad == tractor.kingpin_angle_rad);
-  // 1e-9 on every term: the brief's target for the torque terms (model.md §8 aims at 1e-10;
-  // a factor 10 for the propagation of θs's error into the integrals).
-  CHECK_REL(t.kingpin_ground_offset_m, ref.d, 1e-9);
-  CHECK_REL(t.shear_Nm, ref.shear, 1e-9);
+  // 1e-12 on every term: model.md §8's target (θs's error, ~1e-15, enters each term once).
+  CHECK_REL(t.kingpin_ground_offset_m, ref.d, 1e-12);
+  CHECK_REL(t.shear_Nm, ref.shear, 1e-12);
   if (soil.rigid) {
     CHECK(t.bulldozing_Nm == 0.0);  // no soil to push on a rigid surface
   } else {
-    CHECK_REL(t.bulldozing_Nm, ref.bulldozing, 1e-9);
+    CHECK_REL(t.bulldozing_Nm, ref.bulldozing, 1e-12);
   }
   if (v.ref == dutycycle_ref::Preset::rolling) {
-    CHECK_REL(t.rolling_resistance_N, ref.rolling_resistance, 1e-9);
-    CHECK_REL(t.rolling_Nm, ref.rolling, 1e-9);
+    CHECK_REL(t.rolling_resistance_N, ref.rolling_resistance, 1e-12);
+    CHECK_REL(t.rolling_Nm, ref.rolling, 1e-12);
   } else {
     CHECK(t.rolling_resistance_N == 0.0);  // header: 0 unless extended + rolling
     CHECK(t.rolling_Nm == 0.0);
   }
-  CHECK_REL(t.lift_amplitude_Nm, ref.lift_amplitude, 1e-9);
+  CHECK_REL(t.lift_amplitude_Nm, ref.lift_amplitude, 1e-12);
 }
 
 }  // namespace
@@ -184,8 +188,8 @@ TEST_CASE("extended lever with d = 0 on a rigid contact", "[torque][reference]")
     const TorqueTerms tl = dutycycle::compute_torque_terms(asphalt, tractor, c, locked);
     CHECK(tr.kingpin_ground_offset_m == 0.0);
     CHECK(tl.kingpin_ground_offset_m == 0.0);
-    // 1e-10: with d = 0 the two integrands are identical; two code paths, each to §8's 1e-10.
-    CHECK_REL(tl.shear_Nm, ld(tr.shear_Nm), 1e-10);
+    // 1e-14: with d = 0 the two levers are the same width integral (the same code then).
+    CHECK_REL(tl.shear_Nm, ld(tr.shear_Nm), 1e-14);
     CHECK(tr.rolling_Nm == 0.0);  // M_roll = d·R_c with d = 0
     CHECK(tr.lift_amplitude_Nm == 0.0);
   }
@@ -202,17 +206,17 @@ TEST_CASE("extended lever with d = 0 on a rigid contact", "[torque][reference]")
     // On the cylinder x = r sin θ spans exactly [−b/2, b/2] and the arm is √(x² + y²), but the
     // area element r dθ = dx/√(1 − x²/r²) exceeds dx by at most x²/(2r²) ≤ b²/(8r²) = 1.25e-9:
     // M_sh/flat − 1 lies in (0, b²/(8r²)] (the reference puts it at 5.1e-10). Tolerance: that
-    // bound plus 1e-10 for the quadrature.
+    // bound plus 1e-12 for the quadrature.
     const ld curvature = ld(b) * b / (8 * ld(r) * r);
-    CHECK_REL(tr.shear_Nm, flat, curvature + 1e-10);
-    CHECK_REL(tl.shear_Nm, flat, curvature + 1e-10);
-    CHECK(tr.shear_Nm > flat * (1 - 1e-10));  // the curvature only adds area
-    // 1e-10: identical integrands with d = 0.
-    CHECK_REL(tl.shear_Nm, ld(tr.shear_Nm), 1e-10);
-    // And the reference for this very geometry. 1e-9: the torque-term target.
+    CHECK_REL(tr.shear_Nm, flat, curvature + 1e-12);
+    CHECK_REL(tl.shear_Nm, flat, curvature + 1e-12);
+    CHECK(tr.shear_Nm > flat * (1 - 1e-12));  // the curvature only adds area
+    // 1e-14: identical integrands with d = 0.
+    CHECK_REL(tl.shear_Nm, ld(tr.shear_Nm), 1e-14);
+    // And the reference for this very geometry. 1e-12: the torque-term target.
     const auto ref_contact = dutycycle_ref::solve_contact(to_ref(asphalt), to_ref(tractor), W);
     CHECK_REL(tr.shear_Nm, dutycycle_ref::shear_extended(to_ref(asphalt), to_ref(tractor), ref_contact, 0),
-              1e-9);
+              1e-12);
     // The reference itself against the flat limit (self-check, same bound).
     CHECK_REL(dutycycle_ref::shear_extended(to_ref(asphalt), to_ref(tractor), ref_contact, 0), flat,
               curvature + 1e-15);
@@ -258,7 +262,8 @@ TEST_CASE("hub_torque_Nm and lift_torque_Nm: the per-side formula of each preset
             1e-14L * scale);
     }
     // At γ = 0 only friction remains; the lift torque points back to centre (restoring).
-    CHECK(dutycycle::hub_torque_Nm(t, 0.0, 1.0) == Approx(static_cast<double>(cd * friction)).epsilon(1e-14));
+    // 1e-14: a few products.
+    CHECK_THAT(dutycycle::hub_torque_Nm(t, 0.0, 1.0), WithinRel(static_cast<double>(cd * friction), 1e-14));
     CHECK(dutycycle::lift_torque_Nm(t, 0.4) > 0);
   }
 }
@@ -282,8 +287,100 @@ TEST_CASE("compute_torque_terms: the lever values model.md §6 quotes for T6.180
   const auto pc = dutycycle::compute_torque_terms(clay, tractor, cc, paper);
   const auto el = dutycycle::compute_torque_terms(loam, tractor, cl, rolling);
   const auto ec = dutycycle::compute_torque_terms(clay, tractor, cc, rolling);
-  CHECK(pl.shear_Nm == Approx(1152).margin(0.5));
-  CHECK(pc.shear_Nm + pc.bulldozing_Nm == Approx(1607).margin(0.5));
-  CHECK(el.shear_Nm == Approx(2066).margin(0.5));
-  CHECK(ec.shear_Nm == Approx(2045).margin(0.5));
+  CHECK_THAT(pl.shear_Nm, WithinAbs(1152, 0.5));
+  CHECK_THAT(pc.shear_Nm + pc.bulldozing_Nm, WithinAbs(1607, 0.5));
+  CHECK_THAT(el.shear_Nm, WithinAbs(2066, 0.5));
+  CHECK_THAT(ec.shear_Nm, WithinAbs(2045, 0.5));
+}
+
+TEST_CASE("compute_torque_terms: random soils (n from 0.1 to 1.3), with and without the kink, all presets",
+          "[torque][reference]") {
+  std::mt19937_64 rng(20240614);
+  const auto uniform = [&](double a, double b) {
+    return a + (b - a) * std::generate_canonical<double, 53>(rng);
+  };
+  int kinks = 0;
+  for (int i = 0; i < 40; ++i) {
+    auto soil = soil_named("moist-heavy-clay");
+    soil.n = uniform(0.1, 1.3);
+    soil.k_c = uniform(0.0, 5000.0);
+    soil.k_phi = std::exp(uniform(std::log(1e5), std::log(6e6)));
+    soil.cohesion_Pa = std::exp(uniform(std::log(500.0), std::log(40000.0)));
+    soil.friction_angle_rad = uniform(2.0, 35.0) * dutycycle_ref::pi / 180;
+    soil.friction_coefficient = uniform(0.2, 0.9);
+    soil.unit_weight_N_per_m3 = uniform(12000.0, 21000.0);
+    const auto tractor = tractor_named(i % 2 ? "t6-180" : "t4-75-4rm");
+    const ld W_max = dutycycle_ref::max_load(to_ref(soil), to_ref(tractor));
+    const double W = static_cast<double>(W_max * std::exp(uniform(std::log(1e-3), std::log(0.9))));
+    // Every fourth case a forced sinkage instead of the load balance.
+    const bool forced = i % 4 == 3;
+    const double zs = uniform(0.05, 0.4) * tractor.tyre.radius_m;
+    CAPTURE(i, soil.n, soil.k_c, soil.k_phi, soil.cohesion_Pa, soil.friction_angle_rad,
+            soil.friction_coefficient, W, forced, zs);
+    const ContactSolution c =
+        dutycycle::solve_contact(soil, tractor.tyre, forced ? ContactRequest{W, zs} : ContactRequest{W, {}});
+    const auto ref_contact = forced ? dutycycle_ref::solve_forced(to_ref(soil), to_ref(tractor), W, zs)
+                                    : dutycycle_ref::solve_contact(to_ref(soil), to_ref(tractor), W);
+    if (forced && ref_contact.L < tractor.tyre.width_m) continue;  // the reference has no imprint for it
+    // 1e-12: model.md §8's target.
+    CHECK_REL(c.theta_s_rad, ref_contact.theta_s, 1e-12);
+    if (dutycycle_ref::kink_t(to_ref(soil), ref_contact) > 0) ++kinks;
+    for (const Variant& v : variants)
+      check_terms_against_reference(soil, tractor, ref_contact, v,
+                                    dutycycle::compute_torque_terms(soil, tractor, c, v.options));
+  }
+  // The draw covers soils with and without the kink.
+  CHECK(kinks >= 8);
+  CHECK(kinks <= 32);
+}
+
+TEST_CASE("compute_torque_terms: the kink swept from the contact edge to its centre", "[torque][reference]") {
+  // σ* = c/(μ − tan φ) set to σ(θ*) for a kink at θ* = f·θs, from the centre (f → 0) to the edge
+  // (f → 1); θs/2 is where the library switches between its two forms of E(φ*) (model.md §8).
+  // (Closer to the edge than f = 0.999 the reference itself loses digits: its adaptive rule cannot
+  // resolve the (θs − θ)^n edge next to a split point 1e-19 rad away.)
+  const std::string soil_id =
+      GENERATE(as<std::string>{}, "moist-heavy-clay", "standard-sandy-loam", "fertile-loam");
+  const bool forced = GENERATE(false, true);
+  auto soil = soil_named(soil_id);
+  soil.friction_coefficient = 0.9;  // above tan φ on all three
+  const auto tractor = tractor_named("t6-180");
+  const double W = tractor.front_axle_load_N;
+  const ContactRequest request = forced ? ContactRequest{W, 0.2} : ContactRequest{W, std::nullopt};
+  const ContactSolution c = dutycycle::solve_contact(soil, tractor.tyre, request);
+  for (const double f : {0.001, 0.1, 0.45, 0.499, 0.501, 0.55, 0.9, 0.99, 0.999}) {
+    const double sigma_kink = dutycycle::contact_pressure_Pa(c, f * c.theta_s_rad);
+    soil.cohesion_Pa = sigma_kink * (soil.friction_coefficient - std::tan(soil.friction_angle_rad));
+    CAPTURE(soil_id, forced, f, soil.cohesion_Pa);
+    const auto ref_contact = forced ? dutycycle_ref::solve_forced(to_ref(soil), to_ref(tractor), W, 0.2)
+                                    : dutycycle_ref::solve_contact(to_ref(soil), to_ref(tractor), W);
+    const ld t_kink = dutycycle_ref::kink_t(to_ref(soil), ref_contact);
+    REQUIRE(t_kink > 0);
+    REQUIRE(t_kink < ref_contact.theta_s);
+    for (const Variant& v : variants)
+      check_terms_against_reference(soil, tractor, ref_contact, v,
+                                    dutycycle::compute_torque_terms(soil, tractor, c, v.options));
+  }
+}
+
+TEST_CASE("extended locked lever: the kingpin's ground point near the tyre's edge and inside its width",
+          "[torque][reference]") {
+  // The width integral Λ has singularities at θ = ±i·asinh(|d ± b/2|/r) (model.md §8): a kingpin
+  // ground point close to the tyre's edge puts one next to the contact centre, inside the width
+  // adds the x² ln x of the centre. Vary d − b/2 over five decades and through zero.
+  const auto soil = soil_named("fertile-loam");
+  const auto base = tractor_named("t6-180");
+  const double b = base.tyre.width_m, r = base.tyre.radius_m;
+  const double W = 0.5 * base.front_axle_load_N;
+  const ContactSolution c = dutycycle::solve_contact(soil, base.tyre, ContactRequest{W, {}});
+  const auto ref_contact = dutycycle_ref::solve_contact(to_ref(soil), to_ref(base), W);
+  const Variant locked = variants[2];
+  for (const double offset : {0.3, 0.05, 1e-2, 1e-3, 1e-4, 1e-5, 0.0, -1e-4, -1e-2, -0.3, -0.45, -0.9}) {
+    CAPTURE(offset);
+    auto tractor = base;
+    // d = e + (r − zs)·tan δ = b/2 + offset·b
+    tractor.kingpin_offset_m = b / 2 + offset * b - (r - c.sinkage_m) * std::tan(tractor.kingpin_angle_rad);
+    check_terms_against_reference(soil, tractor, ref_contact, locked,
+                                  dutycycle::compute_torque_terms(soil, tractor, c, locked.options));
+  }
 }

@@ -1,14 +1,16 @@
 #include "dutycycle/terramechanics/contact.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdint>
+#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
-#include <boost/math/tools/roots.hpp>
 
 #include "dutycycle/core/error.hpp"
+#include "dutycycle/terramechanics/edge_pressure.hpp"
 #include "dutycycle/terramechanics/gauss_jacobi.hpp"
+#include "dutycycle/terramechanics/node_math.hpp"
 #include "dutycycle/terramechanics/quadrature.hpp"
 
 namespace dutycycle {
@@ -16,38 +18,134 @@ namespace {
 
 constexpr double half_pi = std::numbers::pi / 2.0;
 
-/// cos(θs − φ) − cos θs without cancellation at the contact edge (φ → 0).
-double edge_gap(double theta_s, double phi) {
-  return 2.0 * std::sin(theta_s - phi / 2.0) * std::sin(phi / 2.0);
+std::string prefix(const std::string& where) { return where.empty() ? "" : where + ": "; }
+
+/// I_n(θs) and its logarithmic slope d ln I/d ln θs, from the same nodes. In x = φ/θs the
+/// integrand of I is x^n times a smooth function of (θs, x), so its derivative in θs at fixed x
+/// is smooth too:  dI/dθs = (1/θs)∫₀^θs (cos θ − cos θs)^n·D dφ with
+///   D = cos θ·(1 + n·(θs sin θs − θ sin θ)/(cos θ − cos θs)) − θ sin θ,
+/// where (θs sin θs − θ sin θ)/(cos θ − cos θs) = θs·cot(θs − φ/2) + φ sin θ/(cos θ − cos θs)
+/// has no cancellation at the edge (model.md §8).
+struct LoadIntegral {
+  double value = 0.0;
+  double log_slope = 0.0;
+};
+
+DUTYCYCLE_NODE_LOOPS
+LoadIntegral load_integral_and_slope(const GaussJacobiRule& rule, double theta_s) {
+  EdgeNodes e;
+  evaluate_edge_nodes(rule, theta_s, theta_s, e);
+  const double n = rule.beta, inv_S = 1.0 / e.sin_s;
+  double D[EdgeNodes::size];
+  for (int i = 0; i < EdgeNodes::size; ++i) {
+    const double theta = theta_s - e.phi[i];
+    // φ/(cos θ − cos θs) = 1/(gap_ratio·sin θs)
+    const double lever = theta_s * e.cos_mid[i] / e.sin_mid[i] + e.sin_theta[i] * inv_S / e.gap_ratio[i];
+    D[i] = e.cos_theta[i] * (1.0 + n * lever) - theta * e.sin_theta[i];
+  }
+  const double value = edge_sum(e, e.cos_theta);
+  return {value, edge_sum(e, D) / value};
 }
 
-std::string prefix(const std::string& where) { return where.empty() ? "" : where + ": "; }
+/// The small-angle form of Eq. 3.9 to second order in θs², with cos θ − cos θs =
+/// (θs² − θ²)/2·[1 − (θs² + θ²)/12 + (θs² − θ²)²/360 + ...]:
+///   I_n ≈ K·θs^(2n+1)·(1 + a1 θs² + a2 θs⁴),  K = 2^−n·√π·Γ(n+1)/(2Γ(n+3/2)),
+/// a first guess within 3e-5 of θs up to 0.5 rad and 2e-3 at 90° (model.md §8).
+double small_angle_guess(double target, double n) {
+  const double m2 = 1.0 / (2.0 * n + 3.0), m4 = 3.0 * m2 / (2.0 * n + 5.0);  // moments of t², t⁴
+  const double a1 = -(n * n + 2.0 * n + 3.0) * m2 / 6.0;
+  const double a2 = n * (1.0 - 2.0 * m2 + m4) / 360.0 + n * (n - 1.0) * (1.0 + 2.0 * m2 + m4) / 288.0 +
+                    n * (m2 + m4) / 24.0 + m4 / 24.0;
+  const double log_K = n <= quadrature_tables::gauss_jacobi_beta_max
+                           ? chebyshev_sum(quadrature_tables::small_angle_log_K,
+                                           quadrature_tables::small_angle_log_K_terms, series_argument(n))
+                           : std::log(std::sqrt(std::numbers::pi) * std::tgamma(n + 1.0) /
+                                      (2.0 * std::tgamma(n + 1.5)) * std::exp2(-n));
+  const double inv_order = 1.0 / (2.0 * n + 1.0);
+  const double theta0 = std::exp((std::log(target) - log_K) * inv_order);
+  double theta = theta0;
+  for (int i = 0; i < 2; ++i) {  // θ = θ0·(1 + a1θ² + a2θ⁴)^(−1/(2n+1)), two fixed-point steps
+    const double t2 = std::min(theta * theta, half_pi * half_pi);
+    theta = theta0 * node_math::exp_normal(-node_math::log_normal(1.0 + t2 * (a1 + t2 * a2)) * inv_order);
+  }
+  return theta;
+}
+
+/// The contact angle at which I_n(θs) = target, by Newton's method on ln I(θs) in ln θs (nearly
+/// linear: I ∝ θs^(2n+1) at small angles) from the small-angle guess. A bracket [lo, hi] is
+/// kept from every evaluation; a step that leaves it is replaced by bisection (the safeguard).
+/// Stops when a step changes ln θs by less than 1e-8: Newton's error after it is below
+/// 1e-16 (it squares the previous error, times L''/2L' = O(θs²)).
+/// `theta_min` is the minimal imprint: a root below it is not solved for, but reported as
+/// theta_min with `below_min`, and I_n(θmin) in `value_at_min`. Throws Error(data) through
+/// `over_capacity` if I_n(90°) < target.
+struct BalanceRoot {
+  double theta_s = 0.0;
+  bool below_min = false;
+  double value_at_min = 0.0;
+};
+
+template <class OverCapacity>
+BalanceRoot solve_load_balance(const GaussJacobiRule& rule, double target, double theta_min,
+                               const OverCapacity& over_capacity) {
+  double lo = 0.0, hi = half_pi;  // I(lo) < target ≤ I(hi) once hi is checked
+  bool hi_checked = false, min_checked = false;
+  if (!(target <= std::numeric_limits<double>::max())) over_capacity(load_integral(half_pi, rule.beta));
+  double theta = std::min(small_angle_guess(target, rule.beta), half_pi);
+  if (!(theta > theta_min)) theta = theta_min;  // includes a NaN guess
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    const LoadIntegral I = load_integral_and_slope(rule, theta);
+    if (theta == theta_min) {
+      min_checked = true;
+      if (I.value >= target) return {theta_min, true, I.value};
+    }
+    if (theta == half_pi) {
+      hi_checked = true;
+      if (I.value < target) over_capacity(I.value);
+    }
+    if (I.value < target)
+      lo = theta;
+    else
+      hi = theta;
+    // |step| ≤ 50 keeps e^step in range; any step that large leaves the bracket anyway.
+    const double step = std::clamp(-node_math::log_normal(I.value / target) / I.log_slope, -50.0, 50.0);
+    double next = theta * node_math::exp_normal(step);
+    if (std::fabs(step) < 1e-8 && next >= lo && next <= hi && (min_checked || next >= theta_min))
+      return {next, false, 0.0};
+    if (!(next > lo && next < hi)) {
+      // Outside the bracket: first test the ends that are not yet known, then bisect.
+      if (next >= hi && !hi_checked)
+        next = half_pi;
+      else if (next <= lo && !min_checked && lo < theta_min)
+        next = theta_min;
+      else
+        next = 0.5 * (lo + hi);
+    } else if (next < theta_min && !min_checked) {
+      next = theta_min;  // the root may lie below the minimal imprint: decide there
+    }
+    if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * hi) return {0.5 * (lo + hi), false, 0.0};
+    theta = next;
+  }
+  throw Error(ExitCode::software, "load balance: no convergence in 200 steps");
+}
 
 }  // namespace
 
 double load_integral(double theta_s, double n) {
-  // In φ = θs·x the edge factor is x^n times a function analytic on [0, 1] (its nearest
-  // singularity is at x = 2), so Gauss–Jacobi with the weight x^n reaches round-off with 20
-  // nodes: I_n = θs^(n+1)·Σ w_i·(gap_i/φ_i)^n·cos θ_i. This is the load balance's inner loop:
-  // one sincos of φ/2 gives both cos θ − cos θs = 2 sin(θs − φ/2) sin(φ/2) and
-  // cos θ = cos(θs − φ), without cancellation at the edge.
-  const GaussJacobiRule& rule = gauss_jacobi_rule(n);
-  const double sin_s = std::sin(theta_s), cos_s = std::cos(theta_s);
-  double sum = 0.0;
-  for (int i = 0; i < gauss_jacobi_nodes; ++i) {
-    const double phi = theta_s * rule.x[i];
-    const double s = std::sin(phi / 2.0), c = std::cos(phi / 2.0);
-    const double gap = 2.0 * (sin_s * c - cos_s * s) * s;                        // cos θ − cos θs
-    const double cos_theta = cos_s * (1.0 - 2.0 * s * s) + sin_s * 2.0 * s * c;  // cos(θs − φ)
-    sum += rule.w[i] * std::pow(gap / phi, n) * cos_theta;
-  }
-  return std::pow(theta_s, n + 1.0) * sum;
+  EdgeNodes e;
+  evaluate_edge_nodes(gauss_jacobi_rule(n), theta_s, theta_s, e);
+  return edge_sum(e, e.cos_theta);
+}
+
+double load_integral_derivative(double theta_s, double n) {
+  const LoadIntegral I = load_integral_and_slope(gauss_jacobi_rule(n), theta_s);
+  return I.log_slope * I.value / theta_s;
 }
 
 double contact_pressure_Pa(const ContactSolution& contact, double theta) {
   const double phi = contact.theta_s_rad - std::abs(theta);
   if (phi < 0) return 0.0;
-  return contact.pressure_coefficient_Pa * std::pow(edge_gap(contact.theta_s_rad, phi), contact.exponent_n);
+  return contact.pressure_coefficient_Pa * edge_profile(contact.theta_s_rad, phi, contact.exponent_n);
 }
 
 ContactSolution solve_contact(const Soil& soil, const Tyre& tyre, const ContactRequest& request,
@@ -77,9 +175,11 @@ ContactSolution solve_contact(const Soil& soil, const Tyre& tyre, const ContactR
   } else {
     s.exponent_n = soil.n;
     const double n = soil.n;
+    const GaussJacobiRule& rule = gauss_jacobi_rule(n);
     const double bekker_C = (soil.k_c / b + soil.k_phi) * std::pow(r, n);  // Eq. 3.11
     // Eq. 3.9: W = b·r·∫σ cos θ dθ = 2·b·r·C·I_n(θs).
-    const auto carried = [&](double theta_s) { return 2.0 * b * r * bekker_C * load_integral(theta_s, n); };
+    const double load_per_C = 2.0 * b * r;
+    double carried_integral = 0.0;  // I_n(θs) when C must be rescaled to carry W
 
     if (request.forced_sinkage_m) {
       const double zs = *request.forced_sinkage_m;
@@ -89,59 +189,30 @@ ContactSolution solve_contact(const Soil& soil, const Tyre& tyre, const ContactR
                         "the axle the wheel is not carried by its tyre)",
                         prefix(where), zs, r));
       s.forced_sinkage = true;
-      s.theta_s_rad = std::acos(1.0 - zs / r);
+      s.theta_s_rad = std::max(std::acos(1.0 - zs / r), theta_min);  // a shallow one: the imprint
+      s.minimal_imprint = s.theta_s_rad == theta_min;
+      carried_integral = load_integral(s.theta_s_rad, n);
     } else {
-      const double capacity = carried(half_pi);
-      if (W > capacity)
+      const auto over_capacity = [&](double integral_at_90) {
+        const double capacity = load_per_C * bekker_C * integral_at_90;
         throw_data(
             fmt::format("{}wheel load {} N exceeds the {:.1f} N that \"{}\" carries at a contact angle of "
                         "90 degrees: the wheel would sink past its axle (expected W <= {:.1f} N)",
                         prefix(where), W, capacity, soil.id, capacity));
-      const double carried_min = carried(theta_min);
-      if (W <= carried_min) {
-        s.theta_s_rad = theta_min;  // balance θs would be shorter than b: minimal imprint
-      } else {
-        // A first guess from the small-angle form of Eq. 3.9, cos θ − cos θs ≈ (θs² − θ²)/2:
-        // I_n ≈ 2^−n·θs^(2n+1)·√π·Γ(n+1)/(2Γ(n+3/2)). A bracket of ±10 % around it, where it
-        // holds (it is a few per cent off at 0.6 rad), spares TOMS 748 half its evaluations.
-        const double K = std::sqrt(std::numbers::pi) * std::tgamma(n + 1.0) / (2.0 * std::tgamma(n + 1.5));
-        const double guess =
-            std::pow(W / (2.0 * b * r * bekker_C) * std::pow(2.0, n) / K, 1.0 / (2.0 * n + 1.0));
-        double lo = theta_min, hi = half_pi, f_lo = carried_min - W, f_hi = capacity - W;
-        if (std::isfinite(guess) && 0.9 * guess < half_pi) {
-          const double a = std::max(theta_min, 0.9 * guess), z = std::min(half_pi, 1.1 * guess);
-          const double f_a = a > theta_min ? carried(a) - W : f_lo;
-          if (f_a >= 0) {  // the root lies below the bracket: [θmin, a]
-            hi = a;
-            f_hi = f_a;
-          } else {
-            lo = a;
-            f_lo = f_a;
-            const double f_z = z < half_pi ? carried(z) - W : f_hi;
-            if (f_z > 0) {
-              hi = z;
-              f_hi = f_z;
-            } else {  // above it: [z, π/2]
-              lo = z;
-              f_lo = f_z;
-            }
-          }
-        }
-        std::uintmax_t iterations = 200;
-        const auto root = boost::math::tools::toms748_solve(
-            [&](double theta_s) { return carried(theta_s) - W; }, lo, hi, f_lo, f_hi,
-            boost::math::tools::eps_tolerance<double>(52), iterations);
-        s.theta_s_rad = 0.5 * (root.first + root.second);
-      }
+      };
+      const BalanceRoot root =
+          solve_load_balance(rule, W / (load_per_C * bekker_C), theta_min, over_capacity);
+      s.theta_s_rad = root.theta_s;
+      s.minimal_imprint = root.below_min;  // the balance θs would be shorter than b
+      carried_integral = root.value_at_min;
     }
-    if (s.theta_s_rad < theta_min) s.theta_s_rad = theta_min;  // a shallow forced sinkage
-    s.minimal_imprint = s.theta_s_rad == theta_min;
     s.contact_length_m = 2.0 * r * std::sin(s.theta_s_rad);
     // Bekker's C, unless the imprint or a forced sinkage fixed θs: then C makes Eq. 3.9 hold.
     const bool balance = !s.minimal_imprint && !s.forced_sinkage;
-    s.pressure_coefficient_Pa = balance ? bekker_C : W / (2.0 * b * r * load_integral(s.theta_s_rad, n));
+    s.pressure_coefficient_Pa = balance ? bekker_C : W / (load_per_C * carried_integral);
   }
-  s.sinkage_m = r * (1.0 - std::cos(s.theta_s_rad));  // Eq. 3.10
+  const double h = std::sin(s.theta_s_rad / 2.0);
+  s.sinkage_m = 2.0 * r * h * h;  // Eq. 3.10, zs = r(1 − cos θs) without cancellation
   s.peak_pressure_Pa = contact_pressure_Pa(s, 0.0);
   return s;
 }

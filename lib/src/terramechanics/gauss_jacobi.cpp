@@ -1,25 +1,54 @@
 #include "dutycycle/terramechanics/gauss_jacobi.hpp"
 
-#include <array>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
 
+#include "dutycycle/terramechanics/quadrature.hpp"
+
 namespace dutycycle {
 namespace {
 
-/// Golub–Welsch for the Jacobi weight (1 − t)^0 (1 + t)^β on [−1, 1], mapped to x = (1 + t)/2.
-GaussJacobiRule compute_rule(double beta) {
+namespace tables = quadrature_tables;
+static_assert(tables::gauss_jacobi_nodes == gauss_jacobi_nodes);
+
+/// Σ c_k T_k(t) by Clenshaw's recurrence, for every node at once (the loop over the nodes is
+/// the inner one, so it vectorises).
+void chebyshev_sums(const double (&c)[gauss_jacobi_nodes][tables::gauss_jacobi_terms], double t,
+                    double (&out)[gauss_jacobi_nodes]) {
+  double b1[gauss_jacobi_nodes] = {}, b2[gauss_jacobi_nodes] = {};
+  for (int k = tables::gauss_jacobi_terms - 1; k >= 1; --k)
+    for (int i = 0; i < gauss_jacobi_nodes; ++i) {
+      const double b0 = 2.0 * t * b1[i] - b2[i] + c[i][k];
+      b2[i] = b1[i];
+      b1[i] = b0;
+    }
+  for (int i = 0; i < gauss_jacobi_nodes; ++i) out[i] = t * b1[i] - b2[i] + c[i][0];
+}
+
+GaussJacobiRule rule_from_table(double beta) {
+  const double t = series_argument(beta);
+  GaussJacobiRule rule;
+  rule.beta = beta;
+  chebyshev_sums(tables::gauss_jacobi_x, t, rule.x);
+  chebyshev_sums(tables::gauss_jacobi_scaled_w, t, rule.w);
+  for (double& w : rule.w) w /= beta + 1.0;  // the series carry (β + 1)·w, which stays O(1)
+  return rule;
+}
+
+}  // namespace
+
+GaussJacobiRule gauss_jacobi_rule_by_eigensolve(double beta) {
+  // Golub–Welsch for the Jacobi weight (1 − t)^0 (1 + t)^β on [−1, 1], mapped to x = (1 + t)/2.
   constexpr int N = gauss_jacobi_nodes;
-  const double a = 0.0, b = beta, ab = a + b;
+  const double b = beta;
   Eigen::VectorXd diagonal(N), off(N - 1);
   for (int k = 0; k < N; ++k) {
-    const double s = 2.0 * k + ab;
-    diagonal(k) =
-        (k == 0 && std::abs(ab + 2.0) > 0) ? (b - a) / (ab + 2.0) : (b * b - a * a) / (s * (s + 2.0));
+    const double s = 2.0 * k + b;
+    diagonal(k) = k == 0 ? b / (b + 2.0) : b * b / (s * (s + 2.0));
     if (k + 1 < N) {
-      const double j = k + 1.0, t = 2.0 * j + ab;
-      off(k) = std::sqrt(4.0 * j * (j + a) * (j + b) * (j + ab) / (t * t * (t + 1.0) * (t - 1.0)));
+      const double j = k + 1.0, t = 2.0 * j + b;
+      off(k) = std::sqrt(4.0 * j * j * (j + b) * (j + b) / (t * t * (t + 1.0) * (t - 1.0)));
     }
   }
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver;
@@ -36,19 +65,12 @@ GaussJacobiRule compute_rule(double beta) {
   return rule;
 }
 
-}  // namespace
-
 const GaussJacobiRule& gauss_jacobi_rule(double beta) {
-  thread_local std::array<GaussJacobiRule, 4> cache{};
-  thread_local std::array<bool, 4> filled{};
-  thread_local int next = 0;
-  for (int i = 0; i < 4; ++i)
-    if (filled[i] && cache[i].beta == beta) return cache[i];
-  const int slot = next;
-  next = (next + 1) % 4;
-  cache[slot] = compute_rule(beta);
-  filled[slot] = true;
-  return cache[slot];
+  thread_local GaussJacobiRule last = rule_from_table(0.0);
+  if (last.beta != beta)
+    last = beta >= 0.0 && beta <= tables::gauss_jacobi_beta_max ? rule_from_table(beta)
+                                                                : gauss_jacobi_rule_by_eigensolve(beta);
+  return last;
 }
 
 }  // namespace dutycycle

@@ -1,115 +1,293 @@
 #include "dutycycle/terramechanics/hub_torque.hpp"
 
-#include <array>
+#include <algorithm>
 #include <cmath>
-#include <functional>
+#include <numbers>
 
 #include "dutycycle/terramechanics/bulldozing.hpp"
+#include "dutycycle/terramechanics/edge_pressure.hpp"
 #include "dutycycle/terramechanics/gauss_jacobi.hpp"
+#include "dutycycle/terramechanics/node_math.hpp"
 #include "dutycycle/terramechanics/quadrature.hpp"
 
 namespace dutycycle {
 namespace {
 
-/// ∫_{y1}^{y2} √(x² + y²) dy in closed form: the width integral of the extended levers.
-double width_integral_of_distance(double x, double y1, double y2) {
-  const double ax = std::abs(x);
-  const auto F = [ax](double y) {
-    if (ax == 0.0) return 0.5 * y * std::abs(y);
-    return 0.5 * (y * std::hypot(ax, y) + ax * ax * std::asinh(y / ax));
-  };
-  return F(y2) - F(y1);
+/// Where τ = min(μσ, c + σ tan φ) switches (Eq. 3.12): σ falls from the centre to the edge, so
+/// τ = μσ on the edge side of θ* and c + σ tan φ on the centre side. `gap` is
+/// cos θ* − cos θs = (σ*/C)^(1/n) at σ* = c/(μ − tan φ); absent when τ = μσ on the whole contact.
+struct ShearKink {
+  bool present = false;
+  double sigma = 0.0;  ///< σ* = c/(μ − tan φ)
+  double gap = 0.0;    ///< cos θ* − cos θs (0: the whole contact is on the Mohr–Coulomb branch)
+  double theta = 0.0;  ///< θ*
+};
+
+ShearKink shear_kink(const Soil& soil, const ContactSolution& s) {
+  const double mu = soil.friction_coefficient, tan_phi = std::tan(soil.friction_angle_rad);
+  ShearKink k;
+  if (soil.rigid || !(mu > tan_phi)) return k;
+  const double sigma_kink = soil.cohesion_Pa / (mu - tan_phi);  // μσ = c + σ tan φ
+  const double n = s.exponent_n, theta_s = s.theta_s_rad;
+  k.sigma = sigma_kink;
+  if (n == 0.0) {
+    k.present = s.pressure_coefficient_Pa > sigma_kink;
+  } else if (s.peak_pressure_Pa > sigma_kink) {
+    k.present = true;
+    k.gap = std::pow(sigma_kink / s.pressure_coefficient_Pa, 1.0 / n);
+  }
+  if (k.present) {
+    // cos θ* − cos θs = 2(sin²(θs/2) − sin²(θ*/2)): no acos of a number near 1.
+    const double h = std::sin(theta_s / 2.0);
+    k.theta = 2.0 * std::asin(std::sqrt(std::max(0.0, h * h - k.gap / 2.0)));
+  }
+  return k;
 }
 
-/// Λ(θ) = ∫ lever(θ, y) dy across the tyre width: the shear torque is M_sh = 2r∫₀^θs τ·Λ dθ.
-std::function<double(double)> lever_width_integral(const TorqueOptions& options, double b, double r,
-                                                   double d) {
-  if (options.preset == ModelPreset::paper)  // Eq. 3.18/3.20: longitudinal arm |r sin θ| only
-    return [=](double theta) { return b * r * std::sin(theta); };
-  if (options.wheel == WheelFreedom::rolling)  // twist about the contact centre
-    return [=](double theta) { return width_integral_of_distance(r * std::sin(theta), -b / 2, b / 2); };
-  // locked: scrub about the kingpin's ground point, a distance d inboard of the contact centre
-  return [=](double theta) { return width_integral_of_distance(r * std::sin(theta), d - b / 2, d + b / 2); };
-}
-
-/// M_sh = 2r∫₀^θs τ(θ)·Λ(θ) dθ with τ = min(μσ, c + σ tan φ) (Eq. 3.12), in φ = θs − θ.
-/// σ falls from the centre to the edge, so τ = μσ on the edge side of the kink φ* and
-/// c + σ tan φ on the centre side. The centre part is written as
-/// c·∫_{φ*}^{θs} Λ + tan φ·(∫₀^{θs} σΛ − ∫₀^{φ*} σΛ), so that every integral has its
-/// singularities (σ's (φ)^n, Λ's x² ln x) at its endpoints only (model.md §8).
-double shear_torque(const Soil& soil, const ContactSolution& s, const std::function<double(double)>& lever,
-                    bool smooth_lever, double r) {
-  const double theta_s = s.theta_s_rad, n = s.exponent_n;
-  const auto gap = [&](double phi) { return 2.0 * std::sin(theta_s - phi / 2.0) * std::sin(phi / 2.0); };
-  const auto sigma = [&](double phi) { return s.pressure_coefficient_Pa * std::pow(gap(phi), n); };
-  // ∫₀^Φ σΛ dφ. With the paper's lever, analytic, Gauss–Jacobi with the weight (φ/Φ)^n takes the
-  // edge exactly (as in load_integral); the extended levers have x² ln x at the centre (φ = θs),
-  // which tanh-sinh absorbs at an endpoint.
-  const GaussJacobiRule& rule = gauss_jacobi_rule(n);
-  const auto edge_part = [&](double phi_end) {
-    if (!smooth_lever)
-      return integrate_endpoint_singular([&](double phi) { return sigma(phi) * lever(theta_s - phi); }, 0.0,
-                                         phi_end);
-    double sum = 0.0;
-    for (int i = 0; i < gauss_jacobi_nodes; ++i) {
-      const double phi = phi_end * rule.x[i];
-      sum += rule.w[i] * std::pow(gap(phi) / phi, n) * lever(theta_s - phi);
-    }
-    return s.pressure_coefficient_Pa * std::pow(phi_end, n + 1.0) * sum;
-  };
+/// Paper preset, Eq. 3.18/3.20: M_sh = 2 b r²∫₀^θs τ sin θ dθ, in closed form: sin θ dθ is
+/// −d(cos θ − cos θs), so C∫ (cos θ − cos θs)^n sin θ dθ = C(cos θ − cos θs)^(n+1)/(n + 1), which
+/// is σ·(cos θ − cos θs)/(n + 1): σ(0) = C(1 − cos θs)^n at the centre, σ* at the kink.
+double shear_torque_paper(const Soil& soil, const ContactSolution& s, double b, double r) {
+  const double n = s.exponent_n;
+  const double h = std::sin(s.theta_s_rad / 2.0), peak_gap = 2.0 * h * h;  // 1 − cos θs
+  const double whole = s.peak_pressure_Pa * peak_gap / (n + 1.0);          // C∫₀^θs gap^n sin θ dθ
+  const ShearKink k = shear_kink(soil, s);
   const double mu = soil.friction_coefficient;
-  const double tan_phi = std::tan(soil.friction_angle_rad), c = soil.cohesion_Pa;
-  double phi_kink = theta_s;  // τ = μσ over the whole contact unless the soil fails first
-  if (!soil.rigid && mu > tan_phi) {
-    const double sigma_kink = c / (mu - tan_phi);  // μσ = c + σ tan φ
-    if (n == 0.0) {
-      if (s.pressure_coefficient_Pa > sigma_kink) phi_kink = 0.0;
-    } else if (s.peak_pressure_Pa > sigma_kink) {
-      const double gap = std::pow(sigma_kink / s.pressure_coefficient_Pa, 1.0 / n);
-      phi_kink = theta_s - std::acos(std::cos(theta_s) + gap);
+  if (!k.present) return 2.0 * b * r * r * mu * whole;
+  // edge side μσ from θ* to θs; centre side c + σ tan φ from 0 to θ*, 1 − cos θ* = peak_gap − gap*
+  const double edge_side = k.sigma * k.gap / (n + 1.0);
+  return 2.0 * b * r * r *
+         (mu * edge_side + soil.cohesion_Pa * (peak_gap - k.gap) +
+          std::tan(soil.friction_angle_rad) * (whole - edge_side));
+}
+
+/// The extended preset's width integral Λ(x) = ∫_{y1}^{y2} √(x² + y²) dy at the longitudinal
+/// position x = r sin θ, y measured from the point the wheel turns about (model.md §6). With
+/// F(y) = ½ y√(x² + y²) + ½ x² asinh(y/x) = sgn y·[½|y|R + ½x² ln(|y| + R)] − ½ sgn y·x² ln x:
+///   Λ(x) = S(x) − κ x² ln x,  S = Σ ±[½|y_k| R_k + ½ x² ln(|y_k| + R_k)],  κ = (sgn y2 − sgn y1)/2,
+/// S analytic at x = 0. κ x² ln x is the singular point at the contact centre (κ = 1 when the
+/// pivot lies within the tyre's width); S is nearly singular at x = ±i|y_k|, i.e. at
+/// θ = ±i·asinh(|y_k|/r), when a |y_k| is small.
+struct WidthIntegral {
+  int terms = 0;
+  double coefficient[2] = {};  ///< ±sgn y_k, equal |y_k| merged
+  double a[2] = {};            ///< |y_k|
+  double kappa = 0.0;
+  double nearest = 0.0;  ///< the smallest asinh(|y_k|/r): S's singularities nearest to θ = 0 (0: none)
+
+  WidthIntegral(double y1, double y2, double r) {
+    add(-1.0, y1);
+    add(1.0, y2);
+    kappa = (sign(y2) - sign(y1)) / 2.0;
+    for (int k = 0; k < terms; ++k) {
+      const double e = std::asinh(a[k] / r);
+      if (nearest == 0.0 || e < nearest) nearest = e;
     }
   }
-  const double whole = edge_part(theta_s);
-  if (phi_kink >= theta_s) return 2.0 * r * mu * whole;
-  const double edge = phi_kink > 0.0 ? edge_part(phi_kink) : 0.0;
-  const auto lever_of_phi = [&](double phi) { return lever(theta_s - phi); };
-  const double centre_lever = smooth_lever ? integrate_smooth(lever_of_phi, phi_kink, theta_s)
-                                           : integrate_endpoint_singular(lever_of_phi, phi_kink, theta_s);
-  return 2.0 * r * (mu * edge + c * centre_lever + tan_phi * (whole - edge));
+  static double sign(double y) { return y > 0 ? 1.0 : y < 0 ? -1.0 : 0.0; }
+  void add(double orientation, double y) {
+    const double c = orientation * sign(y);
+    if (c == 0.0) return;  // F(0) = 0
+    for (int k = 0; k < terms; ++k)
+      if (a[k] == std::abs(y)) {
+        coefficient[k] += c;
+        return;
+      }
+    coefficient[terms] = c;
+    a[terms++] = std::abs(y);
+  }
+  /// S at the nodes x[0..count), count ≤ 32.
+  void smooth(const double* x, int count, double* out) const {
+    double R[32], L[32];
+    for (int j = 0; j < count; ++j) out[j] = 0.0;
+    for (int k = 0; k < terms; ++k) {
+      const double c = coefficient[k] / 2.0, ak = a[k];
+      for (int j = 0; j < count; ++j) R[j] = std::sqrt(x[j] * x[j] + ak * ak);
+      for (int j = 0; j < count; ++j) L[j] = node_math::log_normal(ak + R[j]);
+      for (int j = 0; j < count; ++j) out[j] += c * (ak * R[j] + x[j] * x[j] * L[j]);
+    }
+  }
+};
+
+/// Nodes a Gauss–Legendre rule on [−1, 1] needs for an error near 1e-16 of the integral when the
+/// integrand's nearest singularity is at z: the error falls like ρ^(−2N), ρ = a + √(a² − 1) the
+/// Bernstein ellipse through z, a its semi-major axis (model.md §8).
+int nodes_for(double re, double im) {
+  const double a = (std::hypot(re - 1.0, im) + std::hypot(re + 1.0, im)) / 2.0;
+  const double rho = a + std::sqrt((a - 1.0) * (a + 1.0));
+  return static_cast<int>(std::ceil(std::log(1e16) / (2.0 * std::log(rho))));
+}
+
+constexpr int max_centre_nodes = max_gauss_legendre_nodes;
+
+/// ∫₀^Θ P·Λ dθ for Θ ≤ θs/2 (P the pressure profile) or Θ ≤ θs (P = 1), θ from the centre.
+/// Λ = G + κ x²·(−ln(θ/Θ)) with G = S − κ x²·(ln(x/θ) + ln Θ) analytic at θ = 0: G by
+/// Gauss–Legendre, the logarithm by the Gauss rule for the weight −ln t, both fixed. The number
+/// of Legendre nodes follows from the nearest singularity: the profile's edge at θ = θs, and
+/// S's at θ = ±i·asinh(|y_k|/r); when a |y_k| is so small that this needs more than 20 nodes,
+/// θ = ε sinh s (ε the smallest of those distances) moves it to s = ±iπ/2 (model.md §8).
+DUTYCYCLE_NODE_LOOPS
+double centre_integral(const ContactSolution& s, const WidthIntegral& lever, double r, double end,
+                       bool with_profile) {
+  const double theta_s = s.theta_s_rad, n = s.exponent_n;
+  const bool profile = with_profile && n != 0.0;
+  const int edge_nodes = profile ? nodes_for(2.0 * theta_s / end - 1.0, 0.0) : 4;
+  const double eps = lever.nearest;
+  int nodes = std::max(edge_nodes, eps > 0.0 ? nodes_for(-1.0, 2.0 * eps / end) : 4);
+  double theta[max_centre_nodes], weight[max_centre_nodes];
+  if (nodes <= 20) {
+    const FixedRule gl = gauss_legendre_rule(nodes);
+    for (int j = 0; j < nodes; ++j) {
+      theta[j] = end * gl.x[j];
+      weight[j] = end * gl.w[j];
+    }
+  } else {
+    // In s = asinh(θ/ε): S's nearest singularity at s = iπ/2, the others at acosh(ε_k/ε) + iπ/2,
+    // the profile's edge at asinh(θs/ε).
+    const double S_end = std::asinh(end / eps);
+    nodes = 4;
+    for (int k = 0; k < lever.terms; ++k) {
+      const double ratio = std::asinh(lever.a[k] / r) / eps;
+      nodes = std::max(
+          nodes, nodes_for(2.0 * std::acosh(std::max(ratio, 1.0)) / S_end - 1.0, std::numbers::pi / S_end));
+    }
+    if (profile) nodes = std::max(nodes, nodes_for(2.0 * std::asinh(theta_s / eps) / S_end - 1.0, 0.0));
+    nodes = std::min(nodes, max_centre_nodes);
+    const FixedRule gl = gauss_legendre_rule(nodes);
+    for (int j = 0; j < nodes; ++j) {
+      const double t = S_end * gl.x[j];
+      theta[j] = eps * std::sinh(t);
+      weight[j] = S_end * gl.w[j] * eps * std::cosh(t);
+    }
+  }
+  const int N = nodes;
+  double half_sin[max_centre_nodes], half_cos[max_centre_nodes], x[max_centre_nodes], f[max_centre_nodes];
+  for (int j = 0; j < N; ++j) node_math::sincos_quarter_pi(0.5 * theta[j], half_sin[j], half_cos[j]);
+  for (int j = 0; j < N; ++j) x[j] = 2.0 * r * half_sin[j] * half_cos[j];  // r sin θ_j
+  lever.smooth(x, N, f);
+  if (lever.kappa != 0.0) {
+    const double log_end = std::log(end);
+    double log_ratio[max_centre_nodes];
+    for (int j = 0; j < N; ++j) log_ratio[j] = node_math::log_normal(x[j] / theta[j]);
+    for (int j = 0; j < N; ++j) f[j] -= lever.kappa * x[j] * x[j] * (log_ratio[j] + log_end);
+  }
+  if (profile) {
+    double P[max_centre_nodes];
+    centre_profile(theta_s, n, half_sin, N, P);
+    for (int j = 0; j < N; ++j) f[j] *= P[j];
+  }
+  double sum = 0.0;
+  for (int j = 0; j < N; ++j) sum += weight[j] * f[j];
+  if (lever.kappa != 0.0) {
+    // κ·Θ·∫₀¹ P x² (−ln t) dt, P x² analytic: as many nodes as the profile's edge asks for.
+    const int L = profile ? std::max(6, edge_nodes) : 8;
+    const FixedRule gl = gauss_log_rule(L);
+    for (int j = 0; j < L; ++j) node_math::sincos_quarter_pi(0.5 * end * gl.x[j], half_sin[j], half_cos[j]);
+    for (int j = 0; j < L; ++j) {
+      const double xj = 2.0 * r * half_sin[j] * half_cos[j];
+      f[j] = xj * xj;
+    }
+    if (profile) {
+      double P[max_centre_nodes];
+      centre_profile(theta_s, n, half_sin, L, P);
+      for (int j = 0; j < L; ++j) f[j] *= P[j];
+    }
+    double log_sum = 0.0;
+    for (int j = 0; j < L; ++j) log_sum += gl.w[j] * f[j];
+    sum += lever.kappa * end * log_sum;
+  }
+  if (!profile) return sum;
+  const double h = std::sin(theta_s / 2.0);
+  return std::pow(2.0 * h * h, n) * sum;  // the profile relative to its peak (1 − cos θs)^n
+}
+
+/// ∫₀^Φ (cos θ − cos θs)^n Λ dφ over the edge side, Φ ≤ θs/2: the Gauss–Jacobi edge sum.
+DUTYCYCLE_NODE_LOOPS
+double edge_integral(const ContactSolution& s, const WidthIntegral& lever, double r, double end) {
+  if (!(end > 0.0)) return 0.0;
+  EdgeNodes e;
+  evaluate_edge_nodes(gauss_jacobi_rule(s.exponent_n), s.theta_s_rad, end, e);
+  constexpr int N = EdgeNodes::size;
+  double x[N], f[N];
+  for (int i = 0; i < N; ++i) x[i] = r * e.sin_theta[i];
+  lever.smooth(x, N, f);
+  if (lever.kappa != 0.0) {
+    double log_x[N];
+    for (int i = 0; i < N; ++i) log_x[i] = node_math::log_normal(x[i]);
+    for (int i = 0; i < N; ++i) f[i] -= lever.kappa * x[i] * x[i] * log_x[i];
+  }
+  return edge_sum(e, f);
+}
+
+/// Extended preset: M_sh = 2r∫₀^θs τ Λ dθ with τ = min(μσ, c + σ tan φ). The integral of σΛ over
+/// the contact is split at θs/2 into an edge part (Gauss–Jacobi) and a centre part; with a kink
+/// at θ* (φ* = θs − θ*) the edge side's μσ and the centre side's c + σ tan φ are
+///   μ·E(φ*) + c·∫₀^θ* Λ dθ + tan φ·(E(θs) − E(φ*)),  E(Φ) = ∫₀^Φ σΛ dφ,
+/// with E(φ*) an edge integral when φ* ≤ θs/2 and E(θs) − (a centre integral over θ*) otherwise:
+/// every piece keeps its singularities at its ends or at least its own length away.
+double shear_torque_extended(const Soil& soil, const ContactSolution& s, const WidthIntegral& lever,
+                             double r) {
+  const double theta_s = s.theta_s_rad, half = theta_s / 2.0, C = s.pressure_coefficient_Pa;
+  const double mu = soil.friction_coefficient;
+  const double whole = s.exponent_n == 0.0
+                           ? centre_integral(s, lever, r, theta_s, false)
+                           : edge_integral(s, lever, r, half) + centre_integral(s, lever, r, half, true);
+  const ShearKink k = shear_kink(soil, s);
+  if (!k.present) return 2.0 * r * mu * C * whole;
+  const double phi_kink = theta_s - k.theta;
+  double edge_side = 0.0;  // E(φ*)
+  if (phi_kink <= 0.0)
+    edge_side = 0.0;
+  else if (phi_kink <= half && s.exponent_n != 0.0)
+    edge_side = edge_integral(s, lever, r, phi_kink);
+  else
+    edge_side = whole - centre_integral(s, lever, r, k.theta, true);
+  const double centre_lever = centre_integral(s, lever, r, k.theta, false);
+  return 2.0 * r *
+         (mu * C * edge_side + soil.cohesion_Pa * centre_lever +
+          std::tan(soil.friction_angle_rad) * C * (whole - edge_side));
 }
 
 /// Paper Eq. 3.19–3.20 as printed: M_bu = 2∫₀^θs sin θ ∫_{r−z(θ)}^{r} r_s·R_b(r_s cos θ − r cos θs)
-/// dr_s dθ. The inner integrand is a cubic in r_s: two-point Gauss–Legendre is exact.
+/// dr_s dθ. In q = cos θ (sin θ dθ = −dq) and r_s = r − z + p the depth is z(1 − q) + p q without
+/// cancellation, and the integrand is a polynomial: degree 3 in p, 6 in q after the inner
+/// integral, so 2 × 4 Gauss–Legendre nodes are exact.
 double bulldozing_torque_paper(const Soil& soil, const ContactSolution& s, double r) {
   const HegedusCoefficients k = hegedus_coefficients(soil.friction_angle_rad);
-  const double cos_s = std::cos(s.theta_s_rad);
-  const auto inner = [&](double theta) {
-    const double q = std::cos(theta);
-    const double r1 = r - r * (q - cos_s), half = (r - r1) / 2.0, mid = (r + r1) / 2.0;
-    const double offset = half / std::sqrt(3.0);
-    double sum = 0.0;
-    for (const double rs : std::array{mid - offset, mid + offset})
-      sum += rs * bulldozing_resistance_N_per_m(k, soil.cohesion_Pa, soil.unit_weight_N_per_m3,
-                                                rs * q - r * cos_s);
-    return half * sum;
-  };
-  return 2.0 *
-         integrate_smooth([&](double theta) { return std::sin(theta) * inner(theta); }, 0.0, s.theta_s_rad);
+  const double h = std::sin(s.theta_s_rad / 2.0), span = 2.0 * h * h;  // 1 − cos θs
+  const FixedRule outer = gauss_legendre_rule(4), inner = gauss_legendre_rule(2);
+  double sum = 0.0;
+  for (int j = 0; j < outer.size; ++j) {
+    const double u = outer.x[j];
+    const double q = 1.0 - span * (1.0 - u);  // cos θ, from cos θs (u = 0) to 1
+    const double z = r * span * u;            // z(θ) = r(cos θ − cos θs), Eq. 3.8
+    const double one_minus_q = span * (1.0 - u);
+    double inner_sum = 0.0;
+    for (int m = 0; m < inner.size; ++m) {
+      const double p = z * inner.x[m];
+      inner_sum += inner.w[m] * (r - z + p) *
+                   bulldozing_resistance_N_per_m(k, soil.cohesion_Pa, soil.unit_weight_N_per_m3,
+                                                 z * one_minus_q + p * q);
+    }
+    sum += outer.w[j] * z * inner_sum;
+  }
+  return 2.0 * span * sum;
 }
 
 /// Extended: the sunk side face at x = r sin θ is a blade of width r cos θ dθ and depth z(θ):
-/// M_bu = 2∫₀^θs r sin θ·R_b(z(θ))·r cos θ dθ (model.md §6).
+/// M_bu = 2∫₀^θs r sin θ·R_b(z(θ))·r cos θ dθ = 2r²∫_{cos θs}^{1} q·R_b(r(q − cos θs)) dq
+/// (model.md §6), a cubic in q: two Gauss–Legendre nodes are exact.
 double bulldozing_torque_strips(const Soil& soil, const ContactSolution& s, double r) {
   const HegedusCoefficients k = hegedus_coefficients(soil.friction_angle_rad);
-  const double cos_s = std::cos(s.theta_s_rad);
-  return 2.0 * integrate_smooth(
-                   [&](double theta) {
-                     const double z = r * (std::cos(theta) - cos_s);  // Eq. 3.8
-                     return r * std::sin(theta) *
-                            bulldozing_resistance_N_per_m(k, soil.cohesion_Pa, soil.unit_weight_N_per_m3, z) *
-                            r * std::cos(theta);
-                   },
-                   0.0, s.theta_s_rad);
+  const double h = std::sin(s.theta_s_rad / 2.0), span = 2.0 * h * h;  // 1 − cos θs
+  const FixedRule rule = gauss_legendre_rule(2);
+  double sum = 0.0;
+  for (int j = 0; j < rule.size; ++j) {
+    const double u = rule.x[j];
+    const double q = 1.0 - span * (1.0 - u), z = r * span * u;
+    sum += rule.w[j] * q * bulldozing_resistance_N_per_m(k, soil.cohesion_Pa, soil.unit_weight_N_per_m3, z);
+  }
+  return 2.0 * r * r * span * sum;
 }
 
 }  // namespace
@@ -135,19 +313,24 @@ TorqueTerms compute_torque_terms(const Soil& soil, const Tractor& tractor, const
   t.kingpin_angle_rad = delta;
   t.kingpin_ground_offset_m = tractor.kingpin_offset_m + (r - contact.sinkage_m) * std::tan(delta);
   const double d = t.kingpin_ground_offset_m;
-
-  t.shear_Nm = shear_torque(soil, contact, lever_width_integral(options, b, r, d),
-                            options.preset == ModelPreset::paper, r);
   const bool paper = options.preset == ModelPreset::paper;
+
+  if (paper) {  // Eq. 3.18/3.20: longitudinal arm |r sin θ| only
+    t.shear_Nm = shear_torque_paper(soil, contact, b, r);
+  } else if (options.wheel == WheelFreedom::rolling) {  // twist about the contact centre
+    t.shear_Nm = shear_torque_extended(soil, contact, WidthIntegral(-b / 2, b / 2, r), r);
+  } else {  // locked: scrub about the kingpin's ground point, a distance d inboard of the centre
+    t.shear_Nm = shear_torque_extended(soil, contact, WidthIntegral(d - b / 2, d + b / 2, r), r);
+  }
   if (!soil.rigid)
     t.bulldozing_Nm =
         paper ? bulldozing_torque_paper(soil, contact, r) : bulldozing_torque_strips(soil, contact, r);
   if (!paper && options.wheel == WheelFreedom::rolling) {
     // Bekker's compaction resistance R_c = b·k·zs^(n+1)/(n+1), k = C/r^n; f_r·W when rigid.
+    // k·zs^n = C·(1 − cos θs)^n is the peak pressure σ(0).
     const double n = contact.exponent_n;
     t.rolling_resistance_N = soil.rigid ? soil.rolling_resistance_coefficient * W
-                                        : b * (contact.pressure_coefficient_Pa / std::pow(r, n)) *
-                                              std::pow(contact.sinkage_m, n + 1.0) / (n + 1.0);
+                                        : b * contact.peak_pressure_Pa * contact.sinkage_m / (n + 1.0);
     t.rolling_Nm = d * t.rolling_resistance_N;
   }
   // Eq. 3.17 (paper) and its exact form (extended, model.md §6).

@@ -28,16 +28,21 @@ struct ContactSolution {
 };
 
 /// I_n(θs) = ∫₀^θs (cos θ − cos θs)^n cos θ dθ, so that Eq. 3.9 reads W = 2·b·r·C·I_n(θs).
-/// In the variable φ = θs − θ the (θs − θ)^n edge becomes the weight of a 20-node Gauss–Jacobi
-/// rule (gauss_jacobi.hpp), so the smooth rest is integrated to round-off.
+/// In the variable φ = θs − θ the (θs − θ)^n edge becomes the weight of a 10-node Gauss–Jacobi
+/// rule (gauss_jacobi.hpp), so the smooth rest is integrated to round-off. 0 < θs ≤ π/2.
 double load_integral(double theta_s_rad, double n);
+
+/// dI_n/dθs from the same nodes as load_integral (model.md §8): the slope Newton's method on the
+/// load balance uses.
+double load_integral_derivative(double theta_s_rad, double n);
 
 /// σ(θ) = C·(cos θ − cos θs)^n evaluated as C·(2 sin(θs − φ/2) sin(φ/2))^n, φ = θs − |θ|,
 /// which keeps full relative precision at the contact edge.
 double contact_pressure_Pa(const ContactSolution& contact, double theta_rad);
 
-/// Solves the contact: load balance (Eq. 3.9) by bracketed root finding on θs ∈ (0, π/2], the
-/// minimal imprint, the rigid surface and forced sinkage of model.md §5.
+/// Solves the contact: load balance (Eq. 3.9) for θs ∈ (0, π/2] by Newton's method from the
+/// small-angle form, safeguarded by a bracket (model.md §8); the minimal imprint, the rigid
+/// surface and forced sinkage of model.md §5.
 /// Throws Error(data) if the load exceeds what θs = 90° carries, or a forced sinkage is not in
 /// (0, r]. `where` prefixes messages.
 ContactSolution solve_contact(const Soil& soil, const Tyre& tyre, const ContactRequest& request,

@@ -5,17 +5,25 @@
 
 namespace dutycycle {
 
-inline constexpr int gauss_jacobi_nodes = 20;
+/// 10 nodes: the contact integrands' nearest singularity lies at x = 2 (model.md §8), so the
+/// error falls like (3 + √8)^(−2N): below 1e-17 of the integral at N = 10 for every n in [0, 2].
+inline constexpr int gauss_jacobi_nodes = 10;
 
 struct GaussJacobiRule {
   double beta = 0.0;
-  double x[gauss_jacobi_nodes] = {};  ///< nodes in (0, 1)
+  double x[gauss_jacobi_nodes] = {};  ///< nodes in (0, 1), ascending
   double w[gauss_jacobi_nodes] = {};  ///< weights: Σ w = 1/(β + 1)
 };
 
-/// The rule for weight x^β (β > −1), by Golub–Welsch from the Jacobi recurrence (Eigen's
-/// tridiagonal eigensolver). The last few rules are cached per thread: a catalog soil's n
-/// costs the eigensolve once. The reference stays valid until rules for four other β were asked.
+/// The rule for weight x^β, β > −1. For β ∈ [0, 2] (every admissible Bekker n) it is summed
+/// from tabulated Chebyshev series in ln(1 + β) (quadrature_rules.py), a few hundred
+/// multiply-adds; otherwise by Golub–Welsch from the Jacobi recurrence (Eigen's tridiagonal
+/// eigensolver). The last rule is kept per thread: the reference stays valid until a rule for
+/// another β is asked for on the same thread.
 const GaussJacobiRule& gauss_jacobi_rule(double beta);
+
+/// The same rule by Golub–Welsch for any β > −1, without the table or the cache (the tests
+/// compare the two).
+GaussJacobiRule gauss_jacobi_rule_by_eigensolve(double beta);
 
 }  // namespace dutycycle

@@ -1,32 +1,49 @@
 #pragma once
-// The two quadrature rules the contact model needs (model.md §8), from Boost.Math.
-#include <boost/math/quadrature/gauss.hpp>
-#include <boost/math/quadrature/tanh_sinh.hpp>
+// The fixed quadrature rules of the contact model (model.md §8), tabulated once in 60-digit
+// arithmetic by lib/src/terramechanics/quadrature_rules.py: nothing adaptive, nothing computed
+// per case.
 
 namespace dutycycle {
 
-/// Relative tolerance asked of tanh-sinh, which stops when two levels differ by less. Its
-/// double-exponential convergence means the error actually reached is far below that estimate:
-/// against the long-double reference the shipped cases come out at 1e-15 (benchmarks print it,
-/// the tests hold it to 1e-10 on θs and 1e-9 on the torque terms), at half the cost of 1e-13.
-inline constexpr double tanh_sinh_tolerance = 1e-10;
+/// An n-node rule on [0, 1]: ∫₀¹ ω(t)·f(t) dt ≈ Σ w[i]·f(x[i]), nodes ascending.
+struct FixedRule {
+  int size = 0;
+  const double* x = nullptr;
+  const double* w = nullptr;
+};
 
-/// ∫_a^b f for integrands with algebraic or logarithmic endpoint singularities, such as the
-/// (θs − θ)^n edge of the contact pressure for n < 1. Tanh-sinh absorbs them.
-template <class F>
-double integrate_endpoint_singular(const F& f, double a, double b) {
-  // Not const in Boost 1.74 (abscissas are extended lazily): one rule per thread.
-  static thread_local boost::math::quadrature::tanh_sinh<double> rule;
-  if (!(b > a)) return 0.0;
-  return rule.integrate(f, a, b, tanh_sinh_tolerance);
-}
+inline constexpr int max_gauss_legendre_nodes = 32;
+inline constexpr int max_gauss_log_nodes = 24;
 
-/// ∫_a^b f for analytic integrands on a short interval (the bulldozing terms): 30-point
-/// Gauss–Legendre is exact to round-off there.
-template <class F>
-double integrate_smooth(const F& f, double a, double b) {
-  if (!(b > a)) return 0.0;
-  return boost::math::quadrature::gauss<double, 30>::integrate(f, a, b);
-}
+/// Gauss–Legendre, ω = 1: exact for polynomials of degree 2n − 1. 1 ≤ nodes ≤ 32.
+FixedRule gauss_legendre_rule(int nodes);
+
+/// Gauss for the weight ω = −ln t: exact for −ln t times a polynomial of degree 2n − 1, the
+/// x² ln x of the extended levers at the contact centre (model.md §8). 1 ≤ nodes ≤ 24.
+FixedRule gauss_log_rule(int nodes);
+
+/// The argument t ∈ [−1, 1] of the tabulated series in v = ln(1 + β), for β ∈ [0, 2].
+double series_argument(double beta);
+
+/// Σ_k c[k]·T_k(t), Clenshaw's recurrence.
+double chebyshev_sum(const double* c, int terms, double t);
+
+/// The tables (quadrature_rules.cpp): the rules of 1, 2, ... nodes one after the other, and
+/// Chebyshev series in v = ln(1 + n), n ∈ [0, 2] mapped to [−1, 1] (gauss_jacobi.cpp).
+namespace quadrature_tables {
+inline constexpr int gauss_jacobi_nodes = 10;
+inline constexpr int gauss_jacobi_terms = 22;
+inline constexpr double gauss_jacobi_beta_max = 2.0;
+extern const double gauss_legendre_x[max_gauss_legendre_nodes * (max_gauss_legendre_nodes + 1) / 2];
+extern const double gauss_legendre_w[max_gauss_legendre_nodes * (max_gauss_legendre_nodes + 1) / 2];
+extern const double gauss_log_x[max_gauss_log_nodes * (max_gauss_log_nodes + 1) / 2];
+extern const double gauss_log_w[max_gauss_log_nodes * (max_gauss_log_nodes + 1) / 2];
+extern const double gauss_jacobi_x[gauss_jacobi_nodes][gauss_jacobi_terms];
+extern const double gauss_jacobi_scaled_w[gauss_jacobi_nodes][gauss_jacobi_terms];
+/// ln K(n) of the small-angle load integral K·θs^(2n+1) (contact.cpp), same series variable, to
+/// 1e-10 (a first guess).
+inline constexpr int small_angle_log_K_terms = 10;
+extern const double small_angle_log_K[small_angle_log_K_terms];
+}  // namespace quadrature_tables
 
 }  // namespace dutycycle
