@@ -40,18 +40,20 @@ class Stats:
         self.worst = {}  # key -> (relative difference, old, new)
         self.flips = {}
         self.count = {}
+        self.changed = {}
 
     def add(self, key, old_token, new_token):
         self.count[key] = self.count.get(key, 0) + 1
         if old_token == new_token:
             self.worst.setdefault(key, (0.0, old_token, new_token))
             return False
+        self.changed[key] = self.changed.get(key, 0) + 1
         old, new = float(old_token), float(new_token)
         scale = max(abs(old), abs(new))
         rel = abs(new - old) / scale if scale else 0.0
         places = decimals(old_token)
         flip = places is not None and places == decimals(new_token) and abs(
-            abs(new - old) - 10.0 ** -places) <= 1e-6 * 10.0 ** -places
+            int(old_token.replace(b".", b"")) - int(new_token.replace(b".", b""))) == 1
         if flip:
             self.flips[key] = self.flips.get(key, 0) + 1
         if rel > self.worst.get(key, (0.0,))[0]:
@@ -65,7 +67,8 @@ class Stats:
             flips = self.flips.get(key, 0)
             over = rel > tolerance and not flips
             bad = bad or over
-            line = "  %-58s %8d numbers, max rel. diff %.2e" % (key[:58], self.count[key], rel)
+            changed = self.changed.get(key, 0)
+            line = "  %-44s %7d numbers, %6d changed, max rel. diff %.2e" % (key[:44], self.count[key], changed, rel)
             if rel:
                 line += " (%s -> %s)" % (old.decode(), new.decode())
             if flips:
@@ -82,11 +85,12 @@ def compare_text(key_prefix, old, new, stats, columns=True):
         return False
     header = None
     for a, b in zip(old_lines, new_lines):
-        if SHA.sub(b"H", NUMBER.sub(b"#", a)) != SHA.sub(b"H", NUMBER.sub(b"#", b)):
+        # Catalog hashes (64 hex digits) change with any byte of a catalog: not a number here.
+        a_sub, b_sub = SHA.sub(b"H", a), SHA.sub(b"H", b)
+        if NUMBER.sub(b"#", a_sub) != NUMBER.sub(b"#", b_sub):
             print("  %s: text differs:\n    %r\n    %r" % (key_prefix, a[:200], b[:200]))
             return False
-        a_sub, b_sub = SHA.sub(b"H", a), SHA.sub(b"H", b)
-        if header is None and not NUMBER.match(a_sub.strip() or b"x"):
+        if header is None and not a.startswith(b"#") and re.search(rb"[A-Za-z]", a):
             header = re.split(rb"[,\t]", a)
         cells_a, cells_b = re.split(rb"[,\t]", a_sub), re.split(rb"[,\t]", b_sub)
         delimited = columns and len(cells_a) > 1 and len(cells_a) == len(cells_b)
@@ -101,7 +105,7 @@ def compare_text(key_prefix, old, new, stats, columns=True):
 
 
 def compare_binary(key, old, new, stats):
-    if old == new:
+    if SHA.sub(b"H" * 64, old) == SHA.sub(b"H" * 64, new):  # equal up to catalog hashes
         stats.add(key, b"0", b"0")
         return True
     if len(old) != len(new) or len(old) % 8:
@@ -142,7 +146,7 @@ def filter_rows(options):
     lines = ["wheel_load_N,n,k_c,k_phi,cohesion_Pa,friction_angle_deg"]
     for _ in range(options.rows):
         lines.append("%.3f,%.5f,%.4f,%.1f,%.2f,%.4f" % (
-            rng.uniform(1000, 12000), rng.uniform(0.1, 1.3), 60 * rng.uniform(0.5, 1.5),
+            rng.uniform(1000, 20000), rng.uniform(0.1, 1.3), 60 * rng.uniform(0.5, 1.5),
             5880000 * rng.uniform(0.5, 1.5), 3100 * rng.uniform(0.5, 1.5), 29.8 * rng.uniform(0.8, 1.2)))
     rows = "\n".join(lines) + "\n"
     args = ["--soil", "fertile-loam", "--tractor", options.tractor, "--model", options.model, "--from", "-"]
