@@ -57,6 +57,11 @@ int run_tool(const std::string& tool_name, const ToolFunction& tool, const std::
 }
 
 int tool_main(const std::string& tool_name, const ToolFunction& tool, int argc, char** argv) {
+  // The tools use C++ streams only: unsynchronised, std::cin and std::cout keep their own
+  // buffers (block reads and writes instead of a stdio call per character). The streaming
+  // filters flush when their input runs dry (CsvReader::on_wait), not per character through
+  // std::cin's tie to std::cout.
+  std::ios::sync_with_stdio(false);
   std::vector<std::string> args(argv + 1, argv + argc);
   int code = run_tool(tool_name, tool, args, std::cin, std::cout, std::cerr);
   std::cout.flush();

@@ -6,3 +6,7 @@ add_executable(dutycycle_benchmarks bench_model.cpp)
 target_link_libraries(dutycycle_benchmarks PRIVATE dutycycle dutycycle_apps benchmark::benchmark)
 target_include_directories(dutycycle_benchmarks PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_compile_definitions(dutycycle_benchmarks PRIVATE DUTYCYCLE_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}")
+
+# The parse + format floor under soil-sinkage's filter mode (filter_floor.cpp).
+add_executable(dutycycle_filter_floor filter_floor.cpp)
+target_link_libraries(dutycycle_filter_floor PRIVATE dutycycle)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -57,14 +58,28 @@ std::string duty_cycle_csv_header() {
 
 std::string duty_cycle_csv_row(const DutyCycleSample& s) {
   // 1 µs, 1e-6 deg, 1 nm, 1e-6 N·m, 1 µN, 1e-6 bar: below anything the bench can resolve.
-  return fmt::format(
-      "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", format_fixed(s.t_s, 6),
-      format_fixed(s.wheel_angle_deg, 6), format_fixed(s.u_m, 9), format_fixed(s.u_dot_m_per_s, 9),
-      format_fixed(s.gamma_R_deg, 6), format_fixed(s.gamma_L_deg, 6),
-      format_fixed(s.gamma_dot_R_deg_per_s, 6), format_fixed(s.gamma_dot_L_deg_per_s, 6),
-      format_fixed(s.M_R_Nm, 6), format_fixed(s.M_L_Nm, 6), format_fixed(s.force_N, 6),
-      format_fixed(units::Pa_to_bar(s.set_point.delta_p_Pa), 6), to_string(s.set_point.valve),
-      s.set_point.passive_limited ? 1 : 0, s.set_point.bench_limited ? 1 : 0, s.clamped ? 1 : 0);
+  std::string row;
+  row.reserve(192);
+  for (const auto& [value, decimals] : {std::pair{s.t_s, 6},
+                                        {s.wheel_angle_deg, 6},
+                                        {s.u_m, 9},
+                                        {s.u_dot_m_per_s, 9},
+                                        {s.gamma_R_deg, 6},
+                                        {s.gamma_L_deg, 6},
+                                        {s.gamma_dot_R_deg_per_s, 6},
+                                        {s.gamma_dot_L_deg_per_s, 6},
+                                        {s.M_R_Nm, 6},
+                                        {s.M_L_Nm, 6},
+                                        {s.force_N, 6},
+                                        {units::Pa_to_bar(s.set_point.delta_p_Pa), 6}}) {
+    append_fixed(row, value, decimals);
+    row += ',';
+  }
+  row += to_string(s.set_point.valve);
+  row += s.set_point.passive_limited ? ",1," : ",0,";
+  row += s.set_point.bench_limited ? "1," : "0,";
+  row += s.clamped ? "1\n" : "0\n";
+  return row;
 }
 
 }  // namespace dutycycle

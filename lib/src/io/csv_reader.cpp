@@ -47,9 +47,18 @@ bool CsvReader::read_line(std::string& line) {
   while (true) {
     line.clear();
     // Read at most max_line_bytes_ + 1 characters so that a hostile line cannot grow memory.
+    // Straight from the stream buffer: no sentry per character (which would flush a tied
+    // output stream each time).
+    std::streambuf& buffer = *in_.rdbuf();
     int ch;
     bool any = false;
-    while ((ch = in_.get()) != std::char_traits<char>::eof()) {
+    while (true) {
+      if (wait_hook_ && buffer.in_avail() <= 0) wait_hook_();
+      ch = buffer.sbumpc();
+      if (ch == std::char_traits<char>::eof()) {
+        in_.setstate(std::ios::eofbit);
+        break;
+      }
       any = true;
       if (ch == '\n') break;
       if (line.size() >= max_line_bytes_) {

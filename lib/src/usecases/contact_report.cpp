@@ -117,12 +117,25 @@ std::string contact_csv_header() {
 std::string contact_csv_row(const ContactSolution& c, const TorqueTerms& t) {
   // Precision per quantity: 1e-12 rad, 1 nm, 1 mPa, 1 µN·m — below any physical meaning,
   // so rounding never hides a difference the model makes.
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", format_fixed(c.wheel_load_N, 6),
-                     format_fixed(c.theta_s_rad, 12), format_fixed(c.sinkage_m, 9),
-                     format_fixed(c.contact_length_m, 9), c.minimal_imprint ? 1 : 0,
-                     format_fixed(c.pressure_coefficient_Pa, 3), format_fixed(t.kingpin_ground_offset_m, 9),
-                     format_fixed(t.shear_Nm, 6), format_fixed(t.bulldozing_Nm, 6),
-                     format_fixed(t.rolling_Nm, 6), format_fixed(t.lift_amplitude_Nm, 6));
+  std::string row;
+  row.reserve(160);
+  const auto field = [&row](double value, int decimals) {
+    append_fixed(row, value, decimals);
+    row += ',';
+  };
+  field(c.wheel_load_N, 6);
+  field(c.theta_s_rad, 12);
+  field(c.sinkage_m, 9);
+  field(c.contact_length_m, 9);
+  row += c.minimal_imprint ? "1," : "0,";
+  field(c.pressure_coefficient_Pa, 3);
+  field(t.kingpin_ground_offset_m, 9);
+  field(t.shear_Nm, 6);
+  field(t.bulldozing_Nm, 6);
+  field(t.rolling_Nm, 6);
+  append_fixed(row, t.lift_amplitude_Nm, 6);
+  row += '\n';
+  return row;
 }
 
 }  // namespace dutycycle

@@ -42,10 +42,13 @@ void write_contact_sweep(const ContactCase& base, const std::optional<double>& f
     }
   }
   sink.write(contact_csv_header());
+  // Answers go out when the input runs dry (and in buffer-sized pieces otherwise): a client
+  // that waits for each row gets it at once, bulk input costs one write per buffer.
+  reader.on_wait([&sink] { sink.flush(); });
   std::vector<std::string> fields;
+  Soil soil = catalog_soil;  // every row sets every column it varies
   while (reader.next(fields)) {
     const std::string where = reader.where();
-    Soil soil = catalog_soil;
     for (const auto& [index, key] : soil_columns) set_soil_parameter(soil, key, reader.number(fields, index));
     check_soil(soil, where);
     const double W =

@@ -99,12 +99,14 @@ void DutyCycleRun::write_rows(Maneuver& maneuver, TextSink& out) const {
 
 void DutyCycleRun::write_stream(std::istream& in, const std::string& source, TextSink& out) const {
   ManeuverLogReader log(in, source);
+  // Each row goes out before the reader waits for the next sample, so a co-simulation that
+  // waits for each answer gets it at once; samples already buffered are answered in one write.
+  log.on_wait([&out] { out.flush(); });
   DutyCycleStream stream(chain_);
   ManeuverLogRow row;
-  while (log.next(row)) {
+  while (log.next(row))
     out.write(duty_cycle_csv_row(stream.step(row.t_s, units::deg_to_rad(row.wheel_angle_deg))));
-    out.flush();
-  }
+  out.flush();
 }
 
 }  // namespace dutycycle

@@ -1,6 +1,7 @@
 #pragma once
 // A logged manoeuvre read row by row: the bench log of a `file` manoeuvre and the samples of a
 // co-simulation stream share one reader, so they share every check.
+#include <functional>
 #include <istream>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ class ManeuverLogReader {
 
   /// "<source>:<line>" of the last line read, for messages.
   std::string where() const { return reader_.where(); }
+
+  /// See CsvReader::on_wait: called before the reader waits for more input.
+  void on_wait(std::function<void()> hook) { reader_.on_wait(std::move(hook)); }
 
  private:
   CsvReader reader_;

@@ -1,6 +1,7 @@
 #pragma once
 // Streaming CSV reader: one record at a time, never the whole input (README, "Hardening").
 #include <cstddef>
+#include <functional>
 #include <istream>
 #include <string>
 #include <vector>
@@ -38,6 +39,11 @@ class CsvReader {
   /// source:line, the column and the text otherwise.
   double number(const std::vector<std::string>& fields, std::size_t index) const;
 
+  /// Called whenever the reader is about to wait for more input (the input's buffer is empty):
+  /// a streaming filter flushes its answers there, so that a client that waits for each answer
+  /// gets it at once, while bulk input is answered in buffer-sized writes.
+  void on_wait(std::function<void()> hook) { wait_hook_ = std::move(hook); }
+
  private:
   bool read_line(std::string& line);
 
@@ -47,6 +53,7 @@ class CsvReader {
   std::size_t line_number_ = 0;
   std::vector<std::string> header_;
   std::vector<std::string> comments_;
+  std::function<void()> wait_hook_;
 };
 
 /// Parses the whole text as a finite double with std::from_chars (no locale); false otherwise.
