@@ -1,18 +1,22 @@
 #!/usr/bin/python3
 """Runs the benchmarks and prints each figure next to its target and the accuracy reached.
 
-Usage: benchmarks/run_benchmarks.py [--build build] [--rows 1000000] [--stream-samples 100000]
+Usage: benchmarks/run_benchmarks.py [--build build] [--rows 300000] [--stream-samples 100000]
 
-Measured in one run on this machine:
-  * contact + all torque terms per case (Google Benchmark, in-process), with the largest
-    relative deviation of θs and every torque term from the test suite's independent
-    long-double reference, per shipped soil and preset (T6.180, the heavier case);
-  * soil-sinkage filter mode: rows/s through the real executable on one core, random wheel
-    loads and soil parameters (±20 % around fertile loam);
-  * dutycycle-gen --stream: samples/s through a pipe, and the latency of one sample (write a
-    line, wait for its row) as p50 and p99;
+Measured in one run on this machine (issue "Performance at the limit"):
+  * contact + all torque terms per case (Google Benchmark, in-process, CPU time), with the
+    largest relative deviation of θs and every torque term from the test suite's independent
+    long-double reference, per shipped soil and preset (T6.180, the heavier tractor);
+  * the same cases through a plain SciPy implementation of the model (benchmarks/scipy_model.py,
+    Debian's python3-scipy), in the same run: the speed ratio, and SciPy's own deviation;
+  * soil-sinkage's filter mode: rows/s of CPU time through the real executable on one core, with
+    n, k_c, k_phi, c, phi and W varying per row, against the floor of reading, parsing, checking
+    and formatting the same rows without the solve (dutycycle_filter_floor);
+  * dutycycle-gen --stream: samples/s through a pipe, and the latency of one sample (write a line,
+    wait for its row) as p50 and p99;
   * a 10 s lock-to-lock cycle at 1 kHz: process time (user + system) of dutycycle-gen.
-Speed is never asserted in the test suite; this script is where it is measured.
+Speed is never asserted in the test suite; this script is where it is measured. The machine is
+shared: the load average is printed before and after, CPU times are the best of a few runs.
 """
 import argparse
 import json
@@ -20,15 +24,22 @@ import os
 import random
 import resource
 import select
-import statistics
 import subprocess
 import sys
 import tempfile
 import time
 
+SOILS = ["asphalt", "standard-sandy-loam", "fertile-loam", "moist-heavy-clay"]
+PRESETS = [("paper", []), ("extended-rolling", ["--model", "extended", "--wheel", "rolling"]),
+           ("extended-locked", ["--model", "extended", "--wheel", "locked"])]
+
 
 def row(figure, target, measured, verdict, accuracy=""):
-    print("%-46s %-16s %-18s %-8s %s" % (figure, target, measured, verdict, accuracy))
+    print("%-44s %-20s %-22s %-7s %s" % (figure, target, measured, verdict, accuracy))
+
+
+def verdict(ok):
+    return "met" if ok else "MISSED"
 
 
 def child_cpu():
@@ -36,40 +47,107 @@ def child_cpu():
     return usage.ru_utime + usage.ru_stime
 
 
+def best_cpu(args, runs, **kwargs):
+    """The least CPU time (user + system, s) of `runs` runs of a command."""
+    best = float("inf")
+    for _ in range(runs):
+        stdin = kwargs.get("stdin_path")
+        before = child_cpu()
+        with open(stdin) if stdin else open(os.devnull) as f:
+            subprocess.run(args, stdin=f, stdout=subprocess.DEVNULL, check=True, env=kwargs["env"])
+        best = min(best, child_cpu() - before)
+    return best
+
+
+def machine():
+    model = "unknown CPU"
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    flags = open("/proc/cpuinfo").read() if os.path.exists("/proc/cpuinfo") else ""
+    isa = "AVX-512" if " avx512f" in flags else "AVX2" if " avx2" in flags else "SSE2"
+    return "%s, %s, %d cores (%s)" % (os.uname().machine, model, os.cpu_count(), isa)
+
+
+def relative(value, reference):
+    return abs(value - reference) / abs(reference) if reference else abs(value)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--build", default=os.path.join(os.path.dirname(__file__), "..", "build"))
-    parser.add_argument("--rows", type=int, default=1000000)
+    parser.add_argument("--rows", type=int, default=300000)
     parser.add_argument("--stream-samples", type=int, default=100000)
     options = parser.parse_args()
     build = os.path.abspath(options.build)
     apps = os.path.join(build, "apps")
-    source = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+    here = os.path.dirname(os.path.abspath(__file__))
+    source = os.path.abspath(os.path.join(here, ".."))
     env = dict(os.environ, LC_ALL="C", DUTYCYCLE_DATA_DIR=source)
-    print("machine: %s, %d cores" % (os.uname().machine, os.cpu_count()))
+    print("machine: %s; load average %.1f at the start" % (machine(), os.getloadavg()[0]))
     row("figure", "target", "measured", "verdict", "accuracy")
 
-    # 1. Contact + torque per case.
+    # 1. Contact + torque per case, in-process.
     out = subprocess.run([os.path.join(build, "benchmarks", "dutycycle_benchmarks"), "--benchmark_format=json",
-                          "--benchmark_min_time=0.3"], capture_output=True, text=True, check=True, env=env).stdout
+                          "--benchmark_min_time=0.3", "--benchmark_repetitions=3"],
+                         capture_output=True, text=True, check=True, env=env).stdout
     results = json.loads(out)["benchmarks"]
-    contact = [b for b in results if b["name"].startswith("BM_ContactAndTorque")]
-    for b in contact:
-        us = b["cpu_time"] if b["time_unit"] == "us" else b["cpu_time"] / 1000.0
-        error = b["max_rel_error_vs_reference"]
-        ok = us <= 5.0 and error <= 1e-10
-        row("contact+torque " + b["label"], "<= 5 us, 1e-10", "%.2f us" % us, "met" if ok else "MISSED",
-            "max rel. error %.1e" % error)
-    worst = max(b["cpu_time"] for b in contact)
-    row("  slowest case against the SciPy 0.8 ms", "several 100x", "%.0fx" % (800.0 / worst), "", "")
+    contact = {}
     for b in results:
-        if b["name"] == "BM_LockToLockDutyCycle":
-            row("duty-cycle chain in-process (10 s, 1 kHz)", "", "%.2f ms" % b["cpu_time"], "", "")
-        if b["name"] == "BM_CatalogTables":
-            row("whole catalog's tables in-process (16)", "", "%.0f ms" % b["cpu_time"], "", "")
+        if b["name"].startswith("BM_ContactAndTorque") and b.get("run_type") == "iteration":
+            us = b["cpu_time"] if b["time_unit"] == "us" else b["cpu_time"] / 1000.0
+            label = b["label"]
+            previous = contact.get(label)
+            if previous is None or us < previous[0]:  # the best repetition: the machine is shared
+                contact[label] = (us, b["max_rel_error_vs_reference"])
+    for label, (us, error) in contact.items():
+        row("contact+torque " + label, "<= 1.5 us, <= 1e-12", "%.2f us" % us, verdict(us <= 1.5 and error <= 1e-12),
+            "max rel. error %.1e" % error)
+    for name, figure, unit in (("BM_LockToLockDutyCycle", "duty-cycle chain in-process (10 s, 1 kHz)", "%.2f ms"),
+                               ("BM_CatalogTables", "whole catalog's tables in-process (16)", "%.0f ms")):
+        times = [b["cpu_time"] for b in results if b["name"] == name and b.get("run_type") == "iteration"]
+        if times:
+            row(figure, "", unit % min(times), "")
 
     with tempfile.TemporaryDirectory() as tmp:
-        # 2. Filter-mode throughput.
+        # 2. The same cases through the plain SciPy implementation, in this run.
+        cases = []
+        tractor = json.load(open(os.path.join(source, "tractors", "t6-180.json")))
+        for soil_id in SOILS:
+            soil = json.load(open(os.path.join(source, "soils", soil_id + ".json")))
+            for name, args in PRESETS:
+                W = tractor["front_axle_load_N"] * (1.0 if name == "paper" else 0.5)
+                library = json.loads(subprocess.run(
+                    [os.path.join(apps, "soil-sinkage"), "--soil", soil_id, "--tractor", "t6-180"] + args,
+                    capture_output=True, text=True, check=True, env=env).stdout)
+                cases.append({"label": soil_id + "/" + name, "soil": soil, "tractor": tractor,
+                              "preset": {"paper": "paper", "extended-rolling": "rolling",
+                                         "extended-locked": "locked"}[name], "W": W,
+                              "library": dict(library["torque"], theta_s_rad=library["theta_s_rad"])})
+        path = os.path.join(tmp, "cases.json")
+        json.dump(cases, open(path, "w"))
+        scipy_runs = [json.loads(line) for line in subprocess.run(
+            [sys.executable, os.path.join(here, "scipy_model.py"), path], capture_output=True, text=True,
+            check=True).stdout.splitlines()]
+        slowest = max(contact, key=lambda label: contact[label][0])
+        worst_ratio, worst_scipy_error = float("inf"), 0.0
+        for case, run in zip(cases, scipy_runs):
+            ratio = run["seconds"] * 1e6 / contact[case["label"]][0]
+            worst_ratio = min(worst_ratio, ratio)
+            for key, value in run["values"].items():
+                if case["library"].get(key):
+                    worst_scipy_error = max(worst_scipy_error, relative(value, case["library"][key]))
+            if case["label"] == slowest:
+                row("  SciPy, the slowest case (%s)" % slowest, ">= 400x", "%.0fx (%.2f ms)" % (
+                    ratio, run["seconds"] * 1e3), verdict(ratio >= 400))
+        row("  SciPy, the smallest ratio of all 12 cases", "", "%.0fx" % worst_ratio, "",
+            "SciPy vs the library: %.0e" % worst_scipy_error)
+
+        # 3. Filter-mode throughput, and the parse + format floor under it.
         rng = random.Random(1)
         path = os.path.join(tmp, "rows.csv")
         with open(path, "w") as f:
@@ -78,21 +156,20 @@ def main():
                 v = lambda x: x * rng.uniform(0.8, 1.2)
                 f.write("%.3f,%.5f,%.4f,%.1f,%.2f,%.4f\n" % (rng.uniform(4000, 12000), v(1.01), v(60), v(5880000),
                                                              v(3100), v(29.8)))
-        before = child_cpu()
-        start = time.monotonic()
-        with open(path) as f:
-            subprocess.run([os.path.join(apps, "soil-sinkage"), "--soil", "fertile-loam", "--from", "-"], stdin=f,
-                           stdout=subprocess.DEVNULL, check=True, env=env)
-        wall = time.monotonic() - start
-        cpu = child_cpu() - before
-        rate = options.rows / cpu
-        row("soil-sinkage --from - (%d rows)" % options.rows, ">= 200000 /s", "%.0f /s" % rate,
-            "met" if rate >= 200000 else "MISSED", "one core, %.1f s wall" % wall)
+        tool = best_cpu([os.path.join(apps, "soil-sinkage"), "--soil", "fertile-loam", "--from", "-"], 3,
+                        stdin_path=path, env=env)
+        floor = best_cpu([os.path.join(build, "benchmarks", "dutycycle_filter_floor")], 3, stdin_path=path, env=env)
+        rate, floor_rate = options.rows / tool, options.rows / floor
+        row("soil-sinkage --from - (%d rows)" % options.rows, ">= 300000 /s", "%.0f /s" % rate, verdict(rate >= 300000),
+            "one core, CPU time")
+        row("  parse + format floor (same rows)", "", "%.0f /s" % floor_rate, "")
+        row("  filter mode / floor", "<= 2x", "%.2fx" % (tool / floor), verdict(tool <= 2 * floor),
+            "the solve: %.2f us a row" % ((tool - floor) / options.rows * 1e6))
 
-        # 3. --stream: throughput and per-sample latency.
-        contact = os.path.join(tmp, "contact.json")
-        subprocess.run([os.path.join(apps, "soil-sinkage"), "-o", contact], check=True, env=env)
-        stream = [os.path.join(apps, "dutycycle-gen"), "--contact", contact, "--stream"]
+        # 4. --stream: throughput and per-sample latency.
+        contact_path = os.path.join(tmp, "contact.json")
+        subprocess.run([os.path.join(apps, "soil-sinkage"), "-o", contact_path], check=True, env=env)
+        stream = [os.path.join(apps, "dutycycle-gen"), "--contact", contact_path, "--stream"]
         lines = "t_s,wheel_angle_deg\n" + "".join("%.6f,%.6f\n" % (i / 1000.0, 300.0 * ((i // 2000) % 2 * 2 - 1) *
                                                                     ((i % 2000) / 1000.0 - 1)) for i in range(options.stream_samples))
         start = time.monotonic()
@@ -102,10 +179,8 @@ def main():
         fd = process.stdout.fileno()
         os.write(process.stdin.fileno(), b"t_s,wheel_angle_deg\n")
         pending = b""
-        header_lines = 0
-        while header_lines < 3:
+        while pending.count(b"\n") < 3:
             pending += os.read(fd, 65536)
-            header_lines = pending.count(b"\n")
         latencies = []
         for i in range(10000):
             start = time.perf_counter()
@@ -120,18 +195,20 @@ def main():
         latencies.sort()
         p50 = latencies[len(latencies) // 2] * 1e6
         p99 = latencies[int(len(latencies) * 0.99)] * 1e6
-        row("dutycycle-gen --stream throughput", ">= 100000 /s", "%.0f /s" % throughput,
-            "met" if throughput >= 100000 else "MISSED", "")
-        row("dutycycle-gen --stream latency p50 / p99", "p99 <= 50 us", "%.0f / %.0f us" % (p50, p99),
-            "met" if p99 <= 50 else "MISSED", "round trip through two pipes")
+        row("dutycycle-gen --stream throughput", ">= 100000 /s", "%.0f /s" % throughput, verdict(throughput >= 100000),
+            "wall time through pipes")
+        row("dutycycle-gen --stream latency p50 / p99", "p99 <= 40 us", "%.0f / %.0f us" % (p50, p99), verdict(p99 <= 40),
+            "round trip through two pipes")
 
-        # 4. A 10 s lock-to-lock cycle at 1 kHz, as a process.
-        before = child_cpu()
-        subprocess.run([os.path.join(apps, "dutycycle-gen"), "--soil", "fertile-loam", "--wheel-rate-deg-per-s",
-                        "135.9147229722", "-o", os.path.join(tmp, "dc.csv")], check=True, env=env)
-        cpu_ms = (child_cpu() - before) * 1000
-        row("dutycycle-gen lock-to-lock 10 s at 1 kHz", "< 50 ms CPU", "%.1f ms" % cpu_ms,
-            "met" if cpu_ms < 50 else "MISSED", "process time, user + system")
+        # 5. A 10 s lock-to-lock cycle at 1 kHz, as a process.
+        cpu_ms = best_cpu([os.path.join(apps, "dutycycle-gen"), "--soil", "fertile-loam", "--wheel-rate-deg-per-s",
+                           "135.9147229722", "-o", os.path.join(tmp, "dc.csv")], 5, env=env) * 1000
+        start_ms = best_cpu([os.path.join(apps, "dutycycle-gen"), "--soil", "fertile-loam", "--maneuver", "ramp-hold",
+                             "--target-deg", "1", "--wheel-rate-deg-per-s", "50", "--hold-s", "0.002", "-o",
+                             os.path.join(tmp, "short.csv")], 5, env=env) * 1000
+        row("dutycycle-gen lock-to-lock 10 s at 1 kHz", "<= 20 ms CPU", "%.1f ms" % cpu_ms, verdict(cpu_ms <= 20),
+            "process time; %.1f ms of it start-up" % start_ms)
+    print("load average %.1f at the end" % os.getloadavg()[0])
     return 0
 
 

@@ -56,13 +56,19 @@ double small_angle_guess(double target, double n) {
   const double a1 = -(n * n + 2.0 * n + 3.0) * m2 / 6.0;
   const double a2 = n * (1.0 - 2.0 * m2 + m4) / 360.0 + n * (n - 1.0) * (1.0 + 2.0 * m2 + m4) / 288.0 +
                     n * (m2 + m4) / 24.0 + m4 / 24.0;
-  const double log_K = n <= quadrature_tables::gauss_jacobi_beta_max
-                           ? chebyshev_sum(quadrature_tables::small_angle_log_K,
-                                           quadrature_tables::small_angle_log_K_terms, series_argument(n))
-                           : std::log(std::sqrt(std::numbers::pi) * std::tgamma(n + 1.0) /
-                                      (2.0 * std::tgamma(n + 1.5)) * std::exp2(-n));
+  thread_local double last_n = -1.0, last_log_K = 0.0;  // a catalog soil's n: the series once
+  if (n != last_n) {
+    last_log_K = n >= 0.0 && n <= quadrature_tables::gauss_jacobi_beta_max
+                     ? chebyshev_sum(quadrature_tables::small_angle_log_K,
+                                     quadrature_tables::small_angle_log_K_terms, series_argument(n))
+                     : std::log(std::sqrt(std::numbers::pi) * std::tgamma(n + 1.0) /
+                                (2.0 * std::tgamma(n + 1.5)) * std::exp2(-n));
+    last_n = n;
+  }
   const double inv_order = 1.0 / (2.0 * n + 1.0);
-  const double theta0 = std::exp((std::log(target) - log_K) * inv_order);
+  const double log_target = std::isnormal(target) ? node_math::log_normal(target) : std::log(target);
+  const double log_theta0 = (log_target - last_log_K) * inv_order;
+  const double theta0 = log_theta0 > -700.0 ? node_math::exp_normal(log_theta0) : std::exp(log_theta0);
   double theta = theta0;
   for (int i = 0; i < 2; ++i) {  // θ = θ0·(1 + a1θ² + a2θ⁴)^(−1/(2n+1)), two fixed-point steps
     const double t2 = std::min(theta * theta, half_pi * half_pi);
@@ -176,7 +182,8 @@ ContactSolution solve_contact(const Soil& soil, const Tyre& tyre, const ContactR
     s.exponent_n = soil.n;
     const double n = soil.n;
     const GaussJacobiRule& rule = gauss_jacobi_rule(n);
-    const double bekker_C = (soil.k_c / b + soil.k_phi) * std::pow(r, n);  // Eq. 3.11
+    // Eq. 3.11; r^n to 2 ulp (|n ln r| ≤ 1 for tyres: node_math::pow_normal's error bound).
+    const double bekker_C = (soil.k_c / b + soil.k_phi) * node_math::pow_normal(r, n);
     // Eq. 3.9: W = b·r·∫σ cos θ dθ = 2·b·r·C·I_n(θs).
     const double load_per_C = 2.0 * b * r;
     double carried_integral = 0.0;  // I_n(θs) when C must be rescaled to carry W
@@ -206,14 +213,17 @@ ContactSolution solve_contact(const Soil& soil, const Tyre& tyre, const ContactR
       s.minimal_imprint = root.below_min;  // the balance θs would be shorter than b
       carried_integral = root.value_at_min;
     }
-    s.contact_length_m = 2.0 * r * std::sin(s.theta_s_rad);
     // Bekker's C, unless the imprint or a forced sinkage fixed θs: then C makes Eq. 3.9 hold.
     const bool balance = !s.minimal_imprint && !s.forced_sinkage;
     s.pressure_coefficient_Pa = balance ? bekker_C : W / (load_per_C * carried_integral);
   }
-  const double h = std::sin(s.theta_s_rad / 2.0);
+  double h, c;
+  node_math::sincos_quarter_pi(0.5 * s.theta_s_rad, h, c);
+  if (!soil.rigid) s.contact_length_m = 4.0 * r * h * c;  // L = 2r sin θs
   s.sinkage_m = 2.0 * r * h * h;  // Eq. 3.10, zs = r(1 − cos θs) without cancellation
-  s.peak_pressure_Pa = contact_pressure_Pa(s, 0.0);
+  // σ(0) = C(1 − cos θs)^n
+  s.peak_pressure_Pa = s.exponent_n == 0.0 ? s.pressure_coefficient_Pa
+                                           : s.pressure_coefficient_Pa * std::pow(2.0 * h * h, s.exponent_n);
   return s;
 }
 

@@ -56,12 +56,12 @@ double edge_sum(const EdgeNodes& e, const double (&f)[EdgeNodes::size]) {
 }
 
 DUTYCYCLE_NODE_LOOPS
-void centre_profile(double theta_s, double n, const double* half_sin, int count, double* profile) {
-  const double h = std::sin(theta_s / 2.0), inv_h2 = 1.0 / (h * h);
-  for (int j = 0; j < count; ++j) {
-    const double ratio = 1.0 - half_sin[j] * half_sin[j] * inv_h2;  // in [3/4, 1] for |θ| ≤ θs/2
-    profile[j] = node_math::pow_normal(ratio, n);
-  }
+void centre_profile(double h, double n, const double* __restrict half_sin, int count,
+                    double* __restrict profile) {
+  const double inv_h2 = 1.0 / (h * h);
+  for (int j = 0; j < count; ++j)  // the ratio is in [3/4, 1] for |θ| ≤ θs/2
+    profile[j] = node_math::log_normal(1.0 - half_sin[j] * half_sin[j] * inv_h2);
+  for (int j = 0; j < count; ++j) profile[j] = node_math::exp_normal(n * profile[j]);
 }
 
 }  // namespace dutycycle

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "dutycycle/terramechanics/node_math.hpp"
 #include "dutycycle/terramechanics/quadrature.hpp"
 
 namespace dutycycle {
@@ -14,8 +15,9 @@ static_assert(tables::gauss_jacobi_nodes == gauss_jacobi_nodes);
 
 /// Σ c_k T_k(t) by Clenshaw's recurrence, for every node at once (the loop over the nodes is
 /// the inner one, so it vectorises).
+DUTYCYCLE_NODE_LOOPS
 void chebyshev_sums(const double (&c)[gauss_jacobi_nodes][tables::gauss_jacobi_terms], double t,
-                    double (&out)[gauss_jacobi_nodes]) {
+                    double (&out)[gauss_jacobi_lanes]) {
   double b1[gauss_jacobi_nodes] = {}, b2[gauss_jacobi_nodes] = {};
   for (int k = tables::gauss_jacobi_terms - 1; k >= 1; --k)
     for (int i = 0; i < gauss_jacobi_nodes; ++i) {
@@ -26,13 +28,21 @@ void chebyshev_sums(const double (&c)[gauss_jacobi_nodes][tables::gauss_jacobi_t
   for (int i = 0; i < gauss_jacobi_nodes; ++i) out[i] = t * b1[i] - b2[i] + c[i][0];
 }
 
+void pad(GaussJacobiRule& rule) {
+  for (int i = gauss_jacobi_nodes; i < gauss_jacobi_lanes; ++i) {
+    rule.x[i] = 0.5;
+    rule.w[i] = 0.0;
+  }
+}
+
 GaussJacobiRule rule_from_table(double beta) {
   const double t = series_argument(beta);
   GaussJacobiRule rule;
   rule.beta = beta;
   chebyshev_sums(tables::gauss_jacobi_x, t, rule.x);
   chebyshev_sums(tables::gauss_jacobi_scaled_w, t, rule.w);
-  for (double& w : rule.w) w /= beta + 1.0;  // the series carry (β + 1)·w, which stays O(1)
+  for (int i = 0; i < gauss_jacobi_nodes; ++i) rule.w[i] /= beta + 1.0;  // the series carry (β + 1)·w
+  pad(rule);
   return rule;
 }
 
@@ -62,6 +72,7 @@ GaussJacobiRule gauss_jacobi_rule_by_eigensolve(double beta) {
     const double v = solver.eigenvectors()(0, i);
     rule.w[i] = mu0 * v * v;
   }
+  pad(rule);
   return rule;
 }
 

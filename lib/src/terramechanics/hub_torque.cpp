@@ -13,6 +13,13 @@
 namespace dutycycle {
 namespace {
 
+/// sin(θ/2) for 0 ≤ θ ≤ π/2.
+double half_sin_of(double theta) {
+  double s, c;
+  node_math::sincos_quarter_pi(0.5 * theta, s, c);
+  return s;
+}
+
 /// Where τ = min(μσ, c + σ tan φ) switches (Eq. 3.12): σ falls from the centre to the edge, so
 /// τ = μσ on the edge side of θ* and c + σ tan φ on the centre side. `gap` is
 /// cos θ* − cos θs = (σ*/C)^(1/n) at σ* = c/(μ − tan φ); absent when τ = μσ on the whole contact.
@@ -23,8 +30,8 @@ struct ShearKink {
   double theta = 0.0;  ///< θ*
 };
 
-ShearKink shear_kink(const Soil& soil, const ContactSolution& s) {
-  const double mu = soil.friction_coefficient, tan_phi = std::tan(soil.friction_angle_rad);
+ShearKink shear_kink(const Soil& soil, const ContactSolution& s, double tan_phi) {
+  const double mu = soil.friction_coefficient;
   ShearKink k;
   if (soil.rigid || !(mu > tan_phi)) return k;
   const double sigma_kink = soil.cohesion_Pa / (mu - tan_phi);  // μσ = c + σ tan φ
@@ -38,7 +45,7 @@ ShearKink shear_kink(const Soil& soil, const ContactSolution& s) {
   }
   if (k.present) {
     // cos θ* − cos θs = 2(sin²(θs/2) − sin²(θ*/2)): no acos of a number near 1.
-    const double h = std::sin(theta_s / 2.0);
+    const double h = half_sin_of(theta_s);
     k.theta = 2.0 * std::asin(std::sqrt(std::max(0.0, h * h - k.gap / 2.0)));
   }
   return k;
@@ -47,18 +54,17 @@ ShearKink shear_kink(const Soil& soil, const ContactSolution& s) {
 /// Paper preset, Eq. 3.18/3.20: M_sh = 2 b r²∫₀^θs τ sin θ dθ, in closed form: sin θ dθ is
 /// −d(cos θ − cos θs), so C∫ (cos θ − cos θs)^n sin θ dθ = C(cos θ − cos θs)^(n+1)/(n + 1), which
 /// is σ·(cos θ − cos θs)/(n + 1): σ(0) = C(1 − cos θs)^n at the centre, σ* at the kink.
-double shear_torque_paper(const Soil& soil, const ContactSolution& s, double b, double r) {
+double shear_torque_paper(const Soil& soil, const ContactSolution& s, double b, double r, double tan_phi) {
   const double n = s.exponent_n;
-  const double h = std::sin(s.theta_s_rad / 2.0), peak_gap = 2.0 * h * h;  // 1 − cos θs
-  const double whole = s.peak_pressure_Pa * peak_gap / (n + 1.0);          // C∫₀^θs gap^n sin θ dθ
-  const ShearKink k = shear_kink(soil, s);
+  const double h = half_sin_of(s.theta_s_rad), peak_gap = 2.0 * h * h;  // 1 − cos θs
+  const double whole = s.peak_pressure_Pa * peak_gap / (n + 1.0);       // C∫₀^θs gap^n sin θ dθ
+  const ShearKink k = shear_kink(soil, s, tan_phi);
   const double mu = soil.friction_coefficient;
   if (!k.present) return 2.0 * b * r * r * mu * whole;
   // edge side μσ from θ* to θs; centre side c + σ tan φ from 0 to θ*, 1 − cos θ* = peak_gap − gap*
   const double edge_side = k.sigma * k.gap / (n + 1.0);
   return 2.0 * b * r * r *
-         (mu * edge_side + soil.cohesion_Pa * (peak_gap - k.gap) +
-          std::tan(soil.friction_angle_rad) * (whole - edge_side));
+         (mu * edge_side + soil.cohesion_Pa * (peak_gap - k.gap) + tan_phi * (whole - edge_side));
 }
 
 /// The extended preset's width integral Λ(x) = ∫_{y1}^{y2} √(x² + y²) dy at the longitudinal
@@ -120,6 +126,10 @@ int nodes_for(double re, double im) {
 
 constexpr int max_centre_nodes = max_gauss_legendre_nodes;
 
+/// Node counts rounded up to whole vectors of 4 lanes: the loops then have no scalar remainder,
+/// and the rule is only more accurate.
+int whole_vectors(int nodes) { return (nodes + 3) / 4 * 4; }
+
 /// ∫₀^Θ P·Λ dθ for Θ ≤ θs/2 (P the pressure profile) or Θ ≤ θs (P = 1), θ from the centre.
 /// Λ = G + κ x²·(−ln(θ/Θ)) with G = S − κ x²·(ln(x/θ) + ln Θ) analytic at θ = 0: G by
 /// Gauss–Legendre, the logarithm by the Gauss rule for the weight −ln t, both fixed. The number
@@ -133,7 +143,7 @@ double centre_integral(const ContactSolution& s, const WidthIntegral& lever, dou
   const bool profile = with_profile && n != 0.0;
   const int edge_nodes = profile ? nodes_for(2.0 * theta_s / end - 1.0, 0.0) : 4;
   const double eps = lever.nearest;
-  int nodes = std::max(edge_nodes, eps > 0.0 ? nodes_for(-1.0, 2.0 * eps / end) : 4);
+  int nodes = whole_vectors(std::max(edge_nodes, eps > 0.0 ? nodes_for(-1.0, 2.0 * eps / end) : 4));
   double theta[max_centre_nodes], weight[max_centre_nodes];
   if (nodes <= 20) {
     const FixedRule gl = gauss_legendre_rule(nodes);
@@ -152,7 +162,7 @@ double centre_integral(const ContactSolution& s, const WidthIntegral& lever, dou
           nodes, nodes_for(2.0 * std::acosh(std::max(ratio, 1.0)) / S_end - 1.0, std::numbers::pi / S_end));
     }
     if (profile) nodes = std::max(nodes, nodes_for(2.0 * std::asinh(theta_s / eps) / S_end - 1.0, 0.0));
-    nodes = std::min(nodes, max_centre_nodes);
+    nodes = std::min(whole_vectors(nodes), max_centre_nodes);
     const FixedRule gl = gauss_legendre_rule(nodes);
     for (int j = 0; j < nodes; ++j) {
       const double t = S_end * gl.x[j];
@@ -171,16 +181,17 @@ double centre_integral(const ContactSolution& s, const WidthIntegral& lever, dou
     for (int j = 0; j < N; ++j) log_ratio[j] = node_math::log_normal(x[j] / theta[j]);
     for (int j = 0; j < N; ++j) f[j] -= lever.kappa * x[j] * x[j] * (log_ratio[j] + log_end);
   }
+  const double h = half_sin_of(theta_s);
   if (profile) {
     double P[max_centre_nodes];
-    centre_profile(theta_s, n, half_sin, N, P);
+    centre_profile(h, n, half_sin, N, P);
     for (int j = 0; j < N; ++j) f[j] *= P[j];
   }
   double sum = 0.0;
   for (int j = 0; j < N; ++j) sum += weight[j] * f[j];
   if (lever.kappa != 0.0) {
     // κ·Θ·∫₀¹ P x² (−ln t) dt, P x² analytic: as many nodes as the profile's edge asks for.
-    const int L = profile ? std::max(6, edge_nodes) : 8;
+    const int L = whole_vectors(profile ? std::max(6, edge_nodes) : 8);
     const FixedRule gl = gauss_log_rule(L);
     for (int j = 0; j < L; ++j) node_math::sincos_quarter_pi(0.5 * end * gl.x[j], half_sin[j], half_cos[j]);
     for (int j = 0; j < L; ++j) {
@@ -189,16 +200,14 @@ double centre_integral(const ContactSolution& s, const WidthIntegral& lever, dou
     }
     if (profile) {
       double P[max_centre_nodes];
-      centre_profile(theta_s, n, half_sin, L, P);
+      centre_profile(h, n, half_sin, L, P);
       for (int j = 0; j < L; ++j) f[j] *= P[j];
     }
     double log_sum = 0.0;
     for (int j = 0; j < L; ++j) log_sum += gl.w[j] * f[j];
     sum += lever.kappa * end * log_sum;
-  }
-  if (!profile) return sum;
-  const double h = std::sin(theta_s / 2.0);
-  return std::pow(2.0 * h * h, n) * sum;  // the profile relative to its peak (1 − cos θs)^n
+  }  // The profile was relative to its peak (1 − cos θs)^n = σ(0)/C.
+  return profile ? s.peak_pressure_Pa / s.pressure_coefficient_Pa * sum : sum;
 }
 
 /// ∫₀^Φ (cos θ − cos θs)^n Λ dφ over the edge side, Φ ≤ θs/2: the Gauss–Jacobi edge sum.
@@ -225,14 +234,14 @@ double edge_integral(const ContactSolution& s, const WidthIntegral& lever, doubl
 ///   μ·E(φ*) + c·∫₀^θ* Λ dθ + tan φ·(E(θs) − E(φ*)),  E(Φ) = ∫₀^Φ σΛ dφ,
 /// with E(φ*) an edge integral when φ* ≤ θs/2 and E(θs) − (a centre integral over θ*) otherwise:
 /// every piece keeps its singularities at its ends or at least its own length away.
-double shear_torque_extended(const Soil& soil, const ContactSolution& s, const WidthIntegral& lever,
-                             double r) {
+double shear_torque_extended(const Soil& soil, const ContactSolution& s, const WidthIntegral& lever, double r,
+                             double tan_phi) {
   const double theta_s = s.theta_s_rad, half = theta_s / 2.0, C = s.pressure_coefficient_Pa;
   const double mu = soil.friction_coefficient;
   const double whole = s.exponent_n == 0.0
                            ? centre_integral(s, lever, r, theta_s, false)
                            : edge_integral(s, lever, r, half) + centre_integral(s, lever, r, half, true);
-  const ShearKink k = shear_kink(soil, s);
+  const ShearKink k = shear_kink(soil, s, tan_phi);
   if (!k.present) return 2.0 * r * mu * C * whole;
   const double phi_kink = theta_s - k.theta;
   double edge_side = 0.0;  // E(φ*)
@@ -243,9 +252,7 @@ double shear_torque_extended(const Soil& soil, const ContactSolution& s, const W
   else
     edge_side = whole - centre_integral(s, lever, r, k.theta, true);
   const double centre_lever = centre_integral(s, lever, r, k.theta, false);
-  return 2.0 * r *
-         (mu * C * edge_side + soil.cohesion_Pa * centre_lever +
-          std::tan(soil.friction_angle_rad) * C * (whole - edge_side));
+  return 2.0 * r * (mu * C * edge_side + soil.cohesion_Pa * centre_lever + tan_phi * C * (whole - edge_side));
 }
 
 /// Paper Eq. 3.19–3.20 as printed: M_bu = 2∫₀^θs sin θ ∫_{r−z(θ)}^{r} r_s·R_b(r_s cos θ − r cos θs)
@@ -254,7 +261,7 @@ double shear_torque_extended(const Soil& soil, const ContactSolution& s, const W
 /// integral, so 2 × 4 Gauss–Legendre nodes are exact.
 double bulldozing_torque_paper(const Soil& soil, const ContactSolution& s, double r) {
   const HegedusCoefficients k = hegedus_coefficients(soil.friction_angle_rad);
-  const double h = std::sin(s.theta_s_rad / 2.0), span = 2.0 * h * h;  // 1 − cos θs
+  const double h = half_sin_of(s.theta_s_rad), span = 2.0 * h * h;  // 1 − cos θs
   const FixedRule outer = gauss_legendre_rule(4), inner = gauss_legendre_rule(2);
   double sum = 0.0;
   for (int j = 0; j < outer.size; ++j) {
@@ -279,7 +286,7 @@ double bulldozing_torque_paper(const Soil& soil, const ContactSolution& s, doubl
 /// (model.md §6), a cubic in q: two Gauss–Legendre nodes are exact.
 double bulldozing_torque_strips(const Soil& soil, const ContactSolution& s, double r) {
   const HegedusCoefficients k = hegedus_coefficients(soil.friction_angle_rad);
-  const double h = std::sin(s.theta_s_rad / 2.0), span = 2.0 * h * h;  // 1 − cos θs
+  const double h = half_sin_of(s.theta_s_rad), span = 2.0 * h * h;  // 1 − cos θs
   const FixedRule rule = gauss_legendre_rule(2);
   double sum = 0.0;
   for (int j = 0; j < rule.size; ++j) {
@@ -314,13 +321,14 @@ TorqueTerms compute_torque_terms(const Soil& soil, const Tractor& tractor, const
   t.kingpin_ground_offset_m = tractor.kingpin_offset_m + (r - contact.sinkage_m) * std::tan(delta);
   const double d = t.kingpin_ground_offset_m;
   const bool paper = options.preset == ModelPreset::paper;
+  const double tan_phi = soil.rigid ? 0.0 : std::tan(soil.friction_angle_rad);
 
   if (paper) {  // Eq. 3.18/3.20: longitudinal arm |r sin θ| only
-    t.shear_Nm = shear_torque_paper(soil, contact, b, r);
+    t.shear_Nm = shear_torque_paper(soil, contact, b, r, tan_phi);
   } else if (options.wheel == WheelFreedom::rolling) {  // twist about the contact centre
-    t.shear_Nm = shear_torque_extended(soil, contact, WidthIntegral(-b / 2, b / 2, r), r);
+    t.shear_Nm = shear_torque_extended(soil, contact, WidthIntegral(-b / 2, b / 2, r), r, tan_phi);
   } else {  // locked: scrub about the kingpin's ground point, a distance d inboard of the centre
-    t.shear_Nm = shear_torque_extended(soil, contact, WidthIntegral(d - b / 2, d + b / 2, r), r);
+    t.shear_Nm = shear_torque_extended(soil, contact, WidthIntegral(d - b / 2, d + b / 2, r), r, tan_phi);
   }
   if (!soil.rigid)
     t.bulldozing_Nm =

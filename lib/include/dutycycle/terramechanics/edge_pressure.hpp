@@ -18,7 +18,7 @@ double edge_profile(double theta_s, double phi, double n);
 ///   ∫₀^Φ (cos θ − cos θs)^n f(θ) dφ = scale·Σ weight[i]·f(θ_i)
 /// is exact to round-off for any f analytic on [θs − 2Φ, θs] (model.md §8).
 struct EdgeNodes {
-  static constexpr int size = gauss_jacobi_nodes;
+  static constexpr int size = gauss_jacobi_lanes;  ///< the rule's nodes and its zero-weight padding
   // Filled by evaluate_edge_nodes (no initialisers: this is the load balance's inner loop).
   double theta_s, end, n;                   ///< θs, Φ, n
   double sin_s, cos_s;                      ///< sin θs, cos θs
@@ -39,7 +39,7 @@ double edge_sum(const EdgeNodes& nodes, const double (&f)[EdgeNodes::size]);
 
 /// The profile at points θ_j away from the edge (|θ_j| ≤ θs/2, where cos θ − cos θs ≥ 3/4 of its
 /// peak 1 − cos θs), relative to that peak: ((cos θ_j − cos θs)/(1 − cos θs))^n
-///   = (1 − sin²(θ_j/2)/sin²(θs/2))^n, given s_j = sin(θ_j/2).
-void centre_profile(double theta_s, double n, const double* half_sin, int count, double* profile);
+///   = (1 − sin²(θ_j/2)/sin²(θs/2))^n, given s_j = sin(θ_j/2) and h = sin(θs/2).
+void centre_profile(double half_sin_s, double n, const double* half_sin, int count, double* profile);
 
 }  // namespace dutycycle

@@ -8,11 +8,14 @@ namespace dutycycle {
 /// 10 nodes: the contact integrands' nearest singularity lies at x = 2 (model.md §8), so the
 /// error falls like (3 + √8)^(−2N): below 1e-17 of the integral at N = 10 for every n in [0, 2].
 inline constexpr int gauss_jacobi_nodes = 10;
+/// The node arrays hold 12: two more nodes at x = 1/2 with weight 0, so that the node loops run
+/// in whole vectors (2 or 4 lanes) without a scalar remainder.
+inline constexpr int gauss_jacobi_lanes = 12;
 
 struct GaussJacobiRule {
   double beta = 0.0;
-  double x[gauss_jacobi_nodes] = {};  ///< nodes in (0, 1), ascending
-  double w[gauss_jacobi_nodes] = {};  ///< weights: Σ w = 1/(β + 1)
+  double x[gauss_jacobi_lanes] = {};  ///< nodes in (0, 1), ascending (then the padding)
+  double w[gauss_jacobi_lanes] = {};  ///< weights: Σ w = 1/(β + 1) (the padding's are 0)
 };
 
 /// The rule for weight x^β, β > −1. For β ∈ [0, 2] (every admissible Bekker n) it is summed
