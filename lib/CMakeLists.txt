@@ -64,7 +64,7 @@ target_compile_definitions(dutycycle PRIVATE
   DUTYCYCLE_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dutycycle
   PUBLIC nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen Boost::headers
-  PRIVATE valijson OpenSSL::Crypto)
+  PRIVATE valijson)
 
 # The contact model's quadrature node loops (model.md §8) vectorise only where sqrt need not set
 # errno (the library never reads errno); the results are the same bits either way.
