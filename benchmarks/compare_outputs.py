@@ -7,7 +7,8 @@
       little-endian float64 where their lengths agree;
   compare_outputs.py filter OLD_BIN NEW_BIN [--rows 100000] [--model paper] [--wheel rolling]
       soil-sinkage's filter mode on random rows (n, k_c, k_phi, c, phi and W varying per row)
-      through both builds.
+      through both builds; each row whose output differs is run again through both as a single
+      case in JSON (full double precision), which shows the unrounded difference behind it.
 
 Prints, per column (CSV/TSV) or per file, the largest relative difference, and how many
 numbers differ in their printed last digit only (a flip: the tools print fixed decimals, so two
@@ -17,12 +18,14 @@ themselves do not). Exit 1 if any difference is larger than --tolerance (default
 a last-digit flip, or if the text between the numbers differs.
 """
 import argparse
+import json
 import os
 import random
 import re
 import struct
 import subprocess
 import sys
+import tempfile
 
 NUMBER = re.compile(rb"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
 SHA = re.compile(rb"[0-9a-f]{64}")
@@ -161,7 +164,49 @@ def filter_rows(options):
         options.rows, options.model, "/" + options.wheel if options.model == "extended" else "", options.tractor))
     stats = Stats()
     ok = compare_text("soil-sinkage --from", outputs[0], outputs[1], stats)
-    return stats.report(options.tolerance) and ok
+    ok = stats.report(options.tolerance) and ok
+    explain_flips(options, lines, outputs, args, env)
+    return ok
+
+
+def explain_flips(options, lines, outputs, args, env):
+    """Each row whose printed numbers differ, run again through both builds as a single case
+    (a soil catalog with the row's parameters, JSON output at full double precision): the
+    relative difference of the unrounded values behind a last-digit flip, and which one."""
+    old_rows, new_rows = outputs[0].decode().splitlines(), outputs[1].decode().splitlines()
+    header = lines[0].split(",")
+    catalog = json.load(open(os.path.join(os.environ.get("DUTYCYCLE_DATA_DIR", "."), "soils", "fertile-loam.json")))
+    with tempfile.TemporaryDirectory() as tmp:
+        for index, (a, b) in enumerate(zip(old_rows[1:], new_rows[1:])):
+            if a == b:
+                continue
+            values = dict(zip(header, map(float, lines[index + 1].split(","))))
+            soil = dict(catalog, id="row-%d" % (index + 1))
+            for key in ("n", "k_c", "k_phi", "cohesion_Pa", "friction_angle_deg"):
+                soil[key] = values[key]
+            path = os.path.join(tmp, "soil.json")
+            json.dump(soil, open(path, "w"))
+            single = ["--soil", path] + args[2:-2] + ["--wheel-load", repr(values["wheel_load_N"])]
+            docs = [json.loads(subprocess.run([os.path.join(binary, "soil-sinkage")] + single, capture_output=True,
+                                              check=True, env=env).stdout) for binary in (options.old, options.new)]
+            worst, where = max((abs(x - y) / max(abs(x), abs(y), 1e-300), key)
+                               for key, x, y in numbers(docs[0], docs[1]))
+            print("  row %d: printed %s -> %s; unrounded values differ by at most %.1e (%s)" % (
+                index + 1, [c for c, d in zip(a.split(","), b.split(",")) if c != d],
+                [d for c, d in zip(a.split(","), b.split(",")) if c != d], worst, where))
+
+
+def numbers(a, b, path=""):
+    """(path, x, y) for the numbers at the same place of two JSON documents, provenance left out."""
+    if isinstance(a, dict):
+        for key in a:
+            if key != "provenance":
+                yield from numbers(a[key], b[key], path + "/" + key)
+    elif isinstance(a, list):
+        for x, y in zip(a, b):
+            yield from numbers(x, y, path + "[]")
+    elif isinstance(a, (int, float)) and not isinstance(a, bool):
+        yield path, float(a), float(b)
 
 
 def main():
