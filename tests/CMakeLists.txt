@@ -34,6 +34,9 @@ add_test(NAME cli.dutycycle_gen
 add_test(NAME cli.dutycycle_gen_stream
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_dutycycle_stream.py"
                  --bin-dir "$<TARGET_FILE_DIR:dutycycle-gen>" --source-dir "${PROJECT_SOURCE_DIR}")
+add_test(NAME cli.soil_sinkage_stream
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_soil_sinkage_stream.py"
+                 --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>" --source-dir "${PROJECT_SOURCE_DIR}")
 add_test(NAME lut.export_and_tdms_readback
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/tables/test_lut_export.py"
                  --bin-dir "$<TARGET_FILE_DIR:lut-export>" --source-dir "${PROJECT_SOURCE_DIR}")
