@@ -47,6 +47,25 @@ LoadIntegral load_integral_and_slope(const GaussJacobiRule& rule, double theta_s
   return {value, edge_sum(e, D) / value};
 }
 
+/// (1 + u)^a: the binomial series to u⁴ for |u| ≤ 0.1 (within 1e-6: a first guess needs no more),
+/// e^(a ln(1 + u)) otherwise.
+double power_near_one(double u, double a) {
+  if (std::fabs(u) > 0.1) return node_math::exp_normal(a * node_math::log_normal(1.0 + u));
+  return 1.0 +
+         a * u * (1.0 + (a - 1.0) * u / 2.0 * (1.0 + (a - 2.0) * u / 3.0 * (1.0 + (a - 3.0) * u / 4.0)));
+}
+
+/// ln(1 + x) and e^x for the steps of Newton's method, which end below 1e-8: the series to x³
+/// below 1e-4 (their error x⁴/4 below 3e-17), the kernels otherwise.
+double log_one_plus(double x) {
+  if (std::fabs(x) > 1e-4) return node_math::log_normal(1.0 + x);
+  return x * (1.0 - x * (0.5 - x / 3.0));
+}
+double exp_small(double x) {
+  if (std::fabs(x) > 1e-4) return node_math::exp_normal(x);
+  return 1.0 + x * (1.0 + x * (0.5 + x / 6.0));
+}
+
 /// The small-angle form of Eq. 3.9 to second order in θs², with cos θ − cos θs =
 /// (θs² − θ²)/2·[1 − (θs² + θ²)/12 + (θs² − θ²)²/360 + ...]:
 ///   I_n ≈ K·θs^(2n+1)·(1 + a1 θs² + a2 θs⁴),  K = 2^−n·√π·Γ(n+1)/(2Γ(n+3/2)),
@@ -72,7 +91,7 @@ double small_angle_guess(double target, double n) {
   double theta = theta0;
   for (int i = 0; i < 2; ++i) {  // θ = θ0·(1 + a1θ² + a2θ⁴)^(−1/(2n+1)), two fixed-point steps
     const double t2 = std::min(theta * theta, half_pi * half_pi);
-    theta = theta0 * node_math::exp_normal(-node_math::log_normal(1.0 + t2 * (a1 + t2 * a2)) * inv_order);
+    theta = theta0 * power_near_one(t2 * (a1 + t2 * a2), -inv_order);
   }
   return theta;
 }
@@ -114,8 +133,8 @@ BalanceRoot solve_load_balance(const GaussJacobiRule& rule, double target, doubl
     else
       hi = theta;
     // |step| ≤ 50 keeps e^step in range; any step that large leaves the bracket anyway.
-    const double step = std::clamp(-node_math::log_normal(I.value / target) / I.log_slope, -50.0, 50.0);
-    double next = theta * node_math::exp_normal(step);
+    const double step = std::clamp(-log_one_plus((I.value - target) / target) / I.log_slope, -50.0, 50.0);
+    double next = theta * exp_small(step);
     if (std::fabs(step) < 1e-8 && next >= lo && next <= hi && (min_checked || next >= theta_min))
       return {next, false, 0.0};
     if (!(next > lo && next < hi)) {

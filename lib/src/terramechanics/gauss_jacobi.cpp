@@ -1,5 +1,6 @@
 #include "dutycycle/terramechanics/gauss_jacobi.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -36,11 +37,15 @@ void pad(GaussJacobiRule& rule) {
 }
 
 GaussJacobiRule rule_from_table(double beta) {
-  const double t = series_argument(beta);
+  // The piece of v = ln(1 + β) ∈ [0, ln 3] that holds β, and the argument within it.
+  const double width = std::log1p(tables::gauss_jacobi_beta_max) / tables::gauss_jacobi_pieces;
+  const double v = std::log1p(beta) / width;
+  const int piece = std::min(static_cast<int>(v), tables::gauss_jacobi_pieces - 1);
+  const double t = 2.0 * (v - piece) - 1.0;
   GaussJacobiRule rule;
   rule.beta = beta;
-  chebyshev_sums(tables::gauss_jacobi_x, t, rule.x);
-  chebyshev_sums(tables::gauss_jacobi_scaled_w, t, rule.w);
+  chebyshev_sums(tables::gauss_jacobi_x[piece], t, rule.x);
+  chebyshev_sums(tables::gauss_jacobi_scaled_w[piece], t, rule.w);
   for (int i = 0; i < gauss_jacobi_nodes; ++i) rule.w[i] /= beta + 1.0;  // the series carry (β + 1)·w
   pad(rule);
   return rule;

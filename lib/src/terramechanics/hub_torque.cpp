@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "dutycycle/terramechanics/bulldozing.hpp"
@@ -318,7 +319,15 @@ TorqueTerms compute_torque_terms(const Soil& soil, const Tractor& tractor, const
   t.preset = options.preset;
   t.wheel = options.wheel;
   t.kingpin_angle_rad = delta;
-  t.kingpin_ground_offset_m = tractor.kingpin_offset_m + (r - contact.sinkage_m) * std::tan(delta);
+  // tan δ and sin 2δ of the last tractor: a filter or a chain keeps one.
+  thread_local double last_delta = std::numeric_limits<double>::quiet_NaN(), tan_delta = 0.0,
+                      sin_2delta = 0.0;
+  if (!(delta == last_delta)) {
+    last_delta = delta;
+    tan_delta = std::tan(delta);
+    sin_2delta = std::sin(2.0 * delta);
+  }
+  t.kingpin_ground_offset_m = tractor.kingpin_offset_m + (r - contact.sinkage_m) * tan_delta;
   const double d = t.kingpin_ground_offset_m;
   const bool paper = options.preset == ModelPreset::paper;
   const double tan_phi = soil.rigid ? 0.0 : std::tan(soil.friction_angle_rad);
@@ -342,7 +351,7 @@ TorqueTerms compute_torque_terms(const Soil& soil, const Tractor& tractor, const
     t.rolling_Nm = d * t.rolling_resistance_N;
   }
   // Eq. 3.17 (paper) and its exact form (extended, model.md §6).
-  t.lift_amplitude_Nm = paper ? W * d * std::sin(2.0 * delta) : W * d * std::sin(2.0 * delta) / 2.0;
+  t.lift_amplitude_Nm = paper ? W * d * sin_2delta : W * d * sin_2delta / 2.0;
   return t;
 }
 

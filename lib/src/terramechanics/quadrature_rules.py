@@ -5,9 +5,10 @@ computed once in 60-digit arithmetic (mpmath, Debian's python3-mpmath) and round
   * Gauss–Legendre on [0, 1] for 1..32 nodes;
   * Gauss rules for the weight −ln t on [0, 1] (the x² ln x of the extended levers), 1..24 nodes;
   * the 10-node Gauss–Jacobi rule for the weight x^β on [0, 1] as Chebyshev series in
-    v = ln(1 + β) over β ∈ [0, 2] (every admissible Bekker n): the nodes and (β + 1)·weights are
-    analytic in β with their nearest singularity at β = −1 (v = −∞), so 22 terms reproduce the
-    rule to round-off for any β without an eigensolve;
+    v = ln(1 + β) over β ∈ [0, 2] (every admissible Bekker n), on 16 equal pieces of v: the nodes
+    and (β + 1)·weights are analytic in β with their nearest singularity at β = −1 (v = −∞), so
+    10 terms a piece reproduce the rule to round-off (the largest last term is printed in the
+    table's comment) for any β without an eigensolve;
   * ln K(n), K = 2^−n·√π·Γ(n + 1)/(2Γ(n + 3/2)), the small-angle load integral's coefficient
     (contact.cpp), as a Chebyshev series in the same v (its singularities lie at Im v = π), to
     1e-10: it only gives the load balance its first guess.
@@ -22,7 +23,9 @@ mp.mp.dps = 60
 GL_MAX = 32
 GLOG_MAX = 24
 GJ_NODES = 10
-GJ_TERMS = 22
+GJ_PIECES = 16
+GJ_TERMS = 10  # per piece
+K_WHOLE_TERMS = 22
 GJ_BETA_MAX = 2
 K_TERMS = 10  # ln K to 1e-10: it only starts Newton's method
 
@@ -126,16 +129,24 @@ def main():
             rules[v] = gauss_jacobi(mp.exp(v) - 1, GJ_NODES)
         return rules[v]
 
-    out.append("// Chebyshev coefficients in v = ln(1 + beta) over [0, ln 3], per node: x_i and (beta + 1) w_i.")
+    width = v_max / GJ_PIECES
     for name, value in (("x", lambda v, i: rule(v)[0][i]), ("scaled_w", lambda v, i: rule(v)[1][i] * mp.exp(v))):
-        out.append("const double gauss_jacobi_%s[%d][%d] = {" % (name, GJ_NODES, GJ_TERMS))
-        for i in range(GJ_NODES):
-            c = chebyshev_series(lambda v: value(v, i), mp.mpf(0), v_max, GJ_TERMS)
-            out.append("    {\n%s}," % array(c, "        "))
-        out.append("};")
+        pieces, tail = [], 0
+        for p in range(GJ_PIECES):
+            nodes = []
+            for i in range(GJ_NODES):
+                c = chebyshev_series(lambda v: value(v, i), p * width, (p + 1) * width, GJ_TERMS + 1)
+                tail = max(tail, abs(c[GJ_TERMS]) / abs(c[0]))  # the first term left out
+                nodes.append("        {\n%s}," % array(c[:GJ_TERMS], "            "))
+            pieces.append("    {\n%s\n    }," % "\n".join(nodes))
+        out.append("// Chebyshev coefficients in v = ln(1 + beta), on %d equal pieces of [0, ln 3], per node: %s."
+                   % (GJ_PIECES, "x_i" if name == "x" else "(beta + 1) w_i"))
+        out.append("// The first term left out is at most %.1e of the leading one." % float(tail))
+        out.append("const double gauss_jacobi_%s[%d][%d][%d] = {\n%s\n};" % (
+            name, GJ_PIECES, GJ_NODES, GJ_TERMS, "\n".join(pieces)))
         out.append("")
     out.append("// Chebyshev coefficients in v = ln(1 + n) over [0, ln 3] of ln K(n), K = 2^-n sqrt(pi) Gamma(n+1)/(2 Gamma(n+3/2)).")
-    c = chebyshev_series(lambda v: mp.log(small_angle_K(mp.exp(v) - 1)), mp.mpf(0), v_max, GJ_TERMS)
+    c = chebyshev_series(lambda v: mp.log(small_angle_K(mp.exp(v) - 1)), mp.mpf(0), v_max, K_WHOLE_TERMS)
     out.append("const double small_angle_log_K[%d] = {\n%s};" % (K_TERMS, array(c[:K_TERMS])))
     out.append("")
     out.append("}  // namespace dutycycle::quadrature_tables")

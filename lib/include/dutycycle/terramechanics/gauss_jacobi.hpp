@@ -19,9 +19,9 @@ struct GaussJacobiRule {
 };
 
 /// The rule for weight x^β, β > −1. For β ∈ [0, 2] (every admissible Bekker n) it is summed
-/// from tabulated Chebyshev series in ln(1 + β) (quadrature_rules.py), a few hundred
-/// multiply-adds; otherwise by Golub–Welsch from the Jacobi recurrence (Eigen's tridiagonal
-/// eigensolver). The last rule is kept per thread: the reference stays valid until a rule for
+/// from tabulated Chebyshev series in ln(1 + β) (quadrature_rules.py: 16 pieces, 10 terms),
+/// about 400 multiply-adds; otherwise by Golub–Welsch from the Jacobi recurrence (Eigen's
+/// tridiagonal eigensolver). The last rule is kept per thread: the reference stays valid until a rule for
 /// another β is asked for on the same thread.
 const GaussJacobiRule& gauss_jacobi_rule(double beta);
 

@@ -22,7 +22,7 @@ FixedRule gauss_legendre_rule(int nodes);
 /// x² ln x of the extended levers at the contact centre (model.md §8). 1 ≤ nodes ≤ 24.
 FixedRule gauss_log_rule(int nodes);
 
-/// The argument t ∈ [−1, 1] of the tabulated series in v = ln(1 + β), for β ∈ [0, 2].
+/// The argument t ∈ [−1, 1] of a series tabulated over the whole of v = ln(1 + β), β ∈ [0, 2].
 double series_argument(double beta);
 
 /// Σ_k c[k]·T_k(t), Clenshaw's recurrence.
@@ -32,14 +32,15 @@ double chebyshev_sum(const double* c, int terms, double t);
 /// Chebyshev series in v = ln(1 + n), n ∈ [0, 2] mapped to [−1, 1] (gauss_jacobi.cpp).
 namespace quadrature_tables {
 inline constexpr int gauss_jacobi_nodes = 10;
-inline constexpr int gauss_jacobi_terms = 22;
+inline constexpr int gauss_jacobi_pieces = 16;  ///< equal pieces of v = ln(1 + β) ∈ [0, ln 3]
+inline constexpr int gauss_jacobi_terms = 10;   ///< Chebyshev terms a piece
 inline constexpr double gauss_jacobi_beta_max = 2.0;
 extern const double gauss_legendre_x[max_gauss_legendre_nodes * (max_gauss_legendre_nodes + 1) / 2];
 extern const double gauss_legendre_w[max_gauss_legendre_nodes * (max_gauss_legendre_nodes + 1) / 2];
 extern const double gauss_log_x[max_gauss_log_nodes * (max_gauss_log_nodes + 1) / 2];
 extern const double gauss_log_w[max_gauss_log_nodes * (max_gauss_log_nodes + 1) / 2];
-extern const double gauss_jacobi_x[gauss_jacobi_nodes][gauss_jacobi_terms];
-extern const double gauss_jacobi_scaled_w[gauss_jacobi_nodes][gauss_jacobi_terms];
+extern const double gauss_jacobi_x[gauss_jacobi_pieces][gauss_jacobi_nodes][gauss_jacobi_terms];
+extern const double gauss_jacobi_scaled_w[gauss_jacobi_pieces][gauss_jacobi_nodes][gauss_jacobi_terms];
 /// ln K(n) of the small-angle load integral K·θs^(2n+1) (contact.cpp), same series variable, to
 /// 1e-10 (a first guess).
 inline constexpr int small_angle_log_K_terms = 10;
