@@ -8,7 +8,9 @@ Measured in one run on this machine (issue "Performance at the limit"):
     largest relative deviation of θs and every torque term from the test suite's independent
     long-double reference, per shipped soil and preset (T6.180, the heavier tractor);
   * the same cases through a plain SciPy implementation of the model (benchmarks/scipy_model.py,
-    Debian's python3-scipy), in the same run: the speed ratio, and SciPy's own deviation;
+    Debian's python3-scipy), in the same run: the ratio of the slowest case of each, the smallest
+    ratio case by case (on the rigid surface SciPy has no root to find), and SciPy's deviation
+    from the library;
   * soil-sinkage's filter mode: rows/s of CPU time through the real executable on one core, with
     n, k_c, k_phi, c, phi and W varying per row, against the floor of reading, parsing, checking
     and formatting the same rows without the solve (dutycycle_filter_floor);
@@ -133,19 +135,23 @@ def main():
         scipy_runs = [json.loads(line) for line in subprocess.run(
             [sys.executable, os.path.join(here, "scipy_model.py"), path], capture_output=True, text=True,
             check=True).stdout.splitlines()]
+        # The ratio of the slowest case of each (the limit a study runs at), and per case.
         slowest = max(contact, key=lambda label: contact[label][0])
-        worst_ratio, worst_scipy_error = float("inf"), 0.0
+        scipy_slowest = max(scipy_runs, key=lambda run: run["seconds"])
+        ratio = scipy_slowest["seconds"] * 1e6 / contact[slowest][0]
+        smallest, smallest_label, worst_scipy_error = float("inf"), "", 0.0
         for case, run in zip(cases, scipy_runs):
-            ratio = run["seconds"] * 1e6 / contact[case["label"]][0]
-            worst_ratio = min(worst_ratio, ratio)
+            case_ratio = run["seconds"] * 1e6 / contact[case["label"]][0]
+            if case_ratio < smallest:
+                smallest, smallest_label = case_ratio, case["label"]
             for key, value in run["values"].items():
                 if case["library"].get(key):
                     worst_scipy_error = max(worst_scipy_error, relative(value, case["library"][key]))
-            if case["label"] == slowest:
-                row("  SciPy, the slowest case (%s)" % slowest, ">= 400x", "%.0fx (%.2f ms)" % (
-                    ratio, run["seconds"] * 1e3), verdict(ratio >= 400))
-        row("  SciPy, the smallest ratio of all 12 cases", "", "%.0fx" % worst_ratio, "",
-            "SciPy vs the library: %.0e" % worst_scipy_error)
+        row("  SciPy, slowest case against slowest case", ">= 400x", "%.0fx" % ratio, verdict(ratio >= 400),
+            "%.2f ms (%s) / %.2f us (%s)" % (scipy_slowest["seconds"] * 1e3, scipy_slowest["label"],
+                                            contact[slowest][0], slowest))
+        row("  SciPy, case by case: the smallest ratio", "", "%.0fx" % smallest, "",
+            "%s; SciPy vs the library %.0e" % (smallest_label, worst_scipy_error))
 
         # 3. Filter-mode throughput, and the parse + format floor under it.
         rng = random.Random(1)

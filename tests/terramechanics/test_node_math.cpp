@@ -82,3 +82,23 @@ TEST_CASE("exp_normal and pow_normal: e^t within 1 ulp on [-708, 709], x^a withi
   }
   CHECK(pow_normal(0.7, 0.0) == 1.0);
 }
+
+TEST_CASE("sinh_cosh: sinh and cosh on [0, 708] within 2 ulp, no cancellation near 0", "[node_math]") {
+  for (const double top : {0.3, 5.0, 708.0}) {
+    CAPTURE(top);
+    const auto draw = [top](double u) { return top * u; };
+    const auto sinh = [](double t) {
+      double s, c;
+      dutycycle::node_math::sinh_cosh(t, s, c);
+      return s;
+    };
+    const auto cosh = [](double t) {
+      double s, c;
+      dutycycle::node_math::sinh_cosh(t, s, c);
+      return c;
+    };
+    // 2 ulp: e^t within 1 ulp, then one division and one subtraction or the series.
+    CHECK(worst_ulp(100000, draw, sinh, [](ld t) { return std::sinh(t); }) <= 2.0);
+    CHECK(worst_ulp(100000, draw, cosh, [](ld t) { return std::cosh(t); }) <= 2.0);
+  }
+}

@@ -166,9 +166,10 @@ double centre_integral(const ContactSolution& s, const WidthIntegral& lever, dou
     nodes = std::min(whole_vectors(nodes), max_centre_nodes);
     const FixedRule gl = gauss_legendre_rule(nodes);
     for (int j = 0; j < nodes; ++j) {
-      const double t = S_end * gl.x[j];
-      theta[j] = eps * std::sinh(t);
-      weight[j] = S_end * gl.w[j] * eps * std::cosh(t);
+      double sinh_t, cosh_t;
+      node_math::sinh_cosh(S_end * gl.x[j], sinh_t, cosh_t);
+      theta[j] = eps * sinh_t;
+      weight[j] = S_end * gl.w[j] * eps * cosh_t;
     }
   }
   const int N = nodes;

@@ -73,6 +73,16 @@ inline double exp_normal(double t) {
   return y * std::bit_cast<double>((k_bits + 1023) << 52);
 }
 
+/// sinh t and cosh t for 0 ≤ t ≤ 708: (e^t ∓ e^−t)/2, and below t = 0.3, where the difference
+/// would cancel, sinh by its series to t¹¹ (the rest below 3e-17 of it).
+inline void sinh_cosh(double t, double& sinh_t, double& cosh_t) {
+  const double e = exp_normal(t), inv_e = 1.0 / e, t2 = t * t;
+  const double series =
+      t * (1.0 + t2 / 6.0 * (1.0 + t2 / 20.0 * (1.0 + t2 / 42.0 * (1.0 + t2 / 72.0 * (1.0 + t2 / 110.0)))));
+  sinh_t = t < 0.3 ? series : 0.5 * (e - inv_e);
+  cosh_t = 0.5 * (e + inv_e);
+}
+
 /// x^a = e^(a ln x) for a positive normal x and |a ln x| ≤ 708. Its relative error is
 /// about (1 + |a ln x|) ulp: callers keep x near 1 by scaling (model.md §8).
 inline double pow_normal(double x, double a) { return exp_normal(a * log_normal(x)); }
