@@ -45,17 +45,19 @@ int main() {
           wheel_load_column >= 0 ? reader.number(fields, wheel_load_column) : base.contact.wheel_load_N;
       // A result of the same magnitudes and digits, scaled with the row's load instead of solved.
       const double scale = W / base.contact.wheel_load_N;
-      ContactSolution c = base.contact;
+      TyreContact contact = base.tyre_contact;
+      ContactSolution& c = contact.rigid;
       TorqueTerms t = base.terms;
       c.wheel_load_N = W;
       c.theta_s_rad *= scale;
       c.sinkage_m *= scale;
       c.contact_length_m *= scale;
       c.pressure_coefficient_Pa *= scale;
+      c.peak_pressure_Pa *= scale;
       t.shear_Nm *= scale;
       t.bulldozing_Nm *= scale;
       t.lift_amplitude_Nm *= scale;
-      std::cout << contact_csv_row(c, t);
+      std::cout << contact_csv_row(contact, t);
     }
     std::cout.flush();
     return std::cout ? 0 : 74;

@@ -37,11 +37,22 @@ add_test(NAME cli.dutycycle_gen_stream
 add_test(NAME cli.soil_sinkage_stream
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_soil_sinkage_stream.py"
                  --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>" --source-dir "${PROJECT_SOURCE_DIR}")
+add_test(NAME cli.flexible_tyre_pipeline
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_flexible_tyre_pipeline.py"
+                 --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>" --source-dir "${PROJECT_SOURCE_DIR}")
 add_test(NAME lut.export_and_tdms_readback
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/tables/test_lut_export.py"
                  --bin-dir "$<TARGET_FILE_DIR:lut-export>" --source-dir "${PROJECT_SOURCE_DIR}")
+# The sanitizer builds compile the C program with their compiler and flags (one runtime).
+set(install_c_flags "")
+set(install_linker "${CMAKE_C_COMPILER}")
+if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
+  set(install_c_flags "-fsanitize=address,undefined")
+  set(install_linker "${CMAKE_CXX_COMPILER}")
+endif()
 add_test(NAME install.pipeline_from_prefix
-         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh" "${CMAKE_BINARY_DIR}")
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh" "${CMAKE_BINARY_DIR}"
+                 "${PROJECT_SOURCE_DIR}" "${CMAKE_C_COMPILER}" "${install_c_flags}" "${install_linker}")
 add_test(NAME tables.makefile
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/tables/test_tables.sh" "${PROJECT_SOURCE_DIR}"
                  "$<TARGET_FILE_DIR:soil-sinkage>")
@@ -76,3 +87,43 @@ add_test(NAME reference.selftest
 add_test(NAME cli.physics_columns
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_physics_columns.py"
                  --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>" --source-dir "${PROJECT_SOURCE_DIR}")
+
+# Co-simulation (model.md §12): the C library from a C program and from Python (ctypes), its
+# allocations, the server's protocol, load, bad input and watchdog, the equality of the three
+# ways in. The sanitizer builds' instrumented library needs their runtime preloaded in Python.
+find_package(Threads REQUIRED)
+add_executable(rt_c_api_test rt/c_api_test.c)
+target_link_libraries(rt_c_api_test PRIVATE dutycycle_rt Threads::Threads m)
+target_compile_definitions(rt_c_api_test PRIVATE DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}"
+                                                 DUTYCYCLE_VERSION="${PROJECT_VERSION}")
+add_test(NAME rt.c_api COMMAND rt_c_api_test)
+if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
+  # Compiled as C; linked by the C++ driver, which brings the C++ half of the sanitizer runtime
+  # that the (C++) library's checks call.
+  set_target_properties(rt_c_api_test PROPERTIES LINKER_LANGUAGE CXX)
+endif()
+add_executable(rt_step_allocations rt/rt_step_allocations.cpp)
+target_link_libraries(rt_step_allocations PRIVATE dutycycle_rt)
+target_compile_definitions(rt_step_allocations PRIVATE DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME rt.step_allocates_nothing COMMAND rt_step_allocations)
+set(DUTYCYCLE_SANITIZER_RUNTIME "")
+if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(runtime_name libclang_rt.asan-${CMAKE_SYSTEM_PROCESSOR}.so)
+  else()
+    set(runtime_name libasan.so)
+  endif()
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${runtime_name}
+                  OUTPUT_VARIABLE DUTYCYCLE_SANITIZER_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+set(rt_python_args --bin-dir "$<TARGET_FILE_DIR:dutycycle-rt>" --library "$<TARGET_FILE:dutycycle_rt>"
+    --source-dir "${PROJECT_SOURCE_DIR}" "--preload=${DUTYCYCLE_SANITIZER_RUNTIME}")
+add_test(NAME rt.ctypes
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/rt/test_rt_ctypes.py" ${rt_python_args})
+add_test(NAME rt.equality_library_server_stream
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/rt/test_cosim_equality.py" ${rt_python_args})
+foreach(case protocol load bad_input watchdog replay)
+  add_test(NAME rt.server_${case}
+           COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/rt/test_cosim_server.py" --case ${case}
+                   ${rt_python_args})
+endforeach()

@@ -10,6 +10,7 @@
 #include "dutycycle/terramechanics/gauss_jacobi.hpp"
 #include "dutycycle/terramechanics/node_math.hpp"
 #include "dutycycle/terramechanics/quadrature.hpp"
+#include "dutycycle/terramechanics/sinkage_terms.hpp"
 
 namespace dutycycle {
 namespace {
@@ -320,15 +321,7 @@ TorqueTerms compute_torque_terms(const Soil& soil, const Tractor& tractor, const
   t.preset = options.preset;
   t.wheel = options.wheel;
   t.kingpin_angle_rad = delta;
-  // tan δ and sin 2δ of the last tractor: a filter or a chain keeps one.
-  thread_local double last_delta = std::numeric_limits<double>::quiet_NaN(), tan_delta = 0.0,
-                      sin_2delta = 0.0;
-  if (!(delta == last_delta)) {
-    last_delta = delta;
-    tan_delta = std::tan(delta);
-    sin_2delta = std::sin(2.0 * delta);
-  }
-  t.kingpin_ground_offset_m = tractor.kingpin_offset_m + (r - contact.sinkage_m) * tan_delta;
+  t.kingpin_ground_offset_m = kingpin_ground_offset_m(tractor, contact.sinkage_m);
   const double d = t.kingpin_ground_offset_m;
   const bool paper = options.preset == ModelPreset::paper;
   const double tan_phi = soil.rigid ? 0.0 : std::tan(soil.friction_angle_rad);
@@ -345,14 +338,15 @@ TorqueTerms compute_torque_terms(const Soil& soil, const Tractor& tractor, const
         paper ? bulldozing_torque_paper(soil, contact, r) : bulldozing_torque_strips(soil, contact, r);
   if (!paper && options.wheel == WheelFreedom::rolling) {
     // Bekker's compaction resistance R_c = b·k·zs^(n+1)/(n+1), k = C/r^n; f_r·W when rigid.
-    // k·zs^n = C·(1 − cos θs)^n is the peak pressure σ(0).
     const double n = contact.exponent_n;
-    t.rolling_resistance_N = soil.rigid ? soil.rolling_resistance_coefficient * W
-                                        : b * contact.peak_pressure_Pa * contact.sinkage_m / (n + 1.0);
+    // k·zs^n = C·(1 − cos θs)^n is the peak pressure σ(0).
+    t.rolling_resistance_N = soil.rigid
+                                 ? soil.rolling_resistance_coefficient * W
+                                 : compaction_resistance_N(b, contact.peak_pressure_Pa, contact.sinkage_m, n);
     t.rolling_Nm = d * t.rolling_resistance_N;
   }
   // Eq. 3.17 (paper) and its exact form (extended, model.md §6).
-  t.lift_amplitude_Nm = paper ? W * d * sin_2delta : W * d * sin_2delta / 2.0;
+  t.lift_amplitude_Nm = lift_amplitude_Nm(options.preset, W, d, delta);
   return t;
 }
 
