@@ -31,6 +31,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE) # libeigen3-dev
 find_package(fmt REQUIRED)              # libfmt-dev
 find_package(Boost 1.74 REQUIRED)       # libboost-math-dev (header-only parts)
 find_package(valijson REQUIRED)         # libvalijson-dev
+find_package(PkgConfig REQUIRED)        # pkgconf: nettle ships a .pc file, no CMake package
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle) # nettle-dev: SHA-256 of catalog bytes for provenance
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

@@ -72,7 +72,7 @@ target_compile_definitions(dutycycle PRIVATE
   DUTYCYCLE_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dutycycle
   PUBLIC nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen Boost::headers
-  PRIVATE valijson)
+  PRIVATE valijson PkgConfig::NETTLE)
 # Position-independent, so that the shared C library below links it in; without semantic
 # interposition the compiler still inlines across the library's own functions as it does for
 # the tools (the code and its results are those of a non-PIC build).

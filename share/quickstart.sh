@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake g++ ninja-build libcli11-dev nlohmann-json3-dev libeigen3-dev libfmt-dev catch2
-          libboost-math-dev libvalijson-dev python3 python3-jsonschema locales
+          libboost-math-dev libvalijson-dev nettle-dev pkgconf python3 python3-jsonschema locales
           make help2man gnuplot-nox librsvg2-bin libbenchmark-dev clang-14 libclang-rt-14-dev clang-format-14 parallel
           python3-scipy python3-numpy python3-mpmath)
 missing=()

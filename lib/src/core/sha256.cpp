@@ -1,108 +1,21 @@
 #include "dutycycle/core/sha256.hpp"
 
-#include <algorithm>
+// Nettle's SHA-256 (nettle-dev). Not OpenSSL: linking libcrypto alone (4.7 MB, its relocations
+// and initialisers) cost every tool 3–5 ms of start-up even with OpenSSL's low-level
+// SHA256_Init/Update/Final, which skip the provider fetch of EVP_sha256 (issue "Performance at
+// the limit"; measurements in the README's performance notes). libnettle is 0.3 MB.
+#include <nettle/sha2.h>
+
 #include <cstdint>
-#include <cstring>
 
 namespace dutycycle {
 namespace {
 
-/// SHA-256 as FIPS 180-4 specifies it (§4.1.2, §5.3.3, §6.2). Written out here rather than taken
-/// from OpenSSL: OpenSSL 3 initialises its provider machinery on the first digest, about 2 ms of
-/// every tool's start-up (issue "Performance at the limit"), for a few kilobytes of catalogs.
-class Sha256 {
- public:
-  void update(const unsigned char* data, std::size_t size) {
-    length_ += size;
-    if (fill_ > 0) {
-      const std::size_t take = std::min(size, block_.size() - fill_);
-      std::memcpy(block_.data() + fill_, data, take);
-      fill_ += take;
-      data += take;
-      size -= take;
-      if (fill_ < block_.size()) return;
-      compress(block_.data());
-      fill_ = 0;
-    }
-    for (; size >= 64; data += 64, size -= 64) compress(data);
-    std::memcpy(block_.data(), data, size);
-    fill_ = size;
-  }
-
-  /// The digest of what was added so far; the state is kept, so more may follow.
-  std::array<unsigned char, 32> digest() const {
-    Sha256 last = *this;
-    const std::uint64_t bits = length_ * 8;
-    const unsigned char one = 0x80, zero = 0;
-    last.update(&one, 1);
-    while (last.fill_ != 56) last.update(&zero, 1);
-    unsigned char size[8];
-    for (int i = 0; i < 8; ++i) size[i] = static_cast<unsigned char>(bits >> (56 - 8 * i));
-    last.update(size, 8);
-    std::array<unsigned char, 32> out{};
-    for (int i = 0; i < 8; ++i)
-      for (int j = 0; j < 4; ++j) out[4 * i + j] = static_cast<unsigned char>(last.h_[i] >> (24 - 8 * j));
-    return out;
-  }
-
- private:
-  static std::uint32_t rotr(std::uint32_t x, int n) { return (x >> n) | (x << (32 - n)); }
-
-  void compress(const unsigned char* p) {
-    static constexpr std::uint32_t k[64] = {
-        0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4, 0xab1c5ed5,
-        0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe, 0x9bdc06a7, 0xc19bf174,
-        0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f, 0x4a7484aa, 0x5cb0a9dc, 0x76f988da,
-        0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7, 0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967,
-        0x27b70a85, 0x2e1b2138, 0x4d2c6dfc, 0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85,
-        0xa2bfe8a1, 0xa81a664b, 0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070,
-        0x19a4c116, 0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
-        0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
-    std::uint32_t w[64];
-    for (int t = 0; t < 16; ++t)
-      w[t] = std::uint32_t{p[4 * t]} << 24 | std::uint32_t{p[4 * t + 1]} << 16 |
-             std::uint32_t{p[4 * t + 2]} << 8 | std::uint32_t{p[4 * t + 3]};
-    for (int t = 16; t < 64; ++t) {
-      const std::uint32_t s0 = rotr(w[t - 15], 7) ^ rotr(w[t - 15], 18) ^ (w[t - 15] >> 3);
-      const std::uint32_t s1 = rotr(w[t - 2], 17) ^ rotr(w[t - 2], 19) ^ (w[t - 2] >> 10);
-      w[t] = w[t - 16] + s0 + w[t - 7] + s1;
-    }
-    std::uint32_t a = h_[0], b = h_[1], c = h_[2], d = h_[3], e = h_[4], f = h_[5], g = h_[6], h = h_[7];
-    for (int t = 0; t < 64; ++t) {
-      const std::uint32_t t1 =
-          h + (rotr(e, 6) ^ rotr(e, 11) ^ rotr(e, 25)) + ((e & f) ^ (~e & g)) + k[t] + w[t];
-      const std::uint32_t t2 = (rotr(a, 2) ^ rotr(a, 13) ^ rotr(a, 22)) + ((a & b) ^ (a & c) ^ (b & c));
-      h = g;
-      g = f;
-      f = e;
-      e = d + t1;
-      d = c;
-      c = b;
-      b = a;
-      a = t1 + t2;
-    }
-    h_[0] += a;
-    h_[1] += b;
-    h_[2] += c;
-    h_[3] += d;
-    h_[4] += e;
-    h_[5] += f;
-    h_[6] += g;
-    h_[7] += h;
-  }
-
-  std::uint32_t h_[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                         0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  std::array<unsigned char, 64> block_{};
-  std::size_t fill_ = 0;
-  std::uint64_t length_ = 0;
-};
-
-std::string to_hex(const std::array<unsigned char, 32>& digest) {
+std::string to_hex(const std::uint8_t (&digest)[SHA256_DIGEST_SIZE]) {
   static constexpr char hex[] = "0123456789abcdef";
   std::string text;
-  text.reserve(64);
-  for (const unsigned char byte : digest) {
+  text.reserve(2 * SHA256_DIGEST_SIZE);
+  for (const std::uint8_t byte : digest) {
     text.push_back(hex[byte >> 4]);
     text.push_back(hex[byte & 0x0f]);
   }
@@ -112,28 +25,38 @@ std::string to_hex(const std::array<unsigned char, 32>& digest) {
 }  // namespace
 
 std::string sha256_hex(std::string_view bytes) {
-  Sha256 hash;
-  hash.update(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size());
-  return to_hex(hash.digest());
+  sha256_ctx context;
+  sha256_init(&context);
+  sha256_update(&context, bytes.size(), reinterpret_cast<const std::uint8_t*>(bytes.data()));
+  std::uint8_t digest[SHA256_DIGEST_SIZE];
+  sha256_digest(&context, SHA256_DIGEST_SIZE, digest);
+  return to_hex(digest);
 }
 
 class HashingInput::Buffer : public std::streambuf {
  public:
-  explicit Buffer(std::streambuf* source) : source_(source) {}
-  std::string hex() { return to_hex(hash_.digest()); }
+  explicit Buffer(std::streambuf* source) : source_(source) { sha256_init(&context_); }
+  /// The digest of a copy (sha256_digest resets its context): the input may go on being read.
+  std::string hex() {
+    sha256_ctx copy = context_;
+    std::uint8_t digest[SHA256_DIGEST_SIZE];
+    sha256_digest(&copy, SHA256_DIGEST_SIZE, digest);
+    return to_hex(digest);
+  }
 
  protected:
   int_type underflow() override {
     const std::streamsize n = source_->sgetn(chunk_.data(), static_cast<std::streamsize>(chunk_.size()));
     if (n <= 0) return traits_type::eof();
-    hash_.update(reinterpret_cast<const unsigned char*>(chunk_.data()), static_cast<std::size_t>(n));
+    sha256_update(&context_, static_cast<std::size_t>(n),
+                  reinterpret_cast<const std::uint8_t*>(chunk_.data()));
     setg(chunk_.data(), chunk_.data(), chunk_.data() + n);
     return traits_type::to_int_type(chunk_[0]);
   }
 
  private:
   std::streambuf* source_;
-  Sha256 hash_;
+  sha256_ctx context_;
   std::array<char, 1 << 16> chunk_{};
 };
 
