@@ -36,8 +36,11 @@ add_library(dutycycle STATIC
   src/io/text_input.cpp
   src/terramechanics/bulldozing.cpp
   src/terramechanics/contact.cpp
+  src/terramechanics/edge_pressure.cpp
   src/terramechanics/gauss_jacobi.cpp
   src/terramechanics/hub_torque.cpp
+  src/terramechanics/quadrature.cpp
+  src/terramechanics/quadrature_rules.cpp
   src/terramechanics/flexible_tyre.cpp
   src/terramechanics/sinkage_terms.cpp
   src/kinematics/ackermann.cpp
@@ -83,7 +86,7 @@ target_compile_definitions(dutycycle PRIVATE
   DUTYCYCLE_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dutycycle
   PUBLIC nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen Boost::headers
-  PRIVATE valijson OpenSSL::Crypto)
+  PRIVATE valijson PkgConfig::NETTLE)
 # Position-independent, so that the shared C library below links it in; without semantic
 # interposition the compiler still inlines across the library's own functions as it does for
 # the tools (the code and its results are those of a non-PIC build).
@@ -105,6 +108,12 @@ set_target_properties(dutycycle_rt PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION 0
   C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden
   LINK_DEPENDS "${DUTYCYCLE_RT_VERSION_SCRIPT}"
-  # The libraries it needs (libfmt, libcrypto) may sit next to it on the DAQ (share/doc/cosim.md).
+  # The library it needs (libfmt) may sit next to it on the DAQ (share/doc/cosim.md).
   INSTALL_RPATH "$ORIGIN"
   PUBLIC_HEADER "${CMAKE_CURRENT_SOURCE_DIR}/include/dutycycle_rt.h")
+
+# The contact model's quadrature node loops (model.md §8) vectorise only where sqrt need not set
+# errno (the library never reads errno); the results are the same bits either way.
+set_source_files_properties(
+  src/terramechanics/contact.cpp src/terramechanics/edge_pressure.cpp src/terramechanics/hub_torque.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

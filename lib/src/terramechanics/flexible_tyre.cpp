@@ -159,7 +159,9 @@ TorqueTerms flat_patch_torque_terms(const Soil& soil, const Tractor& tractor, co
   if (!paper && options.wheel == WheelFreedom::rolling) {
     t.rolling_resistance_N =
         soil.rigid ? soil.rolling_resistance_coefficient * p.wheel_load_N
-                   : compaction_resistance_N(p.width_m, bekker_modulus(soil, p.width_m), p.sinkage_m, soil.n);
+                   : compaction_resistance_N(p.width_m,
+                                             bekker_modulus(soil, p.width_m) * std::pow(p.sinkage_m, soil.n),
+                                             p.sinkage_m, soil.n);
     t.rolling_Nm = d * t.rolling_resistance_N;
   }
   t.lift_amplitude_Nm = lift_amplitude_Nm(options.preset, p.wheel_load_N, d, tractor.kingpin_angle_rad);

@@ -16,7 +16,9 @@ double kingpin_ground_offset_m(const Tractor& tractor, double sinkage_m);
 double lift_amplitude_Nm(ModelPreset preset, double wheel_load_N, double kingpin_ground_offset_m,
                          double kingpin_angle_rad);
 
-/// Bekker's compaction resistance R_c = b·k·z^(n+1)/(n+1) (model.md §6), k in σ = k·z^n.
-double compaction_resistance_N(double width_m, double k, double sinkage_m, double n);
+/// Bekker's compaction resistance R_c = b·k·z^(n+1)/(n+1) (model.md §6), written as
+/// b·σ(z)·z/(n+1) with σ(z) = k·z^n the pressure at the sinkage: the rigid wheel has it already
+/// as its peak pressure σ(0), which saves two pow calls per case.
+double compaction_resistance_N(double width_m, double pressure_at_sinkage_Pa, double sinkage_m, double n);
 
 }  // namespace dutycycle
