@@ -1181,6 +1181,11 @@ BAD_INPUTS = [
     ("--points 1", bad(lambda f, d: (["--input", f.dc, "--points", "1"], b"")), 64, r"--points"),
     ("--points 2.5", bad(lambda f, d: (["--input", f.dc, "--points", "2.5"], b"")), 64, r"--points"),
     ("--tolerance-N 0", bad(lambda f, d: (["--input", f.dc, "--tolerance-N", "0"], b"")), 64, r"--tolerance-N"),
+    # No grid reaches 1 nN (interpolating 1 kHz samples leaves about 1e-5 N even at 100000 points):
+    # refused at once, with the finest grid's error, not after a scan whose cost grows with the
+    # square of the points (the run's 20 s timeout fails the old scan).
+    ("--tolerance-N no grid reaches", bad(lambda f, d: (["--input", f.dc, "--tolerance-N", "1e-9"], b"")), 65,
+     r"no even grid of 2, 4, 8, \.\.\. or 100000 points .* within 1e-09 N \(the finest is [0-9.e+-]+ N off at u_mm = "),
     ("--points with --tolerance-N", bad(lambda f, d: (["--input", f.dc, "--points", "5", "--tolerance-N", "1"], b"")),
      64, r"--points.*--tolerance-N|--tolerance-N.*--points"),
     ("unknown --format", bad(lambda f, d: (["--input", f.dc, "--format", "xlsx"], b"")), 64, r"format"),

@@ -181,16 +181,30 @@ LookupTable build_table(const DutyCycleBranches& source, const Bench& bench, con
     t.grid_rule = "tolerance";
     t.tolerance_N = *o.tolerance_N;
     constexpr int max_points = 100000;
-    for (n = 2; n <= max_points; ++n) {
-      const Grid g = grid_of(n);
-      double worst = 0.0, where = 0.0;
+    double worst = 0.0, where = 0.0;
+    const auto meets_tolerance = [&](int points) {
+      const Grid g = grid_of(points);
+      worst = where = 0.0;
       measure_error(g, sample_branch(g, pos), pos, worst, where);
       measure_error(g, sample_branch(g, neg), neg, worst, where);
-      if (worst <= *o.tolerance_N) break;
+      return worst <= *o.tolerance_N;
+    };
+    // The smallest even grid within the tolerance, by a scan from 2 points (the error need not
+    // fall monotonically with the points). A doubling probe bounds the scan first, so that a
+    // tolerance no grid meets is refused after 17 trials instead of a scan to 100000 points,
+    // whose cost grows with the square of the points (minutes on a 1 kHz lock to lock).
+    bool reachable = false;
+    for (int probe = 2;; probe = std::min(2 * probe, max_points)) {
+      if ((reachable = meets_tolerance(probe)) || probe == max_points) break;
     }
-    if (n > max_points)
-      throw_data(fmt::format("no even grid of up to {} points reproduces the duty cycle within {} N",
-                             max_points, *o.tolerance_N));
+    if (!reachable)
+      throw_data(
+          fmt::format("no even grid of 2, 4, 8, ... or {} points reproduces the duty cycle within {} N "
+                      "(the finest is {:.6g} N off at {} = {:.6g}): ask for a larger tolerance or a fixed "
+                      "number of points",
+                      max_points, *o.tolerance_N, worst, column, where));
+    for (n = 2; !meets_tolerance(n); ++n) {
+    }
   }
   const Grid g = grid_of(n);
   t.x0 = g.x0;
