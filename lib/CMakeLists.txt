@@ -38,6 +38,9 @@ add_library(dutycycle STATIC
   src/terramechanics/hub_torque.cpp
   src/terramechanics/flexible_tyre.cpp
   src/terramechanics/sinkage_terms.cpp
+  src/terramechanics/rolling_arc.cpp
+  src/terramechanics/transient_shear.cpp
+  src/terramechanics/vehicle_motion.cpp
   src/kinematics/axle_statics.cpp
   src/kinematics/axle_table.cpp
   src/kinematics/end_stops.cpp

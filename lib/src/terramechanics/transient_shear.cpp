@@ -1,0 +1,804 @@
+#include "dutycycle/terramechanics/transient_shear.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include <fmt/format.h>
+#include <boost/math/tools/roots.hpp>
+
+#include "dutycycle/core/error.hpp"
+#include "dutycycle/terramechanics/quadrature.hpp"
+
+namespace dutycycle {
+namespace {
+
+std::string prefix(const std::string& where) { return where.empty() ? "" : where + ": "; }
+
+/// Blend nodes where τ is not linear in σ (the min() of Eq. 3.12 kinks inside the patch).
+constexpr int kinked_blend_nodes = 9;
+constexpr int max_cells = 4096;
+/// A sample that would need more sub-steps than this is an input error, not a workload.
+constexpr int max_substeps = 1000000;
+
+/// The blended pressure σ(θ; λ) = (1 − λ)·σ_s(θ) + λ·σ_f(θ), λ ∈ [0, 1], rolling forward: the
+/// arc is one-sided, θ ∈ [0, θ_f].
+struct BlendedPressure {
+  const ContactSolution& static_patch;
+  const ContactSolution* arc;  ///< null on a rigid surface or for a locked wheel
+  double lambda;
+
+  double operator()(double theta) const {
+    double sigma = (1.0 - lambda) * contact_pressure_Pa(static_patch, theta);
+    if (arc && lambda > 0.0 && theta > 0.0) sigma += lambda * contact_pressure_Pa(*arc, theta);
+    return sigma;
+  }
+};
+
+/// ∫_a^b f over the pieces between the sorted breakpoints inside (a, b): every integrand here has
+/// its singular points (pressure edges, the arc's jump at θ = 0, kinks of τ) at breakpoints, where
+/// tanh-sinh absorbs them.
+template <class F>
+double integrate_pieces(const F& f, double a, double b, std::vector<double> breaks) {
+  breaks.push_back(a);
+  breaks.push_back(b);
+  std::sort(breaks.begin(), breaks.end());
+  double sum = 0.0;
+  for (std::size_t p = 0; p + 1 < breaks.size(); ++p) {
+    const double lo = std::max(a, breaks[p]), hi = std::min(b, breaks[p + 1]);
+    if (hi > lo) sum += integrate_endpoint_singular(f, lo, hi);
+  }
+  return sum;
+}
+
+/// True where τ = min(μσ, c + σ tan φ) is one linear law over σ ∈ [0, σ_max].
+bool shear_limit_linear(const Soil& soil, double sigma_max) {
+  if (soil.rigid || soil.cohesion_Pa == 0.0) return true;
+  const double tan_phi = std::tan(soil.friction_angle_rad), mu = soil.friction_coefficient;
+  if (mu <= tan_phi) return true;
+  return sigma_max <= soil.cohesion_Pa / (mu - tan_phi);
+}
+
+/// θ ∈ (lo, hi) where the monotone σ(θ) crosses σ*, if it does.
+template <class F>
+std::optional<double> crossing(const F& sigma, double sigma_star, double lo, double hi) {
+  const double f_lo = sigma(lo) - sigma_star, f_hi = sigma(hi) - sigma_star;
+  if (!(f_lo * f_hi < 0.0)) return std::nullopt;
+  std::uintmax_t iterations = 200;
+  const auto root =
+      boost::math::tools::toms748_solve([&](double t) { return sigma(t) - sigma_star; }, lo, hi, f_lo, f_hi,
+                                        boost::math::tools::eps_tolerance<double>(50), iterations);
+  return 0.5 * (root.first + root.second);
+}
+
+void check_positive(double value, const std::string& what, const std::string& where) {
+  if (!(std::isfinite(value) && value > 0))
+    throw_data(fmt::format("{}{} {}: expected a positive, finite value", prefix(where), what, value));
+}
+
+/// sin α/α and (1 − cos α)/α without cancellation at α → 0.
+void rotation_factors(double alpha, double& sinc, double& cosc) {
+  if (std::abs(alpha) < 1e-4) {
+    const double a2 = alpha * alpha;
+    sinc = 1.0 - a2 / 6.0;
+    cosc = alpha / 2.0 * (1.0 - a2 / 12.0);
+  } else {
+    sinc = std::sin(alpha) / alpha;
+    const double h = std::sin(alpha / 2.0);
+    cosc = 2.0 * h * h / alpha;
+  }
+}
+
+/// The trace of a soil element through the wheel frame over time τ back: ṗ = −v_C − ψ̇ ẑ × p
+/// integrated exactly for constant inputs, p(−τ) = R(ψ̇τ)·p + τ·M(ψ̇τ)·v_C.
+struct Trace {
+  double c = 1.0, s = 0.0, dx = 0.0, dy = 0.0;
+  Trace(double yaw_rate, double vcx, double vcy, double tau) {
+    const double alpha = yaw_rate * tau;
+    c = std::cos(alpha);
+    s = std::sin(alpha);
+    double sinc, cosc;
+    rotation_factors(alpha, sinc, cosc);
+    dx = tau * (sinc * vcx - cosc * vcy);
+    dy = tau * (cosc * vcx + sinc * vcy);
+  }
+  double x(double px, double py) const { return c * px - s * py + dx; }
+  double y(double px, double py) const { return s * px + c * py + dy; }
+};
+
+/// G(q) = (1 − e^{−q/K})/q (so that g·ĵ = G·j) and dG/dq, with the series where q ≪ K.
+inline void mobilisation(double q, double inv_K, double& G, double& dG) {
+  const double s = q * inv_K;
+  if (s < 1e-4) {
+    G = inv_K * (1.0 - s / 2.0 + s * s / 6.0);
+    dG = inv_K * inv_K * (-0.5 + s / 3.0);
+  } else {
+    const double e = s < 745.0 ? std::exp(-s) : 0.0;  // below e^−745 a double is 0 (and glibc slow)
+    const double inv_q = 1.0 / q;
+    G = (1.0 - e) * inv_q;
+    dG = (e * inv_K - G) * inv_q;
+  }
+}
+
+/// g = 1 − e^{−q/K} and dg/dq.
+inline void mobilised(double q, double inv_K, double& g, double& dg) {
+  double G, dG;
+  mobilisation(q, inv_K, G, dG);
+  g = G * q;
+  dg = dG * q + G;
+}
+
+/// For the face-side half of a cell next to a face where soil enters, the mean of g over the
+/// profile OldField reconstructs: a fresh layer j = κ s of width w and the older soil beyond,
+/// (1 − 2w/h)·g(q) + (2w/h)·ḡ(q), with ḡ(q) = 1 − K·g(q)/q the mean of g over a ramp from 0 to q
+/// (w ≥ h/2: the whole half is the ramp). As G = mean/q and dG/dq; the layer's share w/h is
+/// fixed over a step, so the mean rises with q like g.
+inline void layer_mobilisation(double q, double inv_K, double share, double& G, double& dG) {
+  mobilisation(q, inv_K, G, dG);
+  if (q == 0.0) return;  // G → 1/K for both: a ramp mobilises like its end in the linear range
+  const double f = std::min(2.0 * share, 1.0), K = 1.0 / inv_K;
+  const double g = G * q, dg = dG * q + G, mean = 1.0 - K * G, dmean = -K * dG;
+  const double face = (1.0 - f) * g + f * mean, dface = (1.0 - f) * dg + f * dmean;
+  G = face / q;
+  dG = (dface - G) / q;
+}
+
+/// One evaluation of the field at a trial ω: j = a + ω·b per cell (a in the next field's buffer),
+/// the balance about the axle F = Σ T_cosθ·(−G u_x) (the tread's shear moment about the axle,
+/// divided by r), its derivative in ω, and the shear moment and mobilisation that go with it.
+struct Evaluation {
+  double F = 0.0, dF = 0.0;
+  double shear_Nm = 0.0, mobilised_N = 0.0, capacity_N = 0.0;
+  double d_shear = 0.0, d_mobilised = 0.0;  ///< ω-derivatives, to follow a last Newton step
+};
+
+Evaluation evaluate(const TransientModel& m, const TransientState& st, double omega) {
+  const double inv_K = 1.0 / m.shear_modulus_m, Ky = m.kingpin_y_m;
+  Evaluation e;
+  for (int i = st.field_lo; i <= st.field_hi; ++i) {
+    const double T = st.col_capacity[i], X = st.col_moment[i];
+    double F = 0.0, dF = 0.0, shear = 0.0, mobilised = 0.0, d_shear = 0.0, d_mobilised = 0.0;
+    const int c0 = field_index(m, i, 0);
+    for (int k = 0; k < m.ny; ++k) {
+      const int c = c0 + k;
+      const double bx = st.bx[c], by = st.by[c];
+      const double ux = st.jx_next[c] + omega * bx, uy = st.jy_next[c] + omega * by;
+      // The cell's stress is −T·g·ĵ = −T·G·u; F collects −G u_x, dF its ω-derivative. A cell with
+      // a fresh layer along a face is two halves: the face side over its profile, the inner one
+      // at its midpoint, a quarter of the way to the next centre inward, each along its own j.
+      const double lever_y = T * (m.y[k] - Ky);
+      const auto add = [&](double weight, double gx, double gy, double hx, double hy, bool layer_half) {
+        const double qq = std::sqrt(gx * gx + gy * gy);
+        double G, dG;
+        if (layer_half)
+          layer_mobilisation(qq, inv_K, st.layer[c], G, dG);
+        else
+          mobilisation(qq, inv_K, G, dG);
+        const double dq = qq > 0.0 ? (gx * hx + gy * hy) / qq : 0.0, dG_domega = dG * dq;
+        F -= weight * G * gx;
+        dF -= weight * (G * hx + gx * dG_domega);
+        shear += weight * G * (X * gy - lever_y * gx);
+        d_shear += weight * (dG_domega * (X * gy - lever_y * gx) + G * (X * hy - lever_y * hx));
+        mobilised += weight * G * qq;
+        d_mobilised += weight * (dG_domega * qq + G * dq);
+      };
+      if (st.layer[c] == 0.0) {
+        add(1.0, ux, uy, bx, by, false);
+      } else {
+        const int n = st.layer_inner[c];
+        const double t = st.layer_toward[c];
+        add(0.5, ux, uy, bx, by, true);
+        add(0.5, ux + t * (st.jx_next[n] + omega * st.bx[n] - ux),
+            uy + t * (st.jy_next[n] + omega * st.by[n] - uy), bx + t * (st.bx[n] - bx),
+            by + t * (st.by[n] - by), false);
+      }
+    }
+    e.F += st.col_axle[i] * F;
+    e.dF += st.col_axle[i] * dF;
+    e.shear_Nm += shear;
+    e.d_shear += d_shear;
+    e.mobilised_N += T * mobilised;
+    e.d_mobilised += T * d_mobilised;
+    e.capacity_N += T * m.ny;
+  }
+  return e;
+}
+
+/// The free wheel's ω: the root of the monotone increasing balance F(ω) (Newton from the last
+/// step's ω, kept inside the bracket it learns, bisection where Newton leaves it). Returns the
+/// evaluation at the root.
+Evaluation free_wheel(const TransientModel& m, const TransientState& st, double& omega, double scale,
+                      double total_weight, double displacement_per_omega) {
+  const double tol_F = 1e-10 * total_weight;
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  double step = scale;
+  Evaluation e;
+  bool last = false;
+  for (int iteration = 0; iteration < 200; ++iteration) {
+    e = evaluate(m, st, omega);
+    if (last || std::abs(e.F) <= tol_F) break;
+    if (e.F < 0.0)
+      lo = omega;
+    else
+      hi = omega;
+    double next = e.dF > 0.0 ? omega - e.F / e.dF : std::numeric_limits<double>::quiet_NaN();
+    // A Newton step that moves no cell's j by more than 1e-3·K_s changes G by a relative 1e-3 at
+    // most, and the linear model by 1e-6: follow it linearly instead of evaluating again.
+    if (iteration == 0 && std::isfinite(next) &&
+        std::abs(next - omega) * displacement_per_omega <= 1e-3 * m.shear_modulus_m) {
+      const double d = next - omega;
+      e.shear_Nm += e.d_shear * d;
+      e.mobilised_N += e.d_mobilised * d;
+      e.F = 0.0;
+      omega = next;
+      return e;
+    }
+    if (!(next > lo && next < hi)) {
+      if (std::isfinite(lo) && std::isfinite(hi)) {
+        next = 0.5 * (lo + hi);
+      } else {  // no bracket yet: walk outward, doubling
+        next = e.F < 0.0 ? omega + step : omega - step;
+        step *= 2.0;
+      }
+    }
+    last = std::abs(next - omega) <= 1e-14 * (std::abs(omega) + scale);  // at round-off: one more
+    omega = next;
+  }
+  return e;
+}
+
+}  // namespace
+
+TransientModel make_transient_model(const Soil& soil, const Tractor& tractor, const ContactSolution& contact,
+                                    WheelSide side, const TransientOptions& options,
+                                    const std::string& where) {
+  check_positive(options.shear_deformation_modulus_m, "shear deformation modulus K_s (m)", where);
+  check_positive(options.omega_eps_rad_per_s, "direction regularisation omega_eps (rad/s)", where);
+  const TransientGrid grid = options.grid;
+  if (grid.cells_x < 2 || grid.cells_x > max_cells || grid.cells_x % 2 != 0)
+    throw_data(
+        fmt::format("{}transient grid of {} cells along the heading: expected an even number in [2, {}]",
+                    prefix(where), grid.cells_x, max_cells));
+  if (grid.cells_y < 1 || grid.cells_y > max_cells)
+    throw_data(fmt::format("{}transient grid of {} cells across the tyre: expected [1, {}]", prefix(where),
+                           grid.cells_y, max_cells));
+  if (options.kingpin_ground_offset_m &&
+      !(std::isfinite(*options.kingpin_ground_offset_m) && *options.kingpin_ground_offset_m >= 0))
+    throw_data(fmt::format("{}kingpin ground offset {} m: expected a finite value >= 0", prefix(where),
+                           *options.kingpin_ground_offset_m));
+
+  TransientModel m;
+  m.side = side;
+  m.wheel = options.wheel;
+  m.rigid = soil.rigid;
+  m.radius_m = tractor.tyre.radius_m;
+  m.width_m = tractor.tyre.width_m;
+  m.shear_modulus_m = options.shear_deformation_modulus_m;
+  m.omega_eps_rad_per_s = options.omega_eps_rad_per_s;
+  m.static_terms =
+      compute_torque_terms(soil, tractor, contact, {ModelPreset::extended, WheelFreedom::rolling});
+  m.kingpin_ground_offset_m =
+      options.kingpin_ground_offset_m.value_or(m.static_terms.kingpin_ground_offset_m);
+  m.kingpin_y_m = -side_sign(side) * m.kingpin_ground_offset_m;
+  m.cos_delta = std::cos(tractor.kingpin_angle_rad);
+  m.contact = contact;
+  m.static_length_m = contact.contact_length_m;
+  const double r = m.radius_m, b = m.width_m;
+
+  // The patch rolls only on soil, and only a free wheel rolls.
+  const bool rolls = !soil.rigid && options.wheel == WheelFreedom::rolling;
+  ContactSolution arc_pressure;
+  if (rolls) {
+    m.arc = solve_rolling_arc(soil, tractor.tyre, contact.wheel_load_N, where);
+    arc_pressure = rolling_arc_pressure(m.arc, contact.wheel_load_N);
+  }
+  const ContactSolution* arc = rolls ? &arc_pressure : nullptr;
+  const double theta_s = contact.theta_s_rad, theta_f = m.arc.theta_f_rad;
+
+  m.nx = grid.cells_x;
+  m.ny = grid.cells_y;
+  const double x_static = r * std::sin(theta_s), x_arc = rolls ? r * std::sin(theta_f) : x_static;
+  m.half_length_m = std::max(x_static, x_arc);
+  m.inner_half_length_m = std::min(x_static, x_arc);
+  const int half = m.nx / 2;
+  // The outer ring gets cells in proportion to its length, at least one when it exists.
+  const double ring = m.half_length_m - m.inner_half_length_m;
+  m.outer_cells = ring > 1e-9 * m.half_length_m && half >= 2
+                      ? std::clamp(int(std::lround(half * ring / m.half_length_m)), 1, half - 1)
+                      : 0;
+  if (m.outer_cells == 0) m.inner_half_length_m = m.half_length_m;  // one segment (a sliver is dropped)
+  m.inner_cells = half - m.outer_cells;
+  m.inner_width_m = m.inner_half_length_m / m.inner_cells;
+  m.outer_width_m = m.outer_cells > 0 ? ring / m.outer_cells : m.inner_width_m;
+  m.hy = b / m.ny;
+  m.x_faces.resize(m.nx + 1);
+  for (int f = 0; f <= half; ++f) {
+    const double xf = f <= m.inner_cells ? f * m.inner_width_m
+                                         : m.inner_half_length_m + (f - m.inner_cells) * m.outer_width_m;
+    m.x_faces[half + f] = xf;
+    m.x_faces[half - f] = -xf;
+  }
+  m.x_faces[m.nx] = m.half_length_m;  // exactly
+  m.x_faces[0] = -m.half_length_m;
+  for (int i = 0; i < m.nx; ++i) m.x.push_back(0.5 * (m.x_faces[i] + m.x_faces[i + 1]));
+  for (int k = 0; k < m.ny; ++k) m.y.push_back(-b / 2.0 + (k + 0.5) * m.hy);
+  for (int i = 0; i + 1 < m.nx; ++i) m.inv_centre_gap.push_back(1.0 / (m.x[i + 1] - m.x[i]));
+  std::vector<double> theta_edge(m.nx + 1);
+  for (int i = 0; i <= m.nx; ++i) theta_edge[i] = std::asin(std::clamp(m.x_faces[i] / r, -1.0, 1.0));
+  theta_edge[half] = 0.0;   // exactly: the arc's jump
+  if (m.outer_cells > 0) {  // the edges of both patches, exactly
+    const double theta_inner = std::min(theta_s, theta_f);
+    theta_edge[half + m.inner_cells] = theta_inner;
+    theta_edge[half - m.inner_cells] = -theta_inner;
+  }
+  theta_edge[m.nx] = std::max(theta_s, theta_f);
+  theta_edge[0] = -theta_edge[m.nx];
+
+  // Shear tables. σ falls monotonically from θ = 0 toward both edges, so the kink of τ (if any)
+  // lies at one θ per side; together with the edges and θ = 0 these are the breakpoints.
+  const double sigma_max = std::max(contact.peak_pressure_Pa, rolls ? arc_pressure.peak_pressure_Pa : 0.0);
+  const bool linear = shear_limit_linear(soil, sigma_max);
+  m.blend_nodes = !rolls ? 1 : linear ? 2 : kinked_blend_nodes;
+  const double tan_phi = std::tan(soil.friction_angle_rad);
+  const double sigma_star = linear ? 0.0 : soil.cohesion_Pa / (soil.friction_coefficient - tan_phi);
+  m.capacity_N.assign(m.blend_nodes * m.nx, 0.0);
+  m.first_moment_Nm.assign(m.blend_nodes * m.nx, 0.0);
+  m.axle_moment_N.assign(m.blend_nodes * m.nx, 0.0);
+  for (int node = 0; node < m.blend_nodes; ++node) {
+    const double lambda = m.blend_nodes == 1 ? 0.0 : double(node) / (m.blend_nodes - 1);
+    const BlendedPressure sigma{contact, arc, lambda};
+    const double edge_pos = std::max(lambda < 1.0 ? theta_s : 0.0, lambda > 0.0 ? theta_f : 0.0);
+    const double edge_neg = lambda < 1.0 ? theta_s : 0.0;
+    std::vector<double> breaks{-theta_s, theta_s, 0.0};
+    if (arc) breaks.push_back(theta_f);
+    if (!linear) {
+      if (const auto t = crossing(sigma, sigma_star, 1e-300, edge_pos)) breaks.push_back(*t);
+      if (edge_neg > 0)
+        if (const auto t = crossing(sigma, sigma_star, -edge_neg, -1e-300)) breaks.push_back(*t);
+    }
+    const auto tau = [&](double theta) { return shear_limit_Pa(soil, sigma(theta)); };
+    for (int i = 0; i < m.nx; ++i) {
+      const double a = theta_edge[i], z = theta_edge[i + 1];
+      if (z <= -edge_neg || a >= edge_pos) continue;  // no contact in this column
+      // Area element of the tread r dθ dy (model.md §6), the column's width h_y.
+      const double area = r * m.hy;
+      const int at = node * m.nx + i;
+      m.capacity_N[at] = area * integrate_pieces(tau, a, z, breaks);
+      m.first_moment_Nm[at] =
+          area * integrate_pieces([&](double t) { return tau(t) * r * std::sin(t); }, a, z, breaks);
+      m.axle_moment_N[at] =
+          area * integrate_pieces([&](double t) { return tau(t) * std::cos(t); }, a, z, breaks);
+    }
+  }
+
+  // Bulldozing moments per column: x = r sin θ, dx = r cos θ dθ; z_s on |θ| ≤ θs, z_r on |θ| ≤ θ_f.
+  m.hegedus = hegedus_coefficients(soil.friction_angle_rad);
+  m.cohesion_Pa = soil.cohesion_Pa;
+  m.unit_weight_N_per_m3 = soil.unit_weight_N_per_m3;
+  for (auto* v : {&m.xz_s, &m.xz_r, &m.xzz_ss, &m.xzz_sr, &m.xzz_rr}) v->assign(m.nx, 0.0);
+  if (!soil.rigid) {
+    const double cos_s = std::cos(theta_s), cos_f = std::cos(theta_f);
+    const auto zs = [&](double t) { return std::abs(t) < theta_s ? r * (std::cos(t) - cos_s) : 0.0; };
+    const auto zr = [&](double t) {
+      return rolls && std::abs(t) < theta_f ? r * (std::cos(t) - cos_f) : 0.0;
+    };
+    std::vector<double> breaks{-theta_s, theta_s, 0.0};
+    if (rolls) breaks.insert(breaks.end(), {-theta_f, theta_f});
+    std::sort(breaks.begin(), breaks.end());
+    for (int i = 0; i < m.nx; ++i) {
+      const double a = theta_edge[i], z = theta_edge[i + 1];
+      const auto column = [&](const auto& f) {
+        double sum = 0.0;
+        std::vector<double> points{a};
+        for (const double t : breaks)
+          if (t > a && t < z) points.push_back(t);
+        points.push_back(z);
+        for (std::size_t p = 0; p + 1 < points.size(); ++p)
+          sum += integrate_smooth([&](double t) { return r * std::sin(t) * f(t) * r * std::cos(t); },
+                                  points[p], points[p + 1]);
+        return sum;
+      };
+      m.xz_s[i] = column(zs);
+      m.xz_r[i] = column(zr);
+      m.xzz_ss[i] = column([&](double t) { return zs(t) * zs(t); });
+      m.xzz_sr[i] = column([&](double t) { return zs(t) * zr(t); });
+      m.xzz_rr[i] = column([&](double t) { return zr(t) * zr(t); });
+    }
+  }
+
+  // Rolling resistance of each patch (Bekker; k = C/r^n, the static C as §5 left it).
+  if (soil.rigid) {
+    m.rolling_resistance_rigid_N = soil.rolling_resistance_coefficient * contact.wheel_load_N;
+  } else {
+    m.modulus_static = contact.pressure_coefficient_Pa / std::pow(r, contact.exponent_n);
+    m.modulus_rolling = rolls ? m.arc.pressure_coefficient_Pa / std::pow(r, m.arc.exponent_n) : 0.0;
+  }
+  return m;
+}
+
+TransientState make_transient_state(const TransientModel& m) {
+  TransientState st;
+  const std::size_t cells = std::size_t(m.nx) * std::size_t(m.ny);
+  for (auto* v : {&st.jx, &st.jy, &st.jx_next, &st.jy_next, &st.bx, &st.by, &st.layer, &st.layer_toward})
+    v->assign(cells, 0.0);
+  st.layer_inner.assign(cells, 0);
+  for (auto* v : {&st.col_capacity, &st.col_moment, &st.col_axle, &st.col_bulldozing}) v->assign(m.nx, 0.0);
+  return st;
+}
+
+namespace {
+
+/// The column tables at λ: linear interpolation between the blend nodes; λ < 0 mirrors the
+/// columns (x → −x: the first moment changes sign).
+void columns_at(const TransientModel& m, TransientState& st, double lambda) {
+  const double a = std::abs(lambda);
+  int node = 0;
+  double frac = 0.0;
+  if (m.blend_nodes > 1) {
+    const double u = a * (m.blend_nodes - 1);
+    node = std::min(int(u), m.blend_nodes - 2);
+    frac = u - node;
+  }
+  const bool mirror = lambda < 0.0;
+  for (int i = 0; i < m.nx; ++i) {
+    const int src = mirror ? m.nx - 1 - i : i;
+    const auto at = [&](const std::vector<double>& table) {
+      const double lo = table[node * m.nx + src];
+      return frac == 0.0 ? lo : lo + frac * (table[(node + 1) * m.nx + src] - lo);
+    };
+    st.col_capacity[i] = at(m.capacity_N);
+    st.col_moment[i] = (mirror ? -1.0 : 1.0) * at(m.first_moment_Nm);
+    st.col_axle[i] = at(m.axle_moment_N);
+    // ∫x R_b(z) dx with z = (1 − a) z_s + a z_r; z_r is symmetric, so no mirroring.
+    const double w = 1.0 - a;
+    const double Z1 = w * m.xz_s[i] + a * m.xz_r[i];
+    const double Z2 = w * w * m.xzz_ss[i] + 2.0 * w * a * m.xzz_sr[i] + a * a * m.xzz_rr[i];
+    st.col_bulldozing[i] =
+        m.hegedus.D1 * (m.cohesion_Pa * Z1 + m.hegedus.D2 * m.unit_weight_N_per_m3 * Z2 / 2.0);
+  }
+}
+
+double rolling_resistance(const TransientModel& m, double lambda) {
+  if (m.rigid) return m.rolling_resistance_rigid_N;
+  const double a = std::abs(lambda), n = m.contact.exponent_n;
+  const double z = (1.0 - a) * m.contact.sinkage_m + a * m.arc.sinkage_m;
+  const double k = (1.0 - a) * m.modulus_static + a * m.modulus_rolling;
+  return m.width_m * k * std::pow(z, n + 1.0) / (n + 1.0);  // Bekker's compaction resistance
+}
+
+void check_finite(double value, const char* what) {
+  if (!std::isfinite(value))
+    throw_data(fmt::format("transient contact: {} is {}: expected a finite value", what, value));
+}
+
+/// The face coordinate of x: faces at the integers, linear inside each cell.
+inline double face_coordinate(const TransientModel& m, double x) {
+  const double xa = m.inner_half_length_m;
+  if (x < -xa) return (x + m.half_length_m) / m.outer_width_m;
+  if (x <= xa) return m.outer_cells + (x + xa) / m.inner_width_m;
+  return m.outer_cells + 2 * m.inner_cells + (x - xa) / m.outer_width_m;
+}
+
+/// The field of the last step, sampled where a soil element was a step ago. It lives on the
+/// columns [lo, hi] that were in contact; a trace that ends outside them (or outside the width)
+/// starts from fresh soil, j = 0.
+///
+/// Between centres: bilinear. In the half cell between a boundary centre and a face where soil
+/// enters, the field falls to 0 at the face, and over a layer that can be thinner than the cell:
+/// soil that entered a distance s ago carries j = κ·s, κ = |v_s|/v_n (slip per unit distance
+/// travelled inward), up to the value j₁ of the older soil at the centre. So the profile is
+/// j₁·min(1, κ s/|j₁|) while the layer is thinner than the half cell (κ h/2 > |j₁|), and the
+/// linear j₁·s/(h/2) once it is resolved. A plain zero beyond the face would move the entry
+/// out by half a cell, a linear profile alone would erase thin layers: both are first order.
+/// Where soil leaves or slides along a face the field keeps its boundary value up to it.
+class OldField {
+ public:
+  OldField(const TransientModel& m, const TransientState& st, double yaw_rate, double vkx, double vky,
+           double vcx, double vcy)
+      : m_(m),
+        st_(st),
+        lo_(st.field_lo),
+        hi_(st.field_hi),
+        yaw_rate_(yaw_rate),
+        vkx_(vkx),
+        vky_(vky),
+        vcx_(vcx),
+        vcy_(vcy),
+        rolling_(m.wheel == WheelFreedom::rolling ? vcx : 0.0),
+        oy_(m.width_m / 2.0),
+        inv_hy_(1.0 / m.hy) {
+    if (lo_ <= hi_) {
+      x_lo_ = m.x_faces[lo_];
+      x_hi_ = m.x_faces[hi_ + 1];
+    }
+  }
+
+  /// j at (x0, y0) if that point is in the old contact.
+  bool sample(double x0, double y0, double& jx, double& jy) const {
+    if (!(lo_ <= hi_ && x0 >= x_lo_ && x0 <= x_hi_ && y0 >= -oy_ && y0 <= oy_)) return false;
+    const int i0 = int(face_coordinate(m_, x0) + 0.5) - 1;  // floor(ξ − ½), ξ >= 0
+    const double vk = (y0 + oy_) * inv_hy_ - 0.5;
+    const int k0 = int(vk + 1.0) - 1;
+    if (i0 >= lo_ && i0 < hi_ && k0 >= 0 && k0 < m_.ny - 1) {  // between four centres: bilinear
+      const double wx = (x0 - m_.x[i0]) * m_.inv_centre_gap[i0], wy = vk - k0;
+      const int c = field_index(m_, i0, k0), d = c + m_.ny;
+      const double w00 = (1.0 - wx) * (1.0 - wy), w01 = (1.0 - wx) * wy, w10 = wx * (1.0 - wy), w11 = wx * wy;
+      jx = w00 * st_.jx[c] + w01 * st_.jx[c + 1] + w10 * st_.jx[d] + w11 * st_.jx[d + 1];
+      jy = w00 * st_.jy[c] + w01 * st_.jy[c + 1] + w10 * st_.jy[d] + w11 * st_.jy[d + 1];
+      return true;
+    }
+    // Nodes and weights along x and y; a boundary half cell has one node and a face.
+    int ia = i0, ka = k0, nodes_x = 2, nodes_y = 2;
+    double wx = 0.0, wy = vk - k0;
+    Face fx, fy;
+    if (i0 < lo_) {
+      ia = lo_, nodes_x = 1, fx = {x0 - x_lo_, m_.x[lo_] - x_lo_, -vcx_ + yaw_rate_ * y0};
+    } else if (i0 >= hi_) {
+      ia = hi_, nodes_x = 1, fx = {x_hi_ - x0, x_hi_ - m_.x[hi_], vcx_ - yaw_rate_ * y0};
+    } else {
+      wx = (x0 - m_.x[i0]) * m_.inv_centre_gap[i0];
+    }
+    if (k0 < 0) {
+      ka = 0, nodes_y = 1, fy = {y0 + oy_, m_.hy / 2.0, -vcy_ - yaw_rate_ * x0};
+    } else if (k0 >= m_.ny - 1) {
+      ka = m_.ny - 1, nodes_y = 1, fy = {oy_ - y0, m_.hy / 2.0, vcy_ + yaw_rate_ * x0};
+    }
+    double kappa = 0.0;  // slip per unit distance into the patch, only needed at an inflow face
+    if ((nodes_x == 1 && fx.inflow > 0.0) || (nodes_y == 1 && fy.inflow > 0.0)) {
+      const double cos_theta = std::sqrt(std::max(0.0, 1.0 - x0 * x0 / (m_.radius_m * m_.radius_m)));
+      const double sx = vkx_ - yaw_rate_ * (y0 - m_.kingpin_y_m) - rolling_ * cos_theta,
+                   sy = vky_ + yaw_rate_ * x0;
+      kappa = std::sqrt(sx * sx + sy * sy);
+    }
+    jx = jy = 0.0;
+    for (int a = 0; a < nodes_x; ++a) {
+      const double wa = nodes_x == 1 ? 1.0 : a == 0 ? 1.0 - wx : wx;
+      for (int b = 0; b < nodes_y; ++b) {
+        const double wb = nodes_y == 1 ? 1.0 : b == 0 ? 1.0 - wy : wy;
+        const int c = field_index(m_, ia + a, ka + b);
+        double w = wa * wb;
+        if (kappa > 0.0) {
+          const double j = std::sqrt(st_.jx[c] * st_.jx[c] + st_.jy[c] * st_.jy[c]);
+          if (nodes_x == 1) w *= fx.profile(j, kappa);
+          if (nodes_y == 1) w *= fy.profile(j, kappa);
+        }
+        jx += w * st_.jx[c];
+        jy += w * st_.jy[c];
+      }
+    }
+    return true;
+  }
+
+  /// The share of the straight segment from p (now) back to p0 (a step ago) inside the old
+  /// contact: how long the soil element now at p has been in it.
+  double share_inside(double px, double py, double x0, double y0) const {
+    if (!(lo_ <= hi_)) return 1.0;  // the first step: everything under the patch is in contact
+    if (px < x_lo_ || px > x_hi_ || py < -oy_ || py > oy_) return 0.0;
+    double t = 1.0;
+    if (x0 < x_lo_) t = std::min(t, (px - x_lo_) / (px - x0));
+    if (x0 > x_hi_) t = std::min(t, (x_hi_ - px) / (x0 - px));
+    if (y0 < -oy_) t = std::min(t, (py + oy_) / (py - y0));
+    if (y0 > oy_) t = std::min(t, (oy_ - py) / (y0 - py));
+    return t;
+  }
+
+ private:
+  /// A boundary half cell: the point's distance s from the face, the centre's h/2, and the soil's
+  /// velocity into the patch through this face (> 0 where it enters).
+  struct Face {
+    double s = 0.0, half = 1.0, inflow = 0.0;
+    double profile(double j, double kappa) const {
+      if (!(inflow > 0.0)) return 1.0;
+      const double k = kappa / inflow;
+      if (k * half > j) return j > 0.0 ? std::min(1.0, k * s / j) : 1.0;  // a thin layer
+      return s / half;
+    }
+  };
+
+  const TransientModel& m_;
+  const TransientState& st_;
+  int lo_, hi_;
+  double yaw_rate_, vkx_, vky_, vcx_, vcy_, rolling_, oy_, inv_hy_;
+  double x_lo_ = 0.0, x_hi_ = 0.0;
+};
+
+/// One sub-step of length dt at constant inputs; γ is the hub angle at its end.
+TransientOutputs substep(const TransientModel& m, TransientState& st, const WheelMotion& motion, double gamma,
+                         double dt) {
+  const double r = m.radius_m, Ky = m.kingpin_y_m;
+  const double yaw_rate = motion.vehicle_yaw_rate_rad_per_s + motion.hub_rate_rad_per_s;  // ψ̇ = Ω + γ̇
+  // v_K in the wheel frame at mid-step: R(−γ)·v_K.
+  const double gamma_mid = gamma - motion.hub_rate_rad_per_s * dt / 2.0;
+  const double cg = std::cos(gamma_mid), sg = std::sin(gamma_mid);
+  const double vkx = cg * motion.kingpin_velocity_x_m_per_s + sg * motion.kingpin_velocity_y_m_per_s;
+  const double vky = -sg * motion.kingpin_velocity_x_m_per_s + cg * motion.kingpin_velocity_y_m_per_s;
+  // v_C = v_K + ψ̇ ẑ × (C − K), C − K = (0, −Ky); ẑ × (a, b) = (−b, a).
+  const double vcx = vkx + yaw_rate * Ky, vcy = vky;
+
+  columns_at(m, st, st.patch_blend);
+  const Trace back(yaw_rate, vcx, vcy, dt), half(yaw_rate, vcx, vcy, dt / 2.0);
+  // Field components rotate by −ψ̇dt into the new frame; the source v_s·dt from mid-step by −ψ̇dt/2.
+  const double c1 = back.c, s1 = back.s, ch = half.c, sh = half.s;
+  const OldField old(m, st, yaw_rate, vkx, vky, vcx, vcy);
+  double total_axle = 0.0;
+  int new_lo = m.nx, new_hi = -1;
+  for (int i = 0; i < m.nx; ++i)
+    if (st.col_capacity[i] != 0.0) new_lo = std::min(new_lo, i), new_hi = i;
+  // The profile's slip takes the tread at the centre's speed (ω r = v_C·x̂, free rolling): the
+  // step's ω is not known yet, and the last step's would feed back from step to step.
+  const double rolling_guess = m.wheel == WheelFreedom::rolling ? vcx : 0.0;
+  for (int i = 0; i < m.nx; ++i) {
+    const int c0 = field_index(m, i, 0);
+    if (st.col_capacity[i] == 0.0) {  // no contact: the soil here is unsheared
+      std::fill_n(st.jx_next.begin() + c0, m.ny, 0.0);
+      std::fill_n(st.jy_next.begin() + c0, m.ny, 0.0);
+      continue;
+    }
+    total_axle += st.col_axle[i];
+    const bool edge_column = i == new_lo || i == new_hi;
+    const double px = m.x[i];
+    for (int k = 0; k < m.ny; ++k) {
+      const double py = m.y[k];
+      const double x0 = back.x(px, py), y0 = back.y(px, py);
+      double jox = 0.0, joy = 0.0, inside = 1.0;
+      if (!old.sample(x0, y0, jox, joy)) inside = old.share_inside(px, py, x0, y0);
+      // Slip of the tread over the soil at mid-step: v_s = v_K + ψ̇ ẑ × (p − K) − ω r cos θ x̂.
+      const double mx = half.x(px, py), my = half.y(px, py);
+      const double sx = vkx - yaw_rate * (my - Ky), sy = vky + yaw_rate * mx;
+      const double xr = mx / r;
+      const double rolling = -r * std::sqrt(std::max(0.0, 1.0 - xr * xr)) * dt * inside;  // ∂(v_s dt)/∂ω
+      const double sdt = dt * inside;
+      const int c = c0 + k;
+      st.jx_next[c] = c1 * jox + s1 * joy + (ch * sx + sh * sy) * sdt;
+      st.jy_next[c] = -s1 * jox + c1 * joy + (-sh * sx + ch * sy) * sdt;
+      st.bx[c] = ch * rolling;
+      st.by[c] = -sh * rolling;
+      // Cells along a face where soil enters: the share of the cell its fresh layer fills.
+      double layer = 0.0, toward = 0.0;
+      int inner = c;
+      if (edge_column || k == 0 || k == m.ny - 1) {
+        const double flow_x = -vcx + yaw_rate * py, flow_y = -vcy - yaw_rate * px;  // ṗ
+        const double cos_theta = std::sqrt(std::max(0.0, 1.0 - px * px / (r * r)));
+        const double sx0 = vkx - yaw_rate * (py - Ky) - rolling_guess * cos_theta, sy0 = vky + yaw_rate * px;
+        const double slip = std::sqrt(sx0 * sx0 + sy0 * sy0);
+        const double width_x = m.x_faces[i + 1] - m.x_faces[i];
+        // The face with the thicker layer; the inner half's midpoint lies a quarter cell inside the
+        // centre, on the way to the next centre inward (if the contact has one that way).
+        const auto share = [&](double inflow, double width, int next, double width_next) {
+          if (!(inflow > 0.0)) return;
+          const double l = std::min(inflow / (slip * width), 1e300);
+          if (l <= layer) return;
+          layer = l;
+          inner = next >= 0 ? next : c;
+          toward = next >= 0 ? (width / 4.0) / ((width + width_next) / 2.0) : 0.0;
+        };
+        const auto column_width = [&](int j) { return m.x_faces[j + 1] - m.x_faces[j]; };
+        if (i == new_lo)
+          share(flow_x, width_x, i < new_hi ? c + m.ny : -1, i < new_hi ? column_width(i + 1) : 0.0);
+        if (i == new_hi)
+          share(-flow_x, width_x, i > new_lo ? c - m.ny : -1, i > new_lo ? column_width(i - 1) : 0.0);
+        if (k == 0) share(flow_y, m.hy, m.ny > 1 ? c + 1 : -1, m.hy);
+        if (k == m.ny - 1) share(-flow_y, m.hy, m.ny > 1 ? c - 1 : -1, m.hy);
+      }
+      // The layer's share of the cell, w/h = |j|·v_n/(|v_s| h), from j at the last step's ω.
+      const double jx_pred = st.jx_next[c] + rolling_guess / r * st.bx[c];
+      const double jy_pred = st.jy_next[c] + rolling_guess / r * st.by[c];
+      st.layer[c] =
+          layer > 0.0 ? std::max(1e-300, layer * std::sqrt(jx_pred * jx_pred + jy_pred * jy_pred)) : 0.0;
+      st.layer_toward[c] = toward;
+      st.layer_inner[c] = inner;
+    }
+  }
+  st.field_lo = new_lo;
+  st.field_hi = new_hi;
+
+  // The free wheel turns at the ω for which the tread's shear has no moment about the axle; the
+  // evaluation at that ω is the new field and its moments.
+  double omega = 0.0;
+  Evaluation e;
+  if (m.wheel == WheelFreedom::rolling && total_axle > 0.0 && dt > 0.0) {
+    omega = st.wheel_speed_rad_per_s;
+    const double scale = std::max({std::abs(vcx) / r, m.shear_modulus_m / (r * dt), 1e-6});
+    e = free_wheel(m, st, omega, scale, total_axle, r * dt);
+  } else {
+    if (m.wheel == WheelFreedom::rolling) omega = st.wheel_speed_rad_per_s;  // dt = 0: unchanged
+    e = evaluate(m, st, omega);
+  }
+  for (int c = field_index(m, new_lo, 0); c < field_index(m, new_hi + 1, 0); ++c) {
+    st.jx_next[c] += omega * st.bx[c];
+    st.jy_next[c] += omega * st.by[c];
+  }
+  st.jx.swap(st.jx_next);
+  st.jy.swap(st.jy_next);
+
+  // Bulldozing: each side face pushes the soil it moves into; its lateral velocity over ground is
+  // v_K,y + ψ̇ x, its sign regularised per unit lever so that a twist gives tanh(ψ̇/ω_ε) (§6).
+  double bulldozing = 0.0;
+  if (!m.rigid)
+    for (int i = 0; i < m.nx; ++i)
+      if (st.col_bulldozing[i] != 0.0)
+        bulldozing += std::tanh((vky + yaw_rate * m.x[i]) / (m.omega_eps_rad_per_s * std::abs(m.x[i]))) *
+                      st.col_bulldozing[i];
+
+  // Rolling resistance at C against the rolling direction, its moment about K; the sign's scale
+  // ω_ε·d makes a pivot's tanh(ψ̇/ω_ε) of the extended preset.
+  const double Rc = rolling_resistance(m, st.patch_blend);
+  double rolling_moment = 0.0;
+  if (omega != 0.0 && m.kingpin_ground_offset_m > 0.0)
+    rolling_moment = Ky * Rc * std::tanh(omega * r / (m.omega_eps_rad_per_s * m.kingpin_ground_offset_m));
+
+  // The patch follows the rolling: λ̇ = ω r / L_s, clamped; on a rigid surface it stays static.
+  if (!m.rigid && m.wheel == WheelFreedom::rolling)
+    st.patch_blend = std::clamp(st.patch_blend + omega * r * dt / m.static_length_m, -1.0, 1.0);
+  st.wheel_speed_rad_per_s = omega;
+
+  TransientOutputs out;
+  out.shear_Nm = e.shear_Nm;
+  out.rolling_Nm = rolling_moment;
+  out.bulldozing_Nm = bulldozing;
+  out.lift_Nm = lift_torque_Nm(m.static_terms, gamma);
+  out.hub_torque_Nm = m.cos_delta * (e.shear_Nm + rolling_moment + bulldozing) + out.lift_Nm;
+  out.rolling_resistance_N = Rc;
+  out.mobilised_fraction = e.capacity_N > 0.0 ? e.mobilised_N / e.capacity_N : 0.0;
+  out.wheel_speed_rad_per_s = omega;
+  out.patch_blend = st.patch_blend;
+  return out;
+}
+
+}  // namespace
+
+TransientOutputs step(const TransientModel& m, TransientState& st, const WheelMotion& motion, double dt) {
+  check_finite(motion.hub_angle_rad, "the hub angle (rad)");
+  check_finite(motion.hub_rate_rad_per_s, "the hub rate (rad/s)");
+  check_finite(motion.kingpin_velocity_x_m_per_s, "the kingpin's forward velocity (m/s)");
+  check_finite(motion.kingpin_velocity_y_m_per_s, "the kingpin's lateral velocity (m/s)");
+  check_finite(motion.vehicle_yaw_rate_rad_per_s, "the vehicle yaw rate (rad/s)");
+  check_finite(motion.vehicle_speed_m_per_s, "the vehicle speed (m/s)");
+  if (!(std::isfinite(dt) && dt >= 0))
+    throw_data(fmt::format("transient contact: time step {} s: expected a finite value >= 0", dt));
+  if (m.wheel == WheelFreedom::locked &&
+      (motion.vehicle_speed_m_per_s != 0.0 || motion.kingpin_velocity_x_m_per_s != 0.0 ||
+       motion.kingpin_velocity_y_m_per_s != 0.0))
+    throw_usage(
+        fmt::format("a locked wheel cannot drive: vehicle speed {} m/s needs a wheel free to roll "
+                    "(model.md §10)",
+                    motion.vehicle_speed_m_per_s));
+
+  // Sub-steps: no soil element may cross more than one cell per sub-step.
+  const double yaw_rate = motion.vehicle_yaw_rate_rad_per_s + motion.hub_rate_rad_per_s;
+  const double reach = std::hypot(m.half_length_m, m.width_m / 2.0) + m.kingpin_ground_offset_m;  // |p − K|
+  const double speed = std::hypot(motion.kingpin_velocity_x_m_per_s, motion.kingpin_velocity_y_m_per_s) +
+                       std::abs(yaw_rate) * reach;
+  const double cells = speed * dt / std::min({m.inner_width_m, m.outer_width_m, m.hy});
+  if (!(cells < max_substeps))
+    throw_data(
+        fmt::format("transient contact: a time step of {} s at {} m/s moves the soil {:.0f} cells: "
+                    "expected a shorter step",
+                    dt, speed, cells));
+  const int n = std::max(1, int(std::ceil(cells)));
+  TransientOutputs out;
+  for (int s = 1; s <= n; ++s) {
+    const double gamma = motion.hub_angle_rad - motion.hub_rate_rad_per_s * dt * double(n - s) / n;
+    out = substep(m, st, motion, gamma, dt / n);
+  }
+  out.substeps = n;
+  return out;
+}
+
+double field_energy_J(const TransientModel& m, const TransientState& st) {
+  double energy = 0.0;
+  for (int i = 0; i < m.nx; ++i) {
+    const double T = st.col_capacity[i];
+    if (T == 0.0) continue;
+    for (int k = 0; k < m.ny; ++k) {
+      const int p = field_index(m, i, k);
+      const double q = std::hypot(st.jx[p], st.jy[p]);
+      energy += T * (q + m.shear_modulus_m * std::expm1(-q / m.shear_modulus_m));
+    }
+  }
+  return energy;
+}
+
+}  // namespace dutycycle
