@@ -5,7 +5,9 @@
 // grid's own convergence.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -213,4 +215,486 @@ TEST_CASE("transient: K_s → 0, V = 0, locked reproduces extended locked's shea
   CHECK_THAT(r.limit, WithinRel(extended, 1e-6));
   // The default grid on its own: within 0.2 % (measured 0.02–0.1 %).
   CHECK_THAT(run(TransientGrid{}), WithinRel(extended, 2e-3));
+}
+
+TEST_CASE("transient: a pivot about the contact centre (K = C) gives the 2-D centre lever",
+          "[transient][limits][reference]") {
+  const char* soil_id = GENERATE("asphalt", "fertile-loam", "moist-heavy-clay");
+  const WheelFreedom wheel = GENERATE(WheelFreedom::locked, WheelFreedom::rolling);
+  CAPTURE(soil_id, to_string(wheel));
+  const auto run = [&](TransientGrid grid) {
+    Wheel w = make_wheel(soil_id, "t6-180", wheel, 1e-9, grid, 0.0);
+    const TransientOutputs out = pivot(w, 0.0, 2.5 * deg, 5 * deg, 0.01);
+    // A twist about C rolls nothing: the root finds ω = 0 by symmetry, the patch stays static.
+    CHECK_THAT(out.wheel_speed_rad_per_s, WithinAbs(0.0, 1e-12));
+    CHECK(out.patch_blend == 0.0);
+    return out.shear_Nm;
+  };
+  Wheel ref = make_wheel(soil_id, "t6-180", wheel, 1e-9);
+  // extended rolling: the twist about the contact centre, ∫∫ τ √(x² + y²) r dθ dy
+  const double extended =
+      compute_torque_terms(ref.soil, ref.tractor, ref.contact, {ModelPreset::extended, WheelFreedom::rolling})
+          .shear_Nm;
+  const double coarse = run({32, 16}), medium = run({64, 32}), fine = run({128, 64});
+  const Richardson r = richardson(coarse, medium, fine);
+  INFO("grids 32x16, 64x32, 128x64: " << coarse << ", " << medium << ", " << fine << "; extended " << extended
+                                      << "; observed order " << r.order << ", extrapolate " << r.limit);
+  // The lever |p| has its cone at C, inside the patch: the central cells add h³ to the
+  // midpoint rule's h², so the order is observed near 2 and the extrapolate is good to 1e-5.
+  CHECK(r.order > 1.7);
+  CHECK(r.order < 2.5);
+  CHECK_THAT(r.limit, WithinRel(extended, 1e-5));
+  CHECK_THAT(run(TransientGrid{}), WithinRel(extended, 3e-3));  // the default grid: measured 1e-3
+}
+
+TEST_CASE("transient: a rolling wheel pivoting about an offset K rolls along its arc",
+          "[transient][limits]") {
+  // Not extended rolling: the patch rolls back along the arc of radius d (λ < 0), so the slip
+  // that the static preset takes as a twist about C turns. The difference is reported in
+  // model.md §10; here the kinematics: ω r = −ψ̇ d to within the tread's arc slip.
+  Wheel w = make_wheel("fertile-loam", "t6-180", WheelFreedom::rolling, 1e-9);
+  const double rate = 5 * deg;
+  const TransientOutputs out = pivot(w, 0.0, 10 * deg, rate, 1e-3);
+  const double d = w.model.kingpin_ground_offset_m;
+  // 5 %: the tread moves at ω r cos θ over the ground (θ up to 0.37 rad here), so the free wheel
+  // turns faster than its centre moves, by the mean 1/cos θ of the stress (measured 3.2 %).
+  CHECK_THAT(out.wheel_speed_rad_per_s * w.model.radius_m, WithinRel(-rate * d, 0.05));
+  CHECK(std::abs(out.wheel_speed_rad_per_s * w.model.radius_m) > rate * d);
+  CHECK(out.patch_blend < 0.0);  // rolled back
+  // λ = ∫ω r dt / L_s: 10° at ψ̇ = 5°/s is 2 s.
+  CHECK_THAT(out.patch_blend,
+             WithinRel(out.wheel_speed_rad_per_s * w.model.radius_m * 2.0 / w.model.static_length_m,
+                       0.02));  // ω drifts by 2 % over the sweep
+  const double extended =
+      compute_torque_terms(w.soil, w.tractor, w.contact, {ModelPreset::extended, WheelFreedom::rolling})
+          .shear_Nm;
+  INFO("transient rolling about K at 10 deg: " << out.shear_Nm << " N m, extended rolling " << extended);
+  CHECK(std::abs(out.shear_Nm / extended - 1) > 1e-3);  // it differs
+  CHECK(std::abs(out.shear_Nm / extended - 1) < 0.1);   // but stays close (reported)
+}
+
+namespace {
+
+/// The torque of a locked square patch of half-side c under a uniform shear limit τ0, pivoting
+/// from rest about its centre to the angle ψ, derived by hand (model.md §10 "Closed form"):
+/// a soil element at radius ρ slips ρ·Δ, Δ the angle turned since it entered the patch, along
+/// the tangent, so M = τ0 ∫ρ² ∫(1 − e^{−ρΔ/K}) dφ dρ. Within ρ ≤ c no element has left: Δ = ψ
+/// all round. For c < ρ < c√2 the circle is inside the square on four arcs of length
+/// A = π/2 − 2 acos(c/ρ); an element a distance s from its arc's end (in the sense it came from)
+/// has Δ = min(ψ, s), and ∫₀^A (1 − e^{−ρ min(ψ, s)/K}) ds is elementary.
+ld square_pivot_torque(ld tau0, ld c, ld K, ld psi) {
+  const auto arc = [&](ld rho) {
+    const ld A = dutycycle_ref::pi / 2 - 2 * std::acos(c / rho);
+    const ld e = -std::expm1(-rho * psi / K);
+    if (A <= psi) return A + (K / rho) * std::expm1(-rho * A / K);
+    return psi - (K / rho) * e + (A - psi) * e;
+  };
+  const ld inner = dutycycle_ref::gk(
+      [&](ld rho) { return rho * rho * 2 * dutycycle_ref::pi * -std::expm1(-rho * psi / K); }, 0, c);
+  // A(ρ*) = ψ: the integrand's kink; A ~ √(c√2 − ρ) at the corner, which the adaptive rule takes.
+  const ld corner = c * std::sqrt(ld(2)), kink = c / std::cos((dutycycle_ref::pi / 2 - psi) / 2);
+  const auto outer = [&](ld rho) { return rho * rho * 4 * arc(rho); };
+  const ld ring = kink < corner ? dutycycle_ref::gk(outer, c, kink) + dutycycle_ref::gk(outer, kink, corner)
+                                : dutycycle_ref::gk(outer, c, corner);
+  return tau0 * (inner + ring);
+}
+
+}  // namespace
+
+TEST_CASE("transient: a uniform square pivoting about its centre follows the closed form",
+          "[transient][reference]") {
+  // Asphalt (uniform pressure over the minimal imprint, a b × b square) on a tyre of r = 1 km, so
+  // that the tread area r dθ is the flat dx to 3e-8; locked, K = C, K_s = 5 mm.
+  Soil asphalt = soil_named("asphalt");
+  Tractor t6 = tractor_named("t6-180");
+  t6.tyre.radius_m = 1000.0;
+  const double W = 0.5 * t6.front_axle_load_N, b = t6.tyre.width_m, Ks = 0.005;
+  const ContactSolution contact = solve_contact(asphalt, t6.tyre, {W, std::nullopt});
+  const ld tau0 = ld(asphalt.friction_coefficient) * W / (ld(b) * b);
+  const auto run = [&](TransientGrid grid, double angle) {
+    TransientOptions o;
+    o.wheel = WheelFreedom::locked;
+    o.shear_deformation_modulus_m = Ks;
+    o.grid = grid;
+    o.omega_eps_rad_per_s = omega_eps;
+    o.kingpin_ground_offset_m = 0.0;
+    Wheel w{asphalt, t6, contact, make_transient_model(asphalt, t6, contact, WheelSide::right, o), {}};
+    w.state = make_transient_state(w.model);
+    return pivot(w, 0.0, angle, 5 * deg, 5e-3).shear_Nm;
+  };
+  for (const double angle : {1.0, 2.0, 5.0, 10.0}) {
+    CAPTURE(angle);
+    const ld reference = square_pivot_torque(tau0, b / 2, Ks, angle * deg);
+    // 5e-3 on 16 × 16 and 3e-3 on 32 × 32 and 64 × 64: the interior is exact (a rigid rotation
+    // carries the linear field ψ ẑ × p), the error is the layers of fresh soil that enter at
+    // the corners, thinner than a cell at these angles; measured 4.5e-3 (16², 1°) and at most
+    // 1.6e-3 from 32² on, a level that does not shrink further with the grid (128²: 1.3e-3).
+    CHECK_REL(run({16, 16}, angle * deg), reference, 5e-3);
+    CHECK_REL(run({32, 32}, angle * deg), reference, 3e-3);
+    CHECK_REL(run({64, 64}, angle * deg), reference, 3e-3);
+  }
+}
+
+namespace {
+
+/// Both wheels of the T6.180's axle through a manoeuvre: drive at V, steer both hubs at `rate`
+/// from γ0 to γ1 (the left one by `ratio` as much), then hold for `hold_s`. Returns the last
+/// outputs, right and left.
+struct Axle {
+  Wheel right, left;
+  VehicleGeometry geometry{2.65, 1.85};  // model.md §10's representative T6.180
+};
+Axle make_axle(const std::string& soil, WheelFreedom wheel = WheelFreedom::rolling, TransientGrid grid = {}) {
+  return {make_wheel(soil, "t6-180", wheel, std::nullopt, grid, std::nullopt, WheelSide::right),
+          make_wheel(soil, "t6-180", wheel, std::nullopt, grid, std::nullopt, WheelSide::left)};
+}
+std::array<TransientOutputs, 2> drive(Axle& a, double V, double gR0, double gR1, double ratio, double rate,
+                                      double hold_s, double dt) {
+  std::array<TransientOutputs, 2> out;
+  const int n_steer = int(std::lround(std::abs(gR1 - gR0) / rate / dt)),
+            n_hold = int(std::lround(hold_s / dt));
+  const double signed_rate = gR1 >= gR0 ? rate : -rate;
+  for (int s = 1; s <= n_steer + n_hold; ++s) {
+    const bool steering = s <= n_steer;
+    const double gR = steering ? gR0 + signed_rate * dt * s : gR1;
+    const double rR = steering ? signed_rate : 0.0;
+    const auto m = axle_wheel_motions(a.geometry, V, gR, ratio * gR, rR, ratio * rR);
+    out[0] = step(a.right.model, a.right.state, m[0], dt);
+    out[1] = step(a.left.model, a.left.state, m[1], dt);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("transient: the two wheels mirror", "[transient][symmetry]") {
+  const char* soil_id = GENERATE("asphalt", "moist-heavy-clay");
+  const double V = GENERATE(0.0, 2.0);
+  CAPTURE(soil_id, V);
+  // A right turn (the inner right hub turns 1.2 times the left one) and its mirror image, a left
+  // turn: the mirrored manoeuvre swaps the wheels and flips every torque.
+  Axle right_turn = make_axle(soil_id), left_turn = make_axle(soil_id);
+  const auto a = drive(right_turn, V, 0.0, 20 * deg, 1 / 1.2, 20 * deg, 0.3, 1e-3);
+  const auto b = drive(left_turn, V, 0.0, -20 * deg / 1.2, 1.2, 20 * deg / 1.2, 0.3, 1e-3);
+  for (int side = 0; side < 2; ++side) {
+    const TransientOutputs &p = a[side], &q = b[1 - side];
+    CAPTURE(side);
+    // 1e-9 of the torque: the mirrored grid is the same up to the last bit of its centres.
+    const double scale = std::abs(p.shear_Nm) + std::abs(p.hub_torque_Nm);
+    CHECK_THAT(q.hub_torque_Nm, WithinAbs(-p.hub_torque_Nm, 1e-9 * scale));
+    CHECK_THAT(q.shear_Nm, WithinAbs(-p.shear_Nm, 1e-9 * scale));
+    CHECK_THAT(q.bulldozing_Nm, WithinAbs(-p.bulldozing_Nm, 1e-9 * scale));
+    CHECK_THAT(q.rolling_Nm, WithinAbs(-p.rolling_Nm, 1e-9 * scale));
+    CHECK_THAT(q.lift_Nm, WithinAbs(-p.lift_Nm, 1e-9 * scale));
+    CHECK_THAT(q.mobilised_fraction, WithinAbs(p.mobilised_fraction, 1e-9));
+    CHECK_THAT(q.wheel_speed_rad_per_s,
+               WithinAbs(p.wheel_speed_rad_per_s, 1e-9 * (1 + std::abs(p.wheel_speed_rad_per_s))));
+    CHECK_THAT(q.patch_blend, WithinAbs(p.patch_blend, 1e-9));
+  }
+  // And the two wheels of one axle differ (inner and outer wheel, K on opposite sides of C).
+  CHECK(std::abs(a[0].shear_Nm - a[1].shear_Nm) > 1.0);
+}
+
+TEST_CASE("transient: rolling, a steady turn's torque hardly depends on the speed", "[transient][rolling]") {
+  // Its twist per metre rolled is the path's curvature: at a constant hub angle, the field over
+  // the patch is the same at any V once the soil under it has been replaced.
+  const char* soil_id = GENERATE("asphalt", "standard-sandy-loam", "moist-heavy-clay");
+  CAPTURE(soil_id);
+  std::vector<double> torque;
+  for (const double V : {0.5, 1.0, 3.0}) {
+    Axle a = make_axle(soil_id);
+    // Hold 10° from the start and drive 2.5 m: the static patch (λ = 0) rolls into the rut
+    // (λ = 1) within L_s, the soil under the patch is replaced after its length.
+    const auto out = drive(a, V, 10 * deg, 10 * deg, 1.0, 1.0, 2.5 / V, 2e-3);
+    // Steady: the next 0.5 m change the shear moment by less than 0.1 %.
+    const auto later = drive(a, V, 10 * deg, 10 * deg, 1.0, 1.0, 0.5 / V, 2e-3);
+    CAPTURE(V);
+    CHECK_THAT(later[0].shear_Nm, WithinRel(out[0].shear_Nm, 1e-3));
+    torque.push_back(later[0].shear_Nm);
+  }
+  INFO("steady shear moment of the right wheel at 0.5, 1, 3 m/s: " << torque[0] << ", " << torque[1] << ", "
+                                                                   << torque[2]);
+  // 2 %: the physics has no V in it; the discretisation does, through the soil's displacement
+  // per step against the cell (numerical diffusion falls as it nears one cell): measured 0.1 %
+  // on the soils and 1.0 % on asphalt, whose small K_s makes its rolling field the hardest to
+  // resolve on the default grid (model.md §10, grid study).
+  for (const double t : torque) CHECK_THAT(t, WithinRel(torque[0], 0.02));
+}
+
+TEST_CASE("transient: rolling, at a given wheel rate the torque falls as the speed grows",
+          "[transient][rolling]") {
+  // Fewer degrees of steering per metre of fresh soil: after rolling in 1 m, steer both hubs at
+  // 20°/s to 20°; the shear moment at 20° falls strictly with V, and at V → 0 approaches the
+  // rolled-in pivot.
+  const char* soil_id = GENERATE("asphalt", "fertile-loam", "moist-heavy-clay");
+  CAPTURE(soil_id);
+  double previous = std::numeric_limits<double>::infinity();
+  for (const double V : {0.25, 0.5, 1.0, 2.0, 3.0}) {
+    Axle a = make_axle(soil_id);
+    drive(a, V, 0.0, 0.0, 1.0, 1.0, 1.0 / V, 1e-3);
+    const auto out = drive(a, V, 0.0, 20 * deg, 1.0, 20 * deg, 0.0, 1e-3);
+    CAPTURE(V, out[0].shear_Nm, out[1].shear_Nm);
+    CHECK(out[0].shear_Nm < previous);
+    previous = out[0].shear_Nm;
+  }
+}
+
+namespace {
+
+/// Over a pivot cycle at V = 0: the work of the shear moment, Σ M_sh Δγ, and the work of the
+/// stress on the slip computed from the field, Σ Δt Σ_cells T·G(|j|)·(j · v_s): v_s from §10's
+/// slip velocity at the cell centres, written out here, ω from the step's output.
+struct EnergyBalance {
+  double hub_work_J = 0.0, gross_hub_work_J = 0.0, field_work_J = 0.0, stored_J = 0.0;
+};
+EnergyBalance pivot_cycle(Wheel& w, double amplitude, double rate, double dt) {
+  EnergyBalance e;
+  const int n = int(std::lround(amplitude / rate / dt));
+  const TransientModel& m = w.model;
+  double gamma = 0.0;
+  for (int s = 1; s <= 2 * n; ++s) {
+    const double r = s <= n ? rate : -rate;
+    WheelMotion motion;
+    motion.hub_rate_rad_per_s = r;
+    motion.hub_angle_rad = gamma + r * dt;
+    const TransientOutputs out = step(m, w.state, motion, dt);
+    e.hub_work_J += out.shear_Nm * (motion.hub_angle_rad - gamma);
+    e.gross_hub_work_J += std::abs(out.shear_Nm * (motion.hub_angle_rad - gamma));
+    gamma = motion.hub_angle_rad;
+    const double omega = out.wheel_speed_rad_per_s;
+    for (int i = w.state.field_lo; i <= w.state.field_hi; ++i)
+      for (int k = 0; k < m.ny; ++k) {
+        const int c = field_index(m, i, k);
+        const double jx = w.state.jx[c], jy = w.state.jy[c], q = std::hypot(jx, jy);
+        if (q == 0.0) continue;
+        const double g = -std::expm1(-q / m.shear_modulus_m);
+        // the column's τ-centroid and mean cos θ, where the model puts its stress
+        const double x = w.state.col_moment[i] / w.state.col_capacity[i], y = m.y[k];
+        const double cos_theta = w.state.col_axle[i] / w.state.col_capacity[i];
+        // v_s = ψ̇ ẑ × (p − K) − ω r cos θ x̂, ẑ × (a, b) = (−b, a) with y to the right
+        const double vx = -r * (y - m.kingpin_y_m) - omega * m.radius_m * cos_theta;
+        const double vy = r * x;
+        e.field_work_J += dt * w.state.col_capacity[i] * g * (jx * vx + jy * vy) / q;
+      }
+  }
+  e.stored_J = field_energy_J(m, w.state);
+  return e;
+}
+
+}  // namespace
+
+TEST_CASE("transient: over a pivot cycle the hub's work is the work of the stress on the slip",
+          "[transient][energy]") {
+  const char* soil_id = GENERATE("asphalt", "fertile-loam", "moist-heavy-clay");
+  const WheelFreedom wheel = GENERATE(WheelFreedom::locked, WheelFreedom::rolling);
+  CAPTURE(soil_id, to_string(wheel));
+  // Virtual work: M_sh ψ̇ = Σ(−f)·v_s for the stress at the cells' τ-centroids, plus the tread's
+  // moment about the axle times ω, which the free wheel's root makes zero; here the field's side
+  // takes one midpoint stress per cell, where the model splits the cells along a face where soil
+  // enters into two halves (the fresh layer's profile). The stress law f(j) = −∇G is elastic:
+  // over the cycle most of the work comes back, the net is what the soil that left the patch
+  // took with it, and the two sides are compared on the gross work Σ|M_sh Δγ|.
+  Wheel w = make_wheel(soil_id, "t6-180", wheel);
+  const EnergyBalance e = pivot_cycle(w, 15 * deg, 10 * deg, 1e-3);
+  INFO("hub " << e.hub_work_J << " J (gross " << e.gross_hub_work_J << " J), field " << e.field_work_J
+              << " J, stored at the end " << e.stored_J << " J");
+  // 1 % of the gross work: the boundary cells' two quadratures differ by the share of a cell the
+  // fresh layer fills against K_s, measured 0.2–0.6 % (and 1e-14 with the layer cells off).
+  CHECK_THAT(e.field_work_J - e.hub_work_J, WithinAbs(0.0, 0.01 * e.gross_hub_work_J));
+  CHECK(e.hub_work_J > 0.0);  // the cycle dissipates
+  // What is not stored in the field at the end has been dissipated (soil that left the patch
+  // took its shear energy with it): 0 ≤ stored ≤ work.
+  CHECK(e.stored_J >= 0.0);
+  CHECK(e.stored_J < e.hub_work_J);
+}
+
+TEST_CASE("transient: a wheel that rolled in and stopped pivots on its leading arc", "[transient][rolling]") {
+  const char* soil_id = GENERATE("fertile-loam", "moist-heavy-clay");
+  CAPTURE(soil_id);
+  // Roll 1 m straight (more than L_s), stop: the patch has moved to the leading arc, λ = 1.
+  Wheel rolled = make_wheel(soil_id, "t6-180", WheelFreedom::rolling);
+  for (int s = 0; s < 1000; ++s) {
+    WheelMotion m;
+    m.kingpin_velocity_x_m_per_s = m.vehicle_speed_m_per_s = 1.0;
+    step(rolled.model, rolled.state, m, 1e-3);
+  }
+  TransientOutputs rest;
+  for (int s = 0; s < 100; ++s) rest = step(rolled.model, rolled.state, WheelMotion{}, 1e-3);
+  // Clamped at 1, and kept at rest but for the turn that relaxes the field's stored moment about
+  // the axle as the wheel stops (measured 2e-7 on loam, 7e-6 on clay).
+  CHECK(rest.patch_blend > 1.0 - 1e-4);
+  CHECK_THAT(rest.wheel_speed_rad_per_s, WithinAbs(0.0, 1e-9));
+  // The same wheel fresh on its arc (λ = 1, no field), and fresh on its static patch.
+  Wheel arc = make_wheel(soil_id, "t6-180", WheelFreedom::rolling), fresh = arc;
+  arc.state.patch_blend = 1.0;
+  double gamma = 0.0;
+  for (const double to : {5.0, 10.0, 30.0}) {
+    CAPTURE(to);
+    const TransientOutputs a = pivot(rolled, gamma, to * deg - gamma, 5 * deg, 1e-3);
+    const TransientOutputs b = pivot(arc, gamma, to * deg - gamma, 5 * deg, 1e-3);
+    const TransientOutputs c = pivot(fresh, gamma, to * deg - gamma, 5 * deg, 1e-3);
+    gamma = to * deg;
+    // 3 %: what the rolled-in wheel still carries of its rolling field (measured 2 % at 5° on
+    // clay, 0.1 % from 10°).
+    CHECK_THAT(a.hub_torque_Nm, WithinRel(b.hub_torque_Nm, 0.03));
+    CHECK_THAT(a.shear_Nm, WithinRel(b.shear_Nm, 0.03));
+    // and the leading arc is not the static patch: shear over a shorter, one-sided patch, rolling
+    // resistance and bulldozing of the rut (7–30 % in the shear while the pivot has not yet rolled
+    // the wheel back along its arc, λ > 0.85)
+    if (to <= 10.0) CHECK(std::abs(a.shear_Nm / c.shear_Nm - 1) > 0.05);
+    CHECK(std::abs(a.rolling_Nm / c.rolling_Nm - 1) > 0.1);
+  }
+}
+
+TEST_CASE("transient: on its leading arc, K_s → 0 and a pivot about C give the arc's centre lever",
+          "[transient][limits][reference]") {
+  const char* soil_id = GENERATE("standard-sandy-loam", "fertile-loam", "moist-heavy-clay");
+  CAPTURE(soil_id);
+  const auto run = [&](TransientGrid grid) {
+    Wheel w = make_wheel(soil_id, "t6-180", WheelFreedom::rolling, 1e-9, grid, 0.0);
+    w.state.patch_blend = 1.0;
+    return pivot(w, 0.0, 2.5 * deg, 5 * deg, 0.01).shear_Nm;
+  };
+  // Reference: the arc θ ∈ [0, θ_f] with σ_f = C(cos θ − cos θ_f)^n, θ_f by long-double bisection
+  // on the one-sided load balance, the extended centre lever by the reference model's nested
+  // quadrature, which integrates the symmetric [−θ_f, θ_f]: half of it.
+  const Soil soil = soil_named(soil_id);
+  const Tractor t6 = tractor_named("t6-180");
+  const auto s = to_ref(soil);
+  const auto wheel = to_ref(t6);
+  const ld W = 0.5L * t6.front_axle_load_N, C = dutycycle_ref::bekker_C(s, wheel);
+  ld lo = 0, hi = dutycycle_ref::pi / 2;
+  for (int i = 0; i < 80; ++i) {
+    const ld mid = (lo + hi) / 2;
+    (wheel.b * wheel.r * C * dutycycle_ref::load_integral(mid, s.n) < W ? lo : hi) = mid;
+  }
+  dutycycle_ref::Contact arc;
+  arc.W = W;
+  arc.theta_s = (lo + hi) / 2;
+  arc.C = C;
+  arc.n = s.n;
+  dutycycle_ref::finish(arc, wheel);
+  const ld reference = dutycycle_ref::shear_extended(s, wheel, arc, 0) / 2;
+  const double coarse = run({32, 16}), medium = run({64, 32}), fine = run({128, 64});
+  const Richardson r = richardson(coarse, medium, fine);
+  INFO("grids: " << coarse << ", " << medium << ", " << fine << "; observed order " << r.order
+                 << ", extrapolate " << r.limit << "; reference " << reference_adapters::fmt(reference));
+  CHECK(r.order > 1.5);  // second order with the cone of |p| at C on the patch's rear edge
+  CHECK(r.order < 2.5);
+  CHECK_REL(r.limit, reference, 2e-5);               // the h³ that the extrapolate leaves
+  CHECK_REL(run(TransientGrid{}), reference, 5e-3);  // the default grid (measured 1–2e-3)
+}
+
+TEST_CASE("transient: the patch blend follows the rolling and runs back on reversing",
+          "[transient][rolling]") {
+  Wheel w = make_wheel("fertile-loam", "t6-180", WheelFreedom::rolling);
+  const double L = w.model.static_length_m, r = w.model.radius_m, dt = 1e-3;
+  double rolled = 0.0;  // Σ ω r dt: dλ/dt = ω r/L_s, clamped to [−1, 1]
+  const auto drive_straight = [&](double V, int steps) {
+    TransientOutputs out;
+    for (int s = 0; s < steps; ++s) {
+      WheelMotion m;
+      m.kingpin_velocity_x_m_per_s = m.vehicle_speed_m_per_s = V;
+      out = step(w.model, w.state, m, dt);
+      rolled = std::clamp(rolled + out.wheel_speed_rad_per_s * r * dt / L, -1.0, 1.0);
+      CHECK_THAT(out.patch_blend, WithinAbs(rolled, 1e-12));  // the integral of the outputs
+    }
+    return out;
+  };
+  const TransientOutputs half = drive_straight(1.0, int(std::lround(0.5 * L / 1.0 / dt)));
+  // Half a patch length rolled at V = 1 m/s: λ ≈ ½ (3 %: the free wheel's rolling slip).
+  CHECK_THAT(half.patch_blend, WithinAbs(0.5, 0.03));
+  CHECK(drive_straight(1.0, 1000).patch_blend == 1.0);
+  const TransientOutputs back = drive_straight(-1.0, int(std::lround(L / dt)));  // through 0 ...
+  CHECK_THAT(back.patch_blend, WithinAbs(0.0, 0.05));
+  CHECK(drive_straight(-1.0, 1000).patch_blend == -1.0);  // ... to the rear arc
+  // On a rigid surface the patch stays static.
+  Wheel a = make_wheel("asphalt", "t6-180", WheelFreedom::rolling);
+  WheelMotion m;
+  m.kingpin_velocity_x_m_per_s = m.vehicle_speed_m_per_s = 2.0;
+  for (int s = 0; s < 1000; ++s) CHECK(step(a.model, a.state, m, dt).patch_blend == 0.0);
+}
+
+TEST_CASE("transient: bulldozing, rolling resistance and lift are the extended preset's",
+          "[transient][limits]") {
+  const char* soil_id = GENERATE("standard-sandy-loam", "fertile-loam", "moist-heavy-clay");
+  CAPTURE(soil_id);
+  const double rate = GENERATE(0.3, 5.0, 30.0) * deg;  // across the regularisation ω_ε = 0.5°/s
+  CAPTURE(rate);
+  Wheel twist = make_wheel(soil_id, "t6-180", WheelFreedom::locked, std::nullopt, {}, 0.0);
+  const TorqueTerms ext = compute_torque_terms(twist.soil, twist.tractor, twist.contact,
+                                               {ModelPreset::extended, WheelFreedom::rolling});
+  WheelMotion m;
+  m.hub_rate_rad_per_s = rate;
+  m.hub_angle_rad = 12 * deg;
+  const TransientOutputs t = step(twist.model, twist.state, m, 1e-3);
+  // A twist about C moves each side face at ψ̇ x: M_bu = tanh(ψ̇/ω_ε)·extended's strips. 1e-9: the
+  // columns' 30-point Gauss–Legendre against the library's over the whole patch.
+  CHECK_THAT(t.bulldozing_Nm, WithinRel(std::tanh(rate / omega_eps) * ext.bulldozing_Nm, 1e-9));
+  // Lift: extended's exact form at the sample's hub angle (the same function).
+  CHECK_THAT(t.lift_Nm, WithinRel(lift_torque_Nm(ext, 12 * deg), 1e-15));
+  // A rolling wheel pivoting about K (offset d): on its first step λ = 0, R_c is extended's and
+  // acts at C, M_roll = d·R_c·tanh(ω r/(ω_ε d)), ω r ≈ −ψ̇ d (the sign's scale d makes it
+  // extended's tanh(ψ̇/ω_ε) to the tread's rolling slip).
+  Wheel roll = make_wheel(soil_id, "t6-180", WheelFreedom::rolling);
+  const TransientOutputs p = step(roll.model, roll.state, m, 1e-3);
+  CHECK_THAT(p.rolling_resistance_N, WithinRel(ext.rolling_resistance_N, 1e-12));
+  const double d = roll.model.kingpin_ground_offset_m;
+  CHECK_THAT(p.rolling_Nm,
+             WithinRel(d * ext.rolling_resistance_N *
+                           std::tanh(-p.wheel_speed_rad_per_s * roll.model.radius_m / (omega_eps * d)),
+                       1e-12));
+  CHECK(p.rolling_Nm > 0.0);  // resists the pivot
+  // The hub torque assembles them as model.md §10 says.
+  CHECK_THAT(p.hub_torque_Nm, WithinRel(std::cos(roll.tractor.kingpin_angle_rad) *
+                                                (p.shear_Nm + p.rolling_Nm + p.bulldozing_Nm) +
+                                            p.lift_Nm,
+                                        1e-14));
+}
+
+TEST_CASE("transient: grid refinement converges for a build-up with finite K_s", "[transient][convergence]") {
+  // A rolling pivot to 10° on fertile loam (K_s = 15 mm) and on asphalt (5 mm): three grids.
+  const char* soil_id = GENERATE("asphalt", "fertile-loam");
+  CAPTURE(soil_id);
+  const auto run = [&](TransientGrid grid) {
+    Wheel w = make_wheel(soil_id, "t6-180", WheelFreedom::rolling, std::nullopt, grid);
+    return pivot(w, 0.0, 10 * deg, 5 * deg, 2e-3).shear_Nm;
+  };
+  const double coarse = run({16, 8}), medium = run({32, 16}), fine = run({64, 32});
+  const Richardson r = richardson(coarse, medium, fine);
+  INFO("16x8, 32x16, 64x32: " << coarse << ", " << medium << ", " << fine << "; observed order " << r.order
+                              << ", extrapolate " << r.limit);
+  // Observed 1.2–1.5: second order where the field is resolved, first where a fresh layer of
+  // soil is thinner than a cell (model.md §10). The default grid within 0.5 % of the extrapolate.
+  CHECK(r.order > 1.0);
+  CHECK_THAT(medium, WithinRel(r.limit, 5e-3));
+}
+
+TEST_CASE("transient: bad inputs are refused with the quantity named", "[transient][errors]") {
+  Wheel w = make_wheel("fertile-loam", "t6-180", WheelFreedom::locked);
+  WheelMotion m;
+  m.vehicle_speed_m_per_s = m.kingpin_velocity_x_m_per_s = 1.0;
+  try {
+    step(w.model, w.state, m, 1e-3);
+    FAIL("a locked wheel drove");
+  } catch (const Error& e) {
+    CHECK(e.code() == ExitCode::usage);
+    CHECK_THAT(e.what(), Catch::Contains("locked wheel cannot drive"));
+  }
+  m = WheelMotion{};
+  m.hub_rate_rad_per_s = std::nan("");
+  CHECK_THROWS_WITH(step(w.model, w.state, m, 1e-3), Catch::Contains("hub rate"));
+  CHECK_THROWS_WITH(step(w.model, w.state, WheelMotion{}, -1e-3), Catch::Contains("time step"));
+  m = WheelMotion{};
+  m.hub_rate_rad_per_s = 1e6;  // a million rad/s for a second: more sub-steps than any sample needs
+  CHECK_THROWS_WITH(step(w.model, w.state, m, 1.0), Catch::Contains("expected a shorter step"));
+  TransientOptions o;
+  o.shear_deformation_modulus_m = 0.0;
+  o.omega_eps_rad_per_s = omega_eps;
+  CHECK_THROWS_WITH(make_transient_model(w.soil, w.tractor, w.contact, WheelSide::right, o),
+                    Catch::Contains("shear deformation modulus"));
+  o.shear_deformation_modulus_m = 0.015;
+  o.grid = {31, 16};
+  CHECK_THROWS_WITH(make_transient_model(w.soil, w.tractor, w.contact, WheelSide::right, o),
+                    Catch::Contains("expected an even number"));
 }

@@ -325,6 +325,13 @@ TransientModel make_transient_model(const Soil& soil, const Tractor& tractor, co
   for (int i = 0; i < m.nx; ++i) m.x.push_back(0.5 * (m.x_faces[i] + m.x_faces[i + 1]));
   for (int k = 0; k < m.ny; ++k) m.y.push_back(-b / 2.0 + (k + 0.5) * m.hy);
   for (int i = 0; i + 1 < m.nx; ++i) m.inv_centre_gap.push_back(1.0 / (m.x[i + 1] - m.x[i]));
+  m.curvature_weights.assign(3 * m.nx, 0.0);
+  for (int i = 1; i + 1 < m.nx; ++i) {
+    const double h0 = m.x[i] - m.x[i - 1], h1 = m.x[i + 1] - m.x[i], span = h0 + h1;
+    m.curvature_weights[3 * i] = 1.0 / (h0 * span);
+    m.curvature_weights[3 * i + 1] = -(1.0 / h0 + 1.0 / h1) / span;
+    m.curvature_weights[3 * i + 2] = 1.0 / (h1 * span);
+  }
   std::vector<double> theta_edge(m.nx + 1);
   for (int i = 0; i <= m.nx; ++i) theta_edge[i] = std::asin(std::clamp(m.x_faces[i] / r, -1.0, 1.0));
   theta_edge[half] = 0.0;   // exactly: the arc's jump
@@ -421,7 +428,8 @@ TransientModel make_transient_model(const Soil& soil, const Tractor& tractor, co
 TransientState make_transient_state(const TransientModel& m) {
   TransientState st;
   const std::size_t cells = std::size_t(m.nx) * std::size_t(m.ny);
-  for (auto* v : {&st.jx, &st.jy, &st.jx_next, &st.jy_next, &st.bx, &st.by, &st.layer, &st.layer_toward})
+  for (auto* v : {&st.jx, &st.jy, &st.jx_next, &st.jy_next, &st.bx, &st.by, &st.layer, &st.layer_toward,
+                  &st.xx_jx, &st.xx_jy, &st.yy_jx, &st.yy_jy})
     v->assign(cells, 0.0);
   st.layer_inner.assign(cells, 0);
   for (auto* v : {&st.col_capacity, &st.col_moment, &st.col_axle, &st.col_bulldozing}) v->assign(m.nx, 0.0);
@@ -481,6 +489,31 @@ inline double face_coordinate(const TransientModel& m, double x) {
   return m.outer_cells + 2 * m.inner_cells + (x - xa) / m.outer_width_m;
 }
 
+/// The divided second differences of the old field over its region, along x and along y; at the
+/// region's first and last column (row) the neighbour's, where there is one.
+void curvatures(const TransientModel& m, TransientState& st) {
+  const int lo = st.field_lo, hi = st.field_hi, ny = m.ny;
+  if (lo > hi) return;
+  const double inv_2h2 = 0.5 / (m.hy * m.hy);
+  for (int i = lo; i <= hi; ++i) {
+    const int c0 = field_index(m, i, 0);
+    // along x: at the region's ends the next column's (none with fewer than three columns)
+    const int ic = std::clamp(i, lo + 1, hi - 1);
+    const bool has_x = hi - lo >= 2;
+    const double* w = &m.curvature_weights[3 * ic];
+    const int a = field_index(m, ic - 1, 0), b = field_index(m, ic, 0), cc = field_index(m, ic + 1, 0);
+    for (int k = 0; k < ny; ++k) {
+      st.xx_jx[c0 + k] = has_x ? w[0] * st.jx[a + k] + w[1] * st.jx[b + k] + w[2] * st.jx[cc + k] : 0.0;
+      st.xx_jy[c0 + k] = has_x ? w[0] * st.jy[a + k] + w[1] * st.jy[b + k] + w[2] * st.jy[cc + k] : 0.0;
+      const int kc = std::clamp(k, 1, ny - 2);
+      const bool has_y = ny >= 3;
+      const int p = c0 + kc;
+      st.yy_jx[c0 + k] = has_y ? (st.jx[p - 1] - 2.0 * st.jx[p] + st.jx[p + 1]) * inv_2h2 : 0.0;
+      st.yy_jy[c0 + k] = has_y ? (st.jy[p - 1] - 2.0 * st.jy[p] + st.jy[p + 1]) * inv_2h2 : 0.0;
+    }
+  }
+}
+
 /// The field of the last step, sampled where a soil element was a step ago. It lives on the
 /// columns [lo, hi] that were in contact; a trace that ends outside them (or outside the width)
 /// starts from fresh soil, j = 0.
@@ -506,7 +539,7 @@ class OldField {
         vky_(vky),
         vcx_(vcx),
         vcy_(vcy),
-        rolling_(m.wheel == WheelFreedom::rolling ? vcx : 0.0),
+        rolling_(st.wheel_speed_rad_per_s * m.radius_m),
         oy_(m.width_m / 2.0),
         inv_hy_(1.0 / m.hy) {
     if (lo_ <= hi_) {
@@ -521,12 +554,26 @@ class OldField {
     const int i0 = int(face_coordinate(m_, x0) + 0.5) - 1;  // floor(ξ − ½), ξ >= 0
     const double vk = (y0 + oy_) * inv_hy_ - 0.5;
     const int k0 = int(vk + 1.0) - 1;
-    if (i0 >= lo_ && i0 < hi_ && k0 >= 0 && k0 < m_.ny - 1) {  // between four centres: bilinear
+    if (i0 >= lo_ && i0 < hi_ && k0 >= 0 && k0 < m_.ny - 1) {
+      // Between four centres: bilinear, plus the curvature terms (x − x_i)(x − x_{i+1})·f[x_{i−1},
+      // x_i, x_{i+1}] along each axis, so that a quadratic field is carried exactly (bilinear
+      // alone at these small displacements per step diffuses like first-order upwind, and the
+      // field of a turning, rolling wheel is quadratic along x). Clamped to the four values: no
+      // new extrema where the field has kinks (quasi-monotone).
       const double wx = (x0 - m_.x[i0]) * m_.inv_centre_gap[i0], wy = vk - k0;
       const int c = field_index(m_, i0, k0), d = c + m_.ny;
       const double w00 = (1.0 - wx) * (1.0 - wy), w01 = (1.0 - wx) * wy, w10 = wx * (1.0 - wy), w11 = wx * wy;
-      jx = w00 * st_.jx[c] + w01 * st_.jx[c + 1] + w10 * st_.jx[d] + w11 * st_.jx[d + 1];
-      jy = w00 * st_.jy[c] + w01 * st_.jy[c + 1] + w10 * st_.jy[d] + w11 * st_.jy[d + 1];
+      const double gap = m_.x[i0 + 1] - m_.x[i0];
+      const double px = -wx * (1.0 - wx) * gap * gap, py = -wy * (1.0 - wy) * m_.hy * m_.hy;
+      const auto at = [&](const std::vector<double>& f) {
+        return w00 * f[c] + w01 * f[c + 1] + w10 * f[d] + w11 * f[d + 1];
+      };
+      const auto clamp4 = [&](const std::vector<double>& f, double v) {
+        return std::clamp(v, std::min({f[c], f[c + 1], f[d], f[d + 1]}),
+                          std::max({f[c], f[c + 1], f[d], f[d + 1]}));
+      };
+      jx = clamp4(st_.jx, at(st_.jx) + px * at(st_.xx_jx) + py * at(st_.yy_jx));
+      jy = clamp4(st_.jy, at(st_.jy) + px * at(st_.xx_jy) + py * at(st_.yy_jy));
       return true;
     }
     // Nodes and weights along x and y; a boundary half cell has one node and a face.
@@ -621,13 +668,16 @@ TransientOutputs substep(const TransientModel& m, TransientState& st, const Whee
   const Trace back(yaw_rate, vcx, vcy, dt), half(yaw_rate, vcx, vcy, dt / 2.0);
   // Field components rotate by −ψ̇dt into the new frame; the source v_s·dt from mid-step by −ψ̇dt/2.
   const double c1 = back.c, s1 = back.s, ch = half.c, sh = half.s;
+  curvatures(m, st);
   const OldField old(m, st, yaw_rate, vkx, vky, vcx, vcy);
   double total_axle = 0.0;
   int new_lo = m.nx, new_hi = -1;
   for (int i = 0; i < m.nx; ++i)
     if (st.col_capacity[i] != 0.0) new_lo = std::min(new_lo, i), new_hi = i;
-  // The profile's slip takes the tread at the centre's speed (ω r = v_C·x̂, free rolling): the
-  // step's ω is not known yet, and the last step's would feed back from step to step.
+  // The share of a boundary cell its fresh layer fills enters the root: it takes the tread at the
+  // centre's speed (ω r = v_C·x̂, free rolling), since the last step's ω would feed back from step
+  // to step through F (the profile of OldField, which only shapes the transported field, takes
+  // the last step's ω).
   const double rolling_guess = m.wheel == WheelFreedom::rolling ? vcx : 0.0;
   for (int i = 0; i < m.nx; ++i) {
     const int c0 = field_index(m, i, 0);

@@ -70,6 +70,8 @@ struct TransientModel {
   std::vector<double> x_faces;         ///< nx + 1 faces
   std::vector<double> x, y;            ///< cell centres
   std::vector<double> inv_centre_gap;  ///< 1/(x_{i+1} − x_i)
+  /// The divided difference f[x_{i−1}, x_i, x_{i+1}] = a_i f_{i−1} + b_i f_i + c_i f_{i+1}, [3i + ·].
+  std::vector<double> curvature_weights;
 
   // Per column i and blend node k (λ_k = k/(blend_nodes − 1), rolling forward; λ < 0 mirrors
   // the columns), integrals over one cell of the tread area r dθ dy (as model.md §6):
@@ -105,6 +107,9 @@ struct TransientState {
   double wheel_speed_rad_per_s = 0.0;  ///< ω of the last step (the next root's start)
   // Workspace.
   std::vector<double> jx_next, jy_next, bx, by;  ///< during the root: j = j_next + ω·b per cell
+  /// Divided second differences of the old field along x and y (= f''/2 for a quadratic), for the
+  /// interpolation's curvature term.
+  std::vector<double> xx_jx, xx_jy, yy_jx, yy_jy;
   /// Per cell next to a face where soil enters: v_n/(|v_s|·h), so that the fresh layer of the
   /// reconstruction (j = κ s) fills the share |j|·v_n/(|v_s| h) of the cell; 0 elsewhere. With
   /// it, the index of the next cell inward and the share of the way to its centre at which the
