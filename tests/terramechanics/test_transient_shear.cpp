@@ -94,6 +94,31 @@ Richardson richardson(double coarse, double medium, double fine) {
   return {p, fine + (fine - medium) / (std::pow(2.0, p) - 1.0)};
 }
 
+/// The torque `run` gives on 32 × 16, 64 × 32 and 128 × 64 cells, extrapolated; the values in
+/// the test's message.
+template <class Run>
+Richardson refine(const Run& run, double reference) {
+  const double coarse = run(TransientGrid{32, 16}), medium = run(TransientGrid{64, 32}),
+               fine = run(TransientGrid{128, 64});
+  const Richardson r = richardson(coarse, medium, fine);
+  UNSCOPED_INFO("grids 32x16, 64x32, 128x64: " << coarse << ", " << medium << ", " << fine << "; reference "
+                                               << reference << "; observed order " << r.order
+                                               << ", extrapolate " << r.limit);
+  return r;
+}
+
+/// θ_f by bisection in long double on the one-sided load balance W = b·r·C·I_n(θ_f), I_n by the
+/// reference model's substituted Gauss–Kronrod.
+ld reference_theta_f(const dutycycle_ref::Soil& s, const dutycycle_ref::Wheel& wheel, ld W) {
+  const ld C = dutycycle_ref::bekker_C(s, wheel);
+  ld lo = 0, hi = dutycycle_ref::pi / 2;
+  for (int i = 0; i < 80; ++i) {
+    const ld mid = (lo + hi) / 2;
+    (wheel.b * wheel.r * C * dutycycle_ref::load_integral(mid, s.n) < W ? lo : hi) = mid;
+  }
+  return (lo + hi) / 2;
+}
+
 }  // namespace
 
 TEST_CASE("rolling arc: θ_f from the one-sided load balance with Bekker's C", "[transient][reference]") {
@@ -104,21 +129,16 @@ TEST_CASE("rolling arc: θ_f from the one-sided load balance with Bekker's C", "
   const Tractor tractor = tractor_named(tractor_id);
   const double W = 0.5 * tractor.front_axle_load_N;
   const RollingArc arc = solve_rolling_arc(soil, tractor.tyre, W);
-  // Independent: bisection in long double on W = b·r·C·I_n(θ_f), I_n by the reference model's
-  // substituted Gauss–Kronrod.
+  // Independent: long-double bisection on the reference model's load integral.
   const auto s = to_ref(soil);
   const auto wheel = to_ref(tractor);
   const ld C = dutycycle_ref::bekker_C(s, wheel);
-  ld lo = 0, hi = dutycycle_ref::pi / 2;
-  for (int i = 0; i < 80; ++i) {
-    const ld mid = (lo + hi) / 2;
-    (wheel.b * wheel.r * C * dutycycle_ref::load_integral(mid, s.n) < W ? lo : hi) = mid;
-  }
+  const ld theta_f = reference_theta_f(s, wheel, W);
   // 1e-10: the library's TOMS 748 stops at 52 bits and its I_n (20-node Gauss–Jacobi) is at
   // round-off; the reference bisection is converged to long double.
-  CHECK_REL(arc.theta_f_rad, (lo + hi) / 2, 1e-10);
+  CHECK_REL(arc.theta_f_rad, theta_f, 1e-10);
   CHECK_REL(arc.pressure_coefficient_Pa, C, 1e-14);  // one multiply and a pow
-  CHECK_REL(arc.sinkage_m, wheel.r * (1 - std::cos((lo + hi) / 2)), 1e-9);
+  CHECK_REL(arc.sinkage_m, wheel.r * (1 - std::cos(theta_f)), 1e-9);
   // The arc carries W: b·r·∫₀^θf σ_f cos θ dθ, the same reference integral at the library's θ_f.
   CHECK_REL(W, wheel.b * wheel.r * C * dutycycle_ref::load_integral(arc.theta_f_rad, s.n), 1e-9);
 }
@@ -205,10 +225,7 @@ TEST_CASE("transient: K_s → 0, V = 0, locked reproduces extended locked's shea
   // With K_s = 1 nm every sheared cell is fully mobilised after the first step, along the slip
   // ψ ẑ × (p − K), which the scheme carries exactly (it is linear in p). What is left is the
   // quadrature of the lever |p − K| with one stress direction per cell: second order.
-  const double coarse = run({32, 16}), medium = run({64, 32}), fine = run({128, 64});
-  const Richardson r = richardson(coarse, medium, fine);
-  INFO("grids 32x16, 64x32, 128x64: " << coarse << ", " << medium << ", " << fine << "; extended " << extended
-                                      << "; observed order " << r.order << ", extrapolate " << r.limit);
+  const Richardson r = refine(run, extended);
   CHECK(r.order > 1.8);  // the midpoint rule's 2 (the default grid's cells are far from K)
   CHECK(r.order < 2.3);
   // 1e-6: the extrapolate removes the h² term; what remains is h³ and the tables' 1e-10.
@@ -235,10 +252,7 @@ TEST_CASE("transient: a pivot about the contact centre (K = C) gives the 2-D cen
   const double extended =
       compute_torque_terms(ref.soil, ref.tractor, ref.contact, {ModelPreset::extended, WheelFreedom::rolling})
           .shear_Nm;
-  const double coarse = run({32, 16}), medium = run({64, 32}), fine = run({128, 64});
-  const Richardson r = richardson(coarse, medium, fine);
-  INFO("grids 32x16, 64x32, 128x64: " << coarse << ", " << medium << ", " << fine << "; extended " << extended
-                                      << "; observed order " << r.order << ", extrapolate " << r.limit);
+  const Richardson r = refine(run, extended);
   // The lever |p| has its cone at C, inside the patch: the central cells add h³ to the
   // midpoint rule's h², so the order is observed near 2 and the extrapolate is good to 1e-5.
   CHECK(r.order > 1.7);
@@ -562,23 +576,15 @@ TEST_CASE("transient: on its leading arc, K_s → 0 and a pivot about C give the
   const Tractor t6 = tractor_named("t6-180");
   const auto s = to_ref(soil);
   const auto wheel = to_ref(t6);
-  const ld W = 0.5L * t6.front_axle_load_N, C = dutycycle_ref::bekker_C(s, wheel);
-  ld lo = 0, hi = dutycycle_ref::pi / 2;
-  for (int i = 0; i < 80; ++i) {
-    const ld mid = (lo + hi) / 2;
-    (wheel.b * wheel.r * C * dutycycle_ref::load_integral(mid, s.n) < W ? lo : hi) = mid;
-  }
+  const ld W = 0.5L * t6.front_axle_load_N;
   dutycycle_ref::Contact arc;
   arc.W = W;
-  arc.theta_s = (lo + hi) / 2;
-  arc.C = C;
+  arc.theta_s = reference_theta_f(s, wheel, W);
+  arc.C = dutycycle_ref::bekker_C(s, wheel);
   arc.n = s.n;
   dutycycle_ref::finish(arc, wheel);
   const ld reference = dutycycle_ref::shear_extended(s, wheel, arc, 0) / 2;
-  const double coarse = run({32, 16}), medium = run({64, 32}), fine = run({128, 64});
-  const Richardson r = richardson(coarse, medium, fine);
-  INFO("grids: " << coarse << ", " << medium << ", " << fine << "; observed order " << r.order
-                 << ", extrapolate " << r.limit << "; reference " << reference_adapters::fmt(reference));
+  const Richardson r = refine(run, double(reference));
   CHECK(r.order > 1.5);  // second order with the cone of |p| at C on the patch's rear edge
   CHECK(r.order < 2.5);
   CHECK_REL(r.limit, reference, 2e-5);               // the h³ that the extrapolate leaves
