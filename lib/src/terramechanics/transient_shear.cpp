@@ -572,8 +572,10 @@ class OldField {
         return std::clamp(v, std::min({f[c], f[c + 1], f[d], f[d + 1]}),
                           std::max({f[c], f[c + 1], f[d], f[d + 1]}));
       };
-      jx = clamp4(st_.jx, at(st_.jx) + px * at(st_.xx_jx) + py * at(st_.yy_jx));
-      jy = clamp4(st_.jy, at(st_.jy) + px * at(st_.xx_jy) + py * at(st_.yy_jy));
+      // the curvature (itself a correction of order h²) at the nearest of the four centres
+      const int n = (wx < 0.5 ? c : d) + (wy < 0.5 ? 0 : 1);
+      jx = clamp4(st_.jx, at(st_.jx) + px * st_.xx_jx[n] + py * st_.yy_jx[n]);
+      jy = clamp4(st_.jy, at(st_.jy) + px * st_.xx_jy[n] + py * st_.yy_jy[n]);
       return true;
     }
     // Nodes and weights along x and y; a boundary half cell has one node and a face.
