@@ -65,15 +65,26 @@ CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& t
       ->default_str(fmt::format("{}", target));
 }
 
-void add_contact_options(CLI::App& app, ContactCliOptions& o) {
-  app.add_option("--model", o.model,
-                 "Preset: 'paper' (the equations as printed) or 'extended' (physically "
-                 "corrected, share/doc/model.md section 6)")
-      ->check(CLI::IsMember({"paper", "extended"}))
-      ->capture_default_str();
+void add_contact_options(CLI::App& app, ContactCliOptions& o, bool with_transient) {
+  if (with_transient)
+    app.add_option("--model", o.model,
+                   "Preset: 'paper' (the equations as printed), 'extended' (physically corrected, "
+                   "share/doc/model.md section 6) or 'transient' (steering while driving: shear that builds "
+                   "up with displacement on a rolling contact, section 10; needs --soil)")
+        ->check(CLI::IsMember({"paper", "extended", "transient"}))
+        ->capture_default_str();
+  else
+    app.add_option("--model", o.model,
+                   "Preset: 'paper' (the equations as printed) or 'extended' (physically "
+                   "corrected, share/doc/model.md section 6)")
+        ->check(CLI::IsMember({"paper", "extended"}))
+        ->capture_default_str();
   app.add_option("--wheel", o.wheel,
-                 "Extended preset only: 'rolling' (default; the wheel turns freely about its "
-                 "axle) or 'locked' (a braked wheel)")
+                 with_transient
+                     ? "Extended and transient presets: 'rolling' (default; the wheel turns freely "
+                       "about its axle) or 'locked' (a braked wheel; transient: only standing)"
+                     : "Extended preset only: 'rolling' (default; the wheel turns freely about its "
+                       "axle) or 'locked' (a braked wheel)")
       ->check(CLI::IsMember({"rolling", "locked"}));
   auto* load = add_number_option(app, "--wheel-load", o.wheel_load_N,
                                  "Load W on the modelled wheel, N (default: fraction x front-axle load)");
@@ -94,7 +105,8 @@ void add_contact_options(CLI::App& app, ContactCliOptions& o) {
 
 ContactCaseOptions contact_case_options(const ContactCliOptions& o) {
   ContactCaseOptions c;
-  c.preset = o.model == "paper" ? ModelPreset::paper : ModelPreset::extended;
+  c.preset =
+      o.model == "paper" ? ModelPreset::paper : ModelPreset::extended;  // transient: extended's contact
   if (!o.wheel.empty()) c.wheel = o.wheel == "locked" ? WheelFreedom::locked : WheelFreedom::rolling;
   if (o.wheel_load_N && !(*o.wheel_load_N > 0))
     throw_usage(fmt::format("--wheel-load {}: expected a positive load in N", *o.wheel_load_N));

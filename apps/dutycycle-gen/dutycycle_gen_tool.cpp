@@ -1,5 +1,7 @@
 // dutycycle-gen: the duty cycle of the steering cylinder, sample by sample, for a steering
 // manoeuvre (model.md §0, §6, §7). A thin layer over the library.
+#include <charconv>
+#include <cmath>
 #include <iterator>
 #include <optional>
 #include <ostream>
@@ -23,11 +25,19 @@ constexpr const char* description =
     "The contact comes from soil-sinkage's JSON (--contact FILE, or - for stdin) or is computed\n"
     "directly from --soil and --tractor with the same options as soil-sinkage; both give identical\n"
     "bytes. Output: CSV, preceded by '#' lines with the provenance (one JSON object).\n\n"
+    "Steering while driving (--model transient, share/doc/model.md section 10): each wheel's shear\n"
+    "builds up with the soil's shear displacement on a contact that rolls, sample by sample, at the\n"
+    "tractor's speed: --speed-m-per-s for the analytic manoeuvres, or a v_m_per_s column in a file\n"
+    "manoeuvre or the --stream input. It needs --soil (the soil's shear-deformation modulus and the\n"
+    "tractor's wheelbase and track come from the catalogs) and adds the columns v_m_per_s,\n"
+    "M_sh_R_Nm, M_sh_L_Nm, mobilised_R, mobilised_L. A locked wheel (--wheel locked) cannot drive.\n\n"
     "Exit status: 0 ok, 64 usage, 65 bad data, 66 unreadable input, 73 cannot create output,\n"
     "74 write error, 70 internal error.";
 
 struct Options {
   DutyCycleRequest request;
+  std::optional<double> speed_m_per_s;
+  std::string transient_grid;
   std::string contact;
   ContactCliOptions contact_options;
   std::string from_lock = "left";
@@ -44,9 +54,11 @@ void add_options(CLI::App& app, Options& o) {
       ->capture_default_str();
   app.add_option("--bench", r.bench, "Bench catalog (steering unit, cylinders, pressure limit)")
       ->capture_default_str();
-  add_contact_options(app, o.contact_options);
-  app.add_option("--maneuver", m.kind, "lock-to-lock, sine, ramp-hold, or file (a t_s,wheel_angle_deg log)")
-      ->check(CLI::IsMember({"lock-to-lock", "sine", "ramp-hold", "file"}))
+  add_contact_options(app, o.contact_options, true);
+  app.add_option("--maneuver", m.kind,
+                 "lock-to-lock, sine, ramp-hold, headland (to the right lock at --wheel-rate-deg-per-s, hold "
+                 "--hold-s, back), or file (a t_s,wheel_angle_deg[,v_m_per_s] log)")
+      ->check(CLI::IsMember({"lock-to-lock", "sine", "ramp-hold", "headland", "file"}))
       ->capture_default_str();
   app.add_flag("--return", m.return_trip, "lock-to-lock: come back to the first end stop");
   app.add_option("--from-lock", o.from_lock, "lock-to-lock: start at the left (-u) or right (+u) end stop")
@@ -58,7 +70,14 @@ void add_options(CLI::App& app, Options& o) {
   add_number_option(app, "--frequency-hz", m.frequency_hz, "sine: frequency, Hz");
   add_number_option(app, "--cycles", m.cycles, "sine: number of periods");
   add_number_option(app, "--target-deg", m.target_deg, "ramp-hold: steering-wheel angle to ramp to, deg");
-  add_number_option(app, "--hold-s", m.hold_s, "ramp-hold: time held at the target, s");
+  add_number_option(app, "--hold-s", m.hold_s, "ramp-hold, headland: time held at the target or lock, s");
+  add_number_option(
+      app, "--speed-m-per-s", o.speed_m_per_s,
+      "transient: the tractor's speed, m/s, signed (reversing < 0), for every analytic manoeuvre "
+      "(default 0, steering on the spot)");
+  app.add_option("--transient-grid", o.transient_grid,
+                 "transient: the shear field's cells NXxNY along the heading (even) and across the tyre "
+                 "(default 32x16, share/doc/model.md section 10)");
   app.add_option("--input", o.input, "file: the log to read (default stdin)")->capture_default_str();
   add_number_option(app, "--sample-rate-hz", r.sample_rate_hz,
                     "Output sample rate, Hz (the NI Scan Engine's 1 kHz)");
@@ -71,8 +90,42 @@ void add_options(CLI::App& app, Options& o) {
 }
 
 /// The combinations and values the options allow (Error(usage) otherwise).
+/// NXxNY, NX even in [2, 4096], NY in [1, 4096].
+TransientGrid parse_grid(const std::string& text) {
+  TransientGrid g;
+  const auto x = text.find('x');
+  const auto number = [&](std::string_view part, int& value) {
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+    return ec == std::errc() && end == part.data() + part.size() && !part.empty();
+  };
+  if (x == std::string::npos || !number(std::string_view(text).substr(0, x), g.cells_x) ||
+      !number(std::string_view(text).substr(x + 1), g.cells_y) || g.cells_x < 2 || g.cells_x > 4096 ||
+      g.cells_x % 2 != 0 || g.cells_y < 1 || g.cells_y > 4096)
+    throw_usage(
+        fmt::format("--transient-grid {}: expected NXxNY with NX even in [2, 4096] and NY in [1, 4096] "
+                    "(e.g. 32x16)",
+                    text));
+  return g;
+}
+
 void check_options(const CLI::App& app, const Options& o) {
   const DutyCycleRequest& r = o.request;
+  const bool transient = o.contact_options.model == "transient";
+  if (!transient && o.speed_m_per_s)
+    throw_usage(
+        "--speed-m-per-s drives the transient preset only (--model transient); the paper and extended "
+        "presets stand the tractor still");
+  if (!transient && !o.transient_grid.empty())
+    throw_usage("--transient-grid applies to --model transient only");
+  if (transient && !o.contact.empty())
+    throw_usage("--model transient solves its own contact from the catalogs: give --soil, not --contact");
+  if (o.speed_m_per_s && !(std::abs(*o.speed_m_per_s) <= 20.0))
+    throw_usage(fmt::format("--speed-m-per-s {}: expected a speed within +-20 m/s", *o.speed_m_per_s));
+  if (transient && o.contact_options.wheel == "locked" && o.speed_m_per_s && *o.speed_m_per_s != 0.0)
+    throw_usage(
+        fmt::format("--wheel locked with --speed-m-per-s {}: a locked wheel cannot drive (it only "
+                    "steers standing, model.md section 10)",
+                    *o.speed_m_per_s));
   if (o.contact.empty() == r.soil.empty())
     throw_usage("give either --contact FILE|- (soil-sinkage's JSON) or --soil (compute it directly)");
   if (!o.contact.empty() && (app.count("--model") || app.count("--wheel") || app.count("--wheel-load") ||
@@ -103,6 +156,9 @@ void check_options(const CLI::App& app, const Options& o) {
 DutyCycleRequest request_of(Options& o, std::istream& in) {
   DutyCycleRequest r = o.request;
   r.contact_options = contact_case_options(o.contact_options);
+  r.maneuver.speed_m_per_s = o.speed_m_per_s;
+  if (o.contact_options.model == "transient")
+    r.transient = TransientRequest{o.transient_grid.empty() ? TransientGrid{} : parse_grid(o.transient_grid)};
   r.maneuver.from_right = o.from_lock == "right";
   r.log_name = o.input == "-" ? "<stdin>" : o.input;
   if (o.contact == "-")

@@ -38,6 +38,8 @@ constexpr const char* description =
     "sinkage_m (forced sinkage), inflation_pressure_Pa (implies the flexible tyre), and the soil keys\n"
     "friction_coefficient, n, k_c, k_phi, cohesion_Pa, friction_angle_deg, unit_weight_N_per_m3.\n"
     "One result row per input row, streamed.\n\n"
+    "The contact here is static. Steering while driving (the transient preset, share/doc/model.md\n"
+    "section 10) has a time and lives in dutycycle-gen (--model transient).\n\n"
     "Exit status: 0 ok, 64 usage, 65 bad data, 66 unreadable input, 73 cannot create output,\n"
     "74 write error, 70 internal error.";
 

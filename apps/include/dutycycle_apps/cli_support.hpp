@@ -36,8 +36,10 @@ struct ContactCliOptions {
   std::string tyre;  ///< "", rigid or flexible
   std::optional<double> inflation_bar;
 };
-void add_contact_options(CLI::App& app, ContactCliOptions& options);
-/// Checks the values (Error(usage) otherwise) and converts them.
+/// `with_transient`: --model also takes `transient` (dutycycle-gen: the preset has a time).
+void add_contact_options(CLI::App& app, ContactCliOptions& options, bool with_transient = false);
+/// Checks the values (Error(usage) otherwise) and converts them; `transient` takes the extended
+/// preset's contact (model.md §10).
 ContactCaseOptions contact_case_options(const ContactCliOptions& options);
 
 /// A tool's output: standard output, or -o FILE written atomically (dutycycle::AtomicOutputFile).

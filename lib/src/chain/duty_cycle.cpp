@@ -29,6 +29,17 @@ DutyCycleSample DutyCycleChain::at(double t, double wheel_angle, double wheel_ra
 
 DutyCycleSample DutyCycleChain::at_rod(double t, double wheel_angle, double u, double u_dot,
                                        bool clamped) const {
+  return at_rod(t, wheel_angle, u, u_dot, clamped,
+                [this](const AxleKinematicState& st, const HubRates& rates, double& M_R, double& M_L) {
+                  // Friction-like terms oppose each hub's motion: a regularised sign, so a reversal
+                  // never chatters.
+                  M_R = hub_torque_Nm(terms_, st.gamma_R_rad, std::tanh(rates.gamma_dot_R / omega_eps_));
+                  M_L = hub_torque_Nm(terms_, st.gamma_L_rad, std::tanh(rates.gamma_dot_L / omega_eps_));
+                });
+}
+
+DutyCycleSample DutyCycleChain::at_rod(double t, double wheel_angle, double u, double u_dot, bool clamped,
+                                       const HubTorques& torques) const {
   const AxleKinematicState st = kinematics_.at(u);
   const HubRates rates = hub_rates(st, u_dot, 0.0);
   DutyCycleSample s;
@@ -40,9 +51,7 @@ DutyCycleSample DutyCycleChain::at_rod(double t, double wheel_angle, double u, d
   s.gamma_L_deg = units::rad_to_deg(st.gamma_L_rad);
   s.gamma_dot_R_deg_per_s = units::rad_to_deg(rates.gamma_dot_R);
   s.gamma_dot_L_deg_per_s = units::rad_to_deg(rates.gamma_dot_L);
-  // Friction-like terms oppose each hub's motion: a regularised sign, so a reversal never chatters.
-  s.M_R_Nm = hub_torque_Nm(terms_, st.gamma_R_rad, std::tanh(rates.gamma_dot_R / omega_eps_));
-  s.M_L_Nm = hub_torque_Nm(terms_, st.gamma_L_rad, std::tanh(rates.gamma_dot_L / omega_eps_));
+  torques(st, rates, s.M_R_Nm, s.M_L_Nm);
   s.force_N = actuator_force_N(st, s.M_R_Nm, s.M_L_Nm);
   s.set_point = load_set_point(bench_, s.force_N, u_dot);
   s.clamped = clamped;

@@ -114,13 +114,48 @@ std::unique_ptr<Maneuver> ramp_hold(double target, double rate, double hold_s, d
                                             });
 }
 
+std::unique_ptr<Maneuver> headland(double lock, double rate, double hold_s, double sample_rate_hz) {
+  require_resolved(lock / rate, sample_rate_hz, "headland ramp");
+  const double ramp_s = whole_periods(lock / rate, sample_rate_hz);
+  rate = lock / ramp_s;
+  return std::make_unique<AnalyticManeuver>(
+      2.0 * ramp_s + hold_s, sample_rate_hz, [=](double t, double& a, double& w) {
+        const auto at = [&](double edge) { return std::abs(t - edge) * sample_rate_hz < 1e-6; };
+        if (t < ramp_s && !at(ramp_s)) {  // into the turn
+          a = rate * t;
+          w = rate;
+        } else if (t < ramp_s + hold_s || at(ramp_s + hold_s)) {
+          a = lock;  // on the stop: held
+          w = 0.0;
+        } else {  // out of it
+          a = lock - rate * (t - ramp_s - hold_s);
+          w = -rate;
+        }
+      });
+}
+
 namespace {
 
-/// Linear interpolation of a logged (t, θw) series onto k/rate, streaming.
+/// A manoeuvre at a constant speed: the analytic ones drive at the spec's.
+class AtSpeed : public Maneuver {
+ public:
+  AtSpeed(std::unique_ptr<Maneuver> maneuver, double speed) : maneuver_(std::move(maneuver)), speed_(speed) {}
+  bool next(ManeuverSample& s) override {
+    if (!maneuver_->next(s)) return false;
+    s.v_m_per_s = speed_;
+    return true;
+  }
+
+ private:
+  std::unique_ptr<Maneuver> maneuver_;
+  double speed_;
+};
+
+/// Linear interpolation of a logged (t, θw[, V]) series onto k/rate, streaming.
 class LoggedManeuver : public Maneuver {
  public:
-  LoggedManeuver(std::istream& in, std::string source, double rate_hz)
-      : log_(in, std::move(source)), rate_hz_(rate_hz) {
+  LoggedManeuver(std::istream& in, std::string source, double rate_hz, double speed)
+      : log_(in, std::move(source)), rate_hz_(rate_hz), speed_(speed) {
     if (!log_.next(p1_)) throw_data(fmt::format("{}: no samples after the header", log_.where()));
     p0_ = p1_;
     first_t_ = p1_.t_s;
@@ -142,13 +177,17 @@ class LoggedManeuver : public Maneuver {
     s.t_s = t - first_t_;
     s.wheel_angle_rad = units::deg_to_rad(p0_.wheel_angle_deg + slope * (t - p0_.t_s));
     s.wheel_rate_rad_per_s = units::deg_to_rad(slope);
+    const double share = (t - p0_.t_s) / (p1_.t_s - p0_.t_s);
+    s.v_m_per_s = log_.has_speed() ? p0_.v_m_per_s + share * (p1_.v_m_per_s - p0_.v_m_per_s) : speed_;
     ++index_;
     return true;
   }
 
+  bool has_speed() const { return log_.has_speed(); }
+
  private:
   ManeuverLogReader log_;
-  double rate_hz_;
+  double rate_hz_, speed_;
   ManeuverLogRow p0_, p1_;
   double first_t_ = 0;
   long long index_ = 0;
@@ -156,23 +195,39 @@ class LoggedManeuver : public Maneuver {
 
 }  // namespace
 
-std::unique_ptr<Maneuver> from_log(std::istream& in, const std::string& source, double sample_rate_hz) {
-  return std::make_unique<LoggedManeuver>(in, source, sample_rate_hz);
+std::unique_ptr<Maneuver> from_log(std::istream& in, const std::string& source, double sample_rate_hz,
+                                   double speed_m_per_s) {
+  return std::make_unique<LoggedManeuver>(in, source, sample_rate_hz, speed_m_per_s);
 }
 
 std::unique_ptr<Maneuver> make_maneuver(const ManeuverSpec& spec, double lock_angle, double sample_rate_hz,
                                         std::istream& log, const std::string& log_name) {
   const double rate = units::deg_to_rad(spec.wheel_rate_deg_per_s);
+  const double speed = spec.speed_m_per_s.value_or(0.0);
+  if (spec.kind == "file") {
+    auto logged = std::make_unique<LoggedManeuver>(log, log_name, sample_rate_hz, speed);
+    if (spec.speed_m_per_s && logged->has_speed())
+      throw_parameter("speed_m_per_s",
+                      fmt::format("{} has a v_m_per_s column: give the speed either there or as a parameter, "
+                                  "not both",
+                                  log_name));
+    return logged;
+  }
+  std::unique_ptr<Maneuver> m;
   if (spec.kind == "lock-to-lock")
-    return lock_to_lock(lock_angle, rate, spec.return_trip, spec.from_right, sample_rate_hz);
-  if (spec.kind == "sine")
-    return sine(units::deg_to_rad(spec.amplitude_deg), spec.frequency_hz, spec.cycles, sample_rate_hz);
-  if (spec.kind == "ramp-hold")
-    return ramp_hold(units::deg_to_rad(spec.target_deg), rate, spec.hold_s, sample_rate_hz);
-  if (spec.kind == "file") return from_log(log, log_name, sample_rate_hz);
-  throw_parameter(
-      "maneuver",
-      fmt::format("unknown manoeuvre \"{}\" (expected lock-to-lock, sine, ramp-hold or file)", spec.kind));
+    m = lock_to_lock(lock_angle, rate, spec.return_trip, spec.from_right, sample_rate_hz);
+  else if (spec.kind == "sine")
+    m = sine(units::deg_to_rad(spec.amplitude_deg), spec.frequency_hz, spec.cycles, sample_rate_hz);
+  else if (spec.kind == "ramp-hold")
+    m = ramp_hold(units::deg_to_rad(spec.target_deg), rate, spec.hold_s, sample_rate_hz);
+  else if (spec.kind == "headland")
+    m = headland(lock_angle, rate, spec.hold_s, sample_rate_hz);
+  else
+    throw_parameter(
+        "maneuver",
+        fmt::format("unknown manoeuvre \"{}\" (expected lock-to-lock, sine, ramp-hold, headland or file)",
+                    spec.kind));
+  return std::make_unique<AtSpeed>(std::move(m), speed);
 }
 
 }  // namespace dutycycle

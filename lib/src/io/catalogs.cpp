@@ -80,6 +80,8 @@ Soil soil_from_catalog(const JsonDocument& document) {
     soil.friction_angle_rad = units::deg_to_rad(v.at("friction_angle_deg").get<double>());
     soil.unit_weight_N_per_m3 = v.at("unit_weight_N_per_m3").get<double>();
   }
+  if (v.contains("shear_deformation_modulus_m"))
+    soil.shear_deformation_modulus_m = v.at("shear_deformation_modulus_m").get<double>();
   check_soil(soil, document.source);
   return soil;
 }
@@ -108,6 +110,9 @@ Tractor tractor_from_catalog(const JsonDocument& document) {
   t.linkage.straight_ahead_crank_angle_rad =
       units::deg_to_rad(linkage.at("straight_ahead_crank_angle_deg").get<double>());
   t.linkage.representative = linkage.at("representative").get<bool>();
+  for (const auto& [key, target] :
+       {std::pair{"wheelbase_m", &t.wheelbase_m}, std::pair{"front_track_m", &t.front_track_m}})
+    if (v.contains(key)) *target = v.at(key).get<double>();
   check_tractor(t, document.source);
   return t;
 }

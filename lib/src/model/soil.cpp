@@ -48,6 +48,11 @@ void set_soil_parameter(Soil& soil, const std::string& key, double value) {
 
 void check_soil(const Soil& soil, const std::string& where) {
   const auto finite = [](double x) { return std::isfinite(x); };
+  if (soil.shear_deformation_modulus_m) {
+    const double K = *soil.shear_deformation_modulus_m;
+    require(finite(K) && K > 0 && K <= max_shear_deformation_modulus_m, where, "shear_deformation_modulus_m",
+            K, "a shear-deformation modulus K_s in (0, 1] m (millimetres to centimetres for real soils)");
+  }
   require(
       finite(soil.friction_coefficient) && soil.friction_coefficient >= 0 && soil.friction_coefficient <= 2,
       where, "friction_coefficient", soil.friction_coefficient, "a number in [0, 2]");

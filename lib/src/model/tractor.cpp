@@ -41,6 +41,16 @@ void check_tractor(const Tractor& t, const std::string& where) {
   if (!(delta_deg >= 0 && delta_deg < 30))
     throw_data(
         fmt::format("{}: /kingpin_angle_deg = {}: expected 0 <= delta < 30 degrees", where, delta_deg));
+  // The vehicle of model.md §10: positive, and a track wider than the tyre (the two contacts
+  // cannot overlap).
+  if (t.wheelbase_m && !(std::isfinite(*t.wheelbase_m) && *t.wheelbase_m > 0 && *t.wheelbase_m <= 20))
+    throw_data(
+        fmt::format("{}: /wheelbase_m = {}: expected a wheelbase in (0, 20] m", where, *t.wheelbase_m));
+  if (t.front_track_m && !(std::isfinite(*t.front_track_m) && *t.front_track_m > b && *t.front_track_m <= 10))
+    throw_data(
+        fmt::format("{}: /front_track_m = {}: expected a track in (b, 10] m, wider than the tyre "
+                    "(b = {} m)",
+                    where, *t.front_track_m, b));
   // Straight ahead the tie rod must close the triangle OAB (Eq. 3.3): l > |h − a sin α0|,
   // strictly, or the linkage sits at its toggle point and cannot transmit force.
   const SteeringLinkage& k = t.linkage;

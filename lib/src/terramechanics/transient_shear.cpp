@@ -813,10 +813,9 @@ TransientOutputs step(const TransientModel& m, TransientState& st, const WheelMo
   if (m.wheel == WheelFreedom::locked &&
       (motion.vehicle_speed_m_per_s != 0.0 || motion.kingpin_velocity_x_m_per_s != 0.0 ||
        motion.kingpin_velocity_y_m_per_s != 0.0))
-    throw_usage(
-        fmt::format("a locked wheel cannot drive: vehicle speed {} m/s needs a wheel free to roll "
-                    "(model.md §10)",
-                    motion.vehicle_speed_m_per_s));
+    throw_parameter("wheel", fmt::format("a locked wheel cannot drive: vehicle speed {} m/s needs a wheel "
+                                         "free to roll (model.md §10)",
+                                         motion.vehicle_speed_m_per_s));
 
   // Sub-steps: no soil element may cross more than one cell per sub-step.
   const double yaw_rate = motion.vehicle_yaw_rate_rad_per_s + motion.hub_rate_rad_per_s;

@@ -16,11 +16,52 @@ namespace {
 
 using oj = nlohmann::ordered_json;
 
-/// The contact from soil-sinkage's document, or solved here by the same code soil-sinkage runs.
-ContactReport contact_of(const DutyCycleRequest& r, const JsonDocument& tractor_document) {
+/// The transient preset's wheels (model.md §10) on the contact of `c`: K_s from the soil's catalog,
+/// wheelbase and track from the tractor's, which are optional there and needed here.
+TransientWheels transient_wheels(const ContactCase& c, const TransientRequest& t, double omega_eps,
+                                 const std::string& soil_source) {
+  if (!c.soil.shear_deformation_modulus_m)
+    throw_data(
+        fmt::format("{}: /shear_deformation_modulus_m: missing; the transient preset needs the soil's "
+                    "shear-deformation modulus K_s (share/doc/model.md section 10)",
+                    soil_source));
+  for (const auto& [key, value] :
+       {std::pair{"wheelbase_m", c.tractor.wheelbase_m}, std::pair{"front_track_m", c.tractor.front_track_m}})
+    if (!value)
+      throw_data(
+          fmt::format("{}: /{}: missing; the transient preset needs the tractor's wheelbase and front "
+                      "track (share/doc/model.md section 10)",
+                      c.tractor_source, key));
+  if (c.tyre_pressures)
+    throw_parameter("tyre",
+                    "the transient preset models the rigid wheel (share/doc/model.md section 10 leaves "
+                    "tyre deflection out); the flexible tyre is a static preset's option");
+  TransientOptions o;
+  o.wheel = c.torque_options.wheel;
+  o.shear_deformation_modulus_m = *c.soil.shear_deformation_modulus_m;
+  o.grid = t.grid;
+  o.omega_eps_rad_per_s = omega_eps;
+  return {make_transient_model(c.soil, c.tractor, c.contact, WheelSide::right, o, c.tractor_source),
+          make_transient_model(c.soil, c.tractor, c.contact, WheelSide::left, o, c.tractor_source),
+          {*c.tractor.wheelbase_m, *c.tractor.front_track_m}};
+}
+
+/// The contact from soil-sinkage's document, or solved here by the same code soil-sinkage runs;
+/// for the transient preset also its wheels.
+ContactReport contact_of(const DutyCycleRequest& r, const JsonDocument& tractor_document,
+                         std::optional<TransientWheels>& transient) {
+  if (r.transient && r.contact)
+    throw_parameter("model",
+                    "the transient preset solves its own contact from the soil's catalog (its K_s is not in "
+                    "soil-sinkage's document): give the soil instead");
+  if (r.transient && r.contact_options.preset != ModelPreset::extended)
+    throw_parameter("model", "the transient preset takes the extended preset's contact (internal)");
   if (!r.contact) {
     const JsonDocument soil_document = read_json_document(resolve_catalog(r.soil, "soils"));
     ContactCase c = solve_contact_case(soil_document, tractor_document, r.contact_options);
+    if (r.transient)
+      transient =
+          transient_wheels(c, *r.transient, units::deg_to_rad(r.omega_eps_deg_per_s), soil_document.source);
     return {std::move(c.report), c.terms};
   }
   ContactReport report = read_contact_report(r.contact->text, r.contact->source);
@@ -38,7 +79,7 @@ DutyCycleRun::DutyCycleRun(const DutyCycleRequest& r)
       bench_(bench_from_catalog(bench_document_)),
       kinematics_(tractor_.linkage, bench_.steering_cylinder.stroke_m, tractor_document_.source),
       unit_(bench_),
-      contact_(contact_of(r, tractor_document_)),
+      contact_(contact_of(r, tractor_document_, transient_)),
       chain_(kinematics_, unit_, bench_, contact_.terms, units::deg_to_rad(r.omega_eps_deg_per_s)) {
   const oj& upstream = contact_.document["provenance"];
   Provenance provenance = downstream_provenance("dutycycle-gen", upstream);
@@ -48,6 +89,19 @@ DutyCycleRun::DutyCycleRun(const DutyCycleRequest& r)
                            {"maneuver", maneuver_parameters()},
                            {"sample_rate_hz", r.stream ? oj(nullptr) : oj(r.sample_rate_hz)},
                            {"omega_eps_deg_per_s", r.omega_eps_deg_per_s}};
+  // The transient preset (model.md §10) on the extended contact; the static presets add nothing.
+  if (transient_) {
+    const TransientModel& m = transient_->right;
+    provenance.parameters["transient"] = {
+        {"model", "transient"},
+        {"wheel", to_string(m.wheel)},
+        {"shear_deformation_modulus_m", m.shear_modulus_m},
+        {"grid", fmt::format("{}x{}", m.nx, m.ny)},
+        {"wheelbase_m", transient_->vehicle.wheelbase_m},
+        {"front_track_m", transient_->vehicle.front_track_m},
+        {"rolling_arc_angle_rad",
+         m.rigid || m.wheel == WheelFreedom::locked ? oj(nullptr) : oj(m.arc.theta_f_rad)}};
+  }
   // The flexible tyre's outcome (model.md §11) travels on to the table; the rigid tyre, the
   // paper's and the default, adds nothing, so its duty cycles stay as they were.
   const oj& contact = contact_.document;
@@ -74,7 +128,10 @@ oj DutyCycleRun::maneuver_parameters() const {
     parameters.update({{"target_deg", m.target_deg},
                        {"wheel_rate_deg_per_s", m.wheel_rate_deg_per_s},
                        {"hold_s", m.hold_s}});
+  if (m.kind == "headland")
+    parameters.update({{"wheel_rate_deg_per_s", m.wheel_rate_deg_per_s}, {"hold_s", m.hold_s}});
   if (m.kind == "file") parameters["input"] = request_.log_name;
+  if (request_.transient && m.kind != "file") parameters["speed_m_per_s"] = m.speed_m_per_s.value_or(0.0);
   return parameters;
 }
 
@@ -86,14 +143,22 @@ std::unique_ptr<Maneuver> DutyCycleRun::maneuver(std::istream& log) const {
 std::string DutyCycleRun::preamble() const {
   return fmt::format("# dutycycle-gen {}: steering-cylinder duty cycle (README: reading the CSV)\n",
                      version) +
-         "# provenance: " + provenance_.dump() + "\n" + duty_cycle_csv_header();
+         "# provenance: " + provenance_.dump() + "\n" +
+         (transient_ ? transient_duty_cycle_csv_header() : duty_cycle_csv_header());
 }
 
 void DutyCycleRun::write_rows(Maneuver& maneuver, TextSink& out) const {
   ManeuverSample sample;
   long long rows = 0;
+  std::optional<TransientDutyCycle> transient;
+  if (transient_) transient.emplace(chain_, *transient_);
   while (maneuver.next(sample)) {
-    out.write(duty_cycle_csv_row(chain_.at(sample.t_s, sample.wheel_angle_rad, sample.wheel_rate_rad_per_s)));
+    if (transient)
+      out.write(transient_duty_cycle_csv_row(
+          transient->at(sample.t_s, sample.wheel_angle_rad, sample.wheel_rate_rad_per_s, sample.v_m_per_s)));
+    else
+      out.write(
+          duty_cycle_csv_row(chain_.at(sample.t_s, sample.wheel_angle_rad, sample.wheel_rate_rad_per_s)));
     ++rows;
   }
   if (rows < 2) {
@@ -107,8 +172,25 @@ void DutyCycleRun::write_rows(Maneuver& maneuver, TextSink& out) const {
 
 void DutyCycleRun::write_stream(std::istream& in, const std::string& source, TextSink& out) const {
   ManeuverLogReader log(in, source);
-  DutyCycleStream stream(chain_);
   ManeuverLogRow row;
+  if (transient_) {
+    // The speed: the stream's v_m_per_s column, or the request's constant (not both).
+    const std::optional<double>& speed = request_.maneuver.speed_m_per_s;
+    if (speed && log.has_speed())
+      throw_parameter("speed_m_per_s",
+                      fmt::format("{} has a v_m_per_s column: give the speed either there or "
+                                  "as a parameter, not both",
+                                  source));
+    TransientDutyCycle transient(chain_, *transient_);
+    while (log.next(row)) {
+      const double V = log.has_speed() ? row.v_m_per_s : speed.value_or(0.0);
+      out.write(
+          transient_duty_cycle_csv_row(transient.step(row.t_s, units::deg_to_rad(row.wheel_angle_deg), V)));
+      out.flush();
+    }
+    return;
+  }
+  DutyCycleStream stream(chain_);
   while (log.next(row)) {
     out.write(duty_cycle_csv_row(stream.step(row.t_s, units::deg_to_rad(row.wheel_angle_deg))));
     out.flush();

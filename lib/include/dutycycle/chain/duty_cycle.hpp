@@ -1,6 +1,7 @@
 #pragma once
 // The chain of model.md §0 at one sample: steering-wheel angle → rod → hubs → hub torques →
 // actuator force → load-generator set-point.
+#include <functional>
 #include <string>
 
 #include "dutycycle/chain/load_generator.hpp"
@@ -46,6 +47,14 @@ class DutyCycleChain {
   /// Everything downstream of the rod: hub angles and rates, the torque per wheel, the actuator
   /// force and the set-point at rod position u, moving at u̇.
   DutyCycleSample at_rod(double t_s, double wheel_angle_rad, double u_m, double u_dot, bool clamped) const;
+
+  /// The hub torques (M_R, M_L) of a sample from its hubs' state and rates.
+  using HubTorques =
+      std::function<void(const AxleKinematicState&, const HubRates&, double& M_R, double& M_L)>;
+  /// at_rod with the hub torques from `torques` instead of the static terms (the transient
+  /// contact of model.md §10, which has a state).
+  DutyCycleSample at_rod(double t_s, double wheel_angle_rad, double u_m, double u_dot, bool clamped,
+                         const HubTorques& torques) const;
 
   const AxleKinematics& kinematics() const { return kinematics_; }
   const SteeringUnit& steering_unit() const { return unit_; }

@@ -3,6 +3,7 @@
 #include <functional>
 #include <istream>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace dutycycle {
@@ -11,6 +12,7 @@ struct ManeuverSample {
   double t_s = 0.0;
   double wheel_angle_rad = 0.0;
   double wheel_rate_rad_per_s = 0.0;
+  double v_m_per_s = 0.0;  ///< the tractor's speed (model.md §10; only the transient preset uses it)
 };
 
 /// A sequence of samples at a fixed rate; next() returns false after the last one.
@@ -33,14 +35,21 @@ std::unique_ptr<Maneuver> sine(double amplitude_rad, double frequency_hz, double
 /// sample), then hold for hold_s.
 std::unique_ptr<Maneuver> ramp_hold(double target_rad, double rate_rad_per_s, double hold_s,
                                     double sample_rate_hz);
-/// A logged CSV with columns t_s, wheel_angle_deg (strictly increasing time), linearly
-/// interpolated onto the output rate from its first sample to its last; the rate is the slope
-/// of the segment a sample falls in. Streams: only two input rows are held.
-std::unique_ptr<Maneuver> from_log(std::istream& in, const std::string& source, double sample_rate_hz);
+/// Drive through a headland turn: from straight ahead to the lock (the +u end stop, steering
+/// right) at a constant rate, hold for hold_s, and back to straight ahead at the same rate (each
+/// ramp adjusted like lock_to_lock's so that it ends on a sample).
+std::unique_ptr<Maneuver> headland(double lock_angle_rad, double rate_rad_per_s, double hold_s,
+                                   double sample_rate_hz);
+/// A logged CSV with columns t_s, wheel_angle_deg (strictly increasing time) and optionally
+/// v_m_per_s, linearly interpolated onto the output rate from its first sample to its last; the
+/// rate is the slope of the segment a sample falls in; without a v_m_per_s column the speed is
+/// `speed_m_per_s`. Streams: only two input rows are held.
+std::unique_ptr<Maneuver> from_log(std::istream& in, const std::string& source, double sample_rate_hz,
+                                   double speed_m_per_s = 0.0);
 
 /// A manoeuvre as a duty cycle asks for it; angles and rates at the steering wheel.
 struct ManeuverSpec {
-  std::string kind = "lock-to-lock";    ///< lock-to-lock, sine, ramp-hold or file
+  std::string kind = "lock-to-lock";    ///< lock-to-lock, sine, ramp-hold, headland or file
   bool return_trip = false;             ///< lock-to-lock: back to the first stop
   bool from_right = false;              ///< lock-to-lock: start at the +u stop
   double wheel_rate_deg_per_s = 180.0;  ///< lock-to-lock, ramp-hold
@@ -48,11 +57,15 @@ struct ManeuverSpec {
   double frequency_hz = 0.25;           ///< sine
   double cycles = 2.0;                  ///< sine
   double target_deg = 360.0;            ///< ramp-hold
-  double hold_s = 2.0;                  ///< ramp-hold
+  double hold_s = 2.0;                  ///< ramp-hold, headland
+  /// The tractor's speed, m/s, signed (model.md §10): every analytic manoeuvre drives at it; a
+  /// file manoeuvre takes its log's v_m_per_s column instead where it has one (not both).
+  std::optional<double> speed_m_per_s;
 };
 
 /// The manoeuvre of a spec, sampled at `sample_rate_hz`; `lock_angle_rad` is the steering-wheel
-/// angle of the end stops. A `file` manoeuvre reads its log from `log` (named `log_name`).
+/// angle of the end stops. A `file` manoeuvre reads its log from `log` (named `log_name`);
+/// ParameterError(speed_m_per_s) when the spec gives a speed and the log a v_m_per_s column.
 std::unique_ptr<Maneuver> make_maneuver(const ManeuverSpec& spec, double lock_angle_rad,
                                         double sample_rate_hz, std::istream& log,
                                         const std::string& log_name);

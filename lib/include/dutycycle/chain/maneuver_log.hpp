@@ -12,10 +12,11 @@ namespace dutycycle {
 struct ManeuverLogRow {
   double t_s = 0.0;
   double wheel_angle_deg = 0.0;
+  double v_m_per_s = 0.0;  ///< the optional v_m_per_s column (0 without it)
 };
 
-/// Reads a CSV with columns t_s and wheel_angle_deg (others are ignored), streaming. Time must
-/// increase strictly from row to row.
+/// Reads a CSV with columns t_s and wheel_angle_deg, and v_m_per_s where it has one (others are
+/// ignored), streaming. Time must increase strictly from row to row.
 class ManeuverLogReader {
  public:
   /// Reads the header; Error(data) naming source:line if a column is missing.
@@ -27,11 +28,13 @@ class ManeuverLogReader {
 
   /// "<source>:<line>" of the last line read, for messages.
   std::string where() const { return reader_.where(); }
+  /// Whether the header has a v_m_per_s column.
+  bool has_speed() const { return speed_column_ >= 0; }
 
  private:
   CsvReader reader_;
   std::vector<std::string> fields_;
-  int t_column_ = -1, angle_column_ = -1;
+  int t_column_ = -1, angle_column_ = -1, speed_column_ = -1;
   bool started_ = false;
   double previous_t_s_ = 0.0;
 };

@@ -1,5 +1,6 @@
 #pragma once
 // A soil or rigid surface from the catalog (paper Table 4.1; model.md §1–2). SI throughout.
+#include <optional>
 #include <string>
 
 namespace dutycycle {
@@ -20,7 +21,15 @@ struct Soil {
 
   // Rigid surfaces only.
   double rolling_resistance_coefficient = 0.0;  ///< f_r, extended preset (model.md §6)
+
+  /// K_s, the Janosi–Hanamoto shear-deformation modulus (model.md §10; on a rigid surface the
+  /// tread's own tangential compliance); optional in a catalog, needed by the transient preset.
+  std::optional<double> shear_deformation_modulus_m;
 };
+
+/// Sane range of K_s: Wong's values run from a few millimetres (compacted clay) to a few
+/// centimetres (loose sand); a metre is a unit slip (mm for m), not a soil.
+inline constexpr double max_shear_deformation_modulus_m = 1.0;
 
 /// The catalog keys of the deformable-soil parameters, in catalog order. Filter mode accepts
 /// exactly these as column names.

@@ -43,6 +43,10 @@ struct Tractor {
   double kingpin_offset_m = 0.0;   ///< e (Eq. 3.17)
   double kingpin_angle_rad = 0.0;  ///< δ (Eq. 3.1, 3.17)
   SteeringLinkage linkage;
+  /// ℓ, rear axle to front axle, and t, between the kingpins' ground points (model.md §10);
+  /// optional in a catalog, needed by the transient preset.
+  std::optional<double> wheelbase_m;
+  std::optional<double> front_track_m;
 };
 
 /// Physical-sense checks beyond the schema; `where` prefixes messages (the catalog file).

@@ -140,7 +140,7 @@ struct TransientOutputs {
 
 /// Advances the field by dt (s) under the wheel's motion (γ at the end of the sample, γ̇, v_K,
 /// Ω constant over it), with sub-steps where the soil would cross more than one cell; returns
-/// the torques at the end. Throws Error(usage) for a locked wheel on a moving vehicle and
+/// the torques at the end. Throws ParameterError(wheel) for a locked wheel on a moving vehicle and
 /// Error(data) for a non-finite input or a negative dt.
 TransientOutputs step(const TransientModel& model, TransientState& state, const WheelMotion& motion,
                       double dt_s);

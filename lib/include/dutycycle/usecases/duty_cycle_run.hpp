@@ -10,6 +10,7 @@
 
 #include "dutycycle/chain/duty_cycle.hpp"
 #include "dutycycle/chain/maneuver.hpp"
+#include "dutycycle/chain/transient_duty_cycle.hpp"
 #include "dutycycle/io/json_document.hpp"
 #include "dutycycle/io/text_sink.hpp"
 #include "dutycycle/usecases/contact_case.hpp"
@@ -21,6 +22,11 @@ namespace dutycycle {
 struct ContactDocumentText {
   std::string text;
   std::string source;
+};
+
+/// The transient preset's own parameters (model.md §10); its contact is the extended preset's.
+struct TransientRequest {
+  TransientGrid grid;
 };
 
 struct DutyCycleRequest {
@@ -35,6 +41,9 @@ struct DutyCycleRequest {
   std::string log_name;  ///< a file manoeuvre's log, as named in messages and provenance
   double sample_rate_hz = 1000.0;
   double omega_eps_deg_per_s = 0.5;  ///< regularises the direction sign tanh(γ̇/ω_ε) (model.md §6)
+  /// The transient preset (model.md §10): the hub torques from each wheel's shear field, with the
+  /// extended preset's contact (contact_options.preset must be extended), computed from `soil`.
+  std::optional<TransientRequest> transient;
 };
 
 class DutyCycleRun {
@@ -62,6 +71,7 @@ class DutyCycleRun {
   nlohmann::ordered_json maneuver_parameters() const;
 
   DutyCycleRequest request_;
+  std::optional<TransientWheels> transient_;
   JsonDocument tractor_document_, bench_document_;
   Tractor tractor_;
   Bench bench_;

@@ -1,0 +1,52 @@
+#pragma once
+// The duty-cycle chain with the transient contact (model.md §0, §10): the rod, hubs, actuator
+// force and load generator of DutyCycleChain, each hub torque from its wheel's shear-displacement
+// field, advanced sample by sample while the tractor drives at V.
+#include <string>
+
+#include "dutycycle/chain/duty_cycle.hpp"
+#include "dutycycle/terramechanics/transient_shear.hpp"
+
+namespace dutycycle {
+
+/// Both front wheels' models and the vehicle that carries them.
+struct TransientWheels {
+  TransientModel right, left;
+  VehicleGeometry vehicle;
+};
+
+struct TransientDutyCycleSample {
+  DutyCycleSample sample;
+  double v_m_per_s = 0.0;
+  TransientOutputs right, left;
+};
+
+class TransientDutyCycle {
+ public:
+  /// Both wheels start at rest on their static patches.
+  TransientDutyCycle(const DutyCycleChain& chain, const TransientWheels& wheels);
+
+  /// A sample of a manoeuvre that gives the steering wheel's rate (the analytic and the logged
+  /// manoeuvres); the fields advance over the time since the previous sample (none for the first).
+  TransientDutyCycleSample at(double t_s, double wheel_angle_rad, double wheel_rate_rad_per_s,
+                              double v_m_per_s);
+  /// A co-simulation sample: the rod's rate by backward difference (as DutyCycleStream).
+  /// Error(data) unless t_s exceeds the previous sample's.
+  TransientDutyCycleSample step(double t_s, double wheel_angle_rad, double v_m_per_s);
+
+ private:
+  TransientDutyCycleSample at_rod(double t_s, double wheel_angle_rad, const RodDemand& rod, double v_m_per_s);
+
+  const DutyCycleChain& chain_;
+  const TransientWheels& wheels_;
+  TransientState right_, left_;
+  bool started_ = false;
+  double previous_t_s_ = 0.0, previous_u_m_ = 0.0;
+};
+
+/// duty_cycle_csv_header()'s columns followed by the transient preset's: the speed, each wheel's
+/// shear moment and mobilised fraction; and a row of them.
+std::string transient_duty_cycle_csv_header();
+std::string transient_duty_cycle_csv_row(const TransientDutyCycleSample& sample);
+
+}  // namespace dutycycle

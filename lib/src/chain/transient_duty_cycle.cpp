@@ -1,0 +1,66 @@
+#include "dutycycle/chain/transient_duty_cycle.hpp"
+
+#include <fmt/format.h>
+
+#include "dutycycle/core/error.hpp"
+#include "dutycycle/core/number_format.hpp"
+
+namespace dutycycle {
+
+TransientDutyCycle::TransientDutyCycle(const DutyCycleChain& chain, const TransientWheels& wheels)
+    : chain_(chain),
+      wheels_(wheels),
+      right_(make_transient_state(wheels.right)),
+      left_(make_transient_state(wheels.left)) {}
+
+TransientDutyCycleSample TransientDutyCycle::at(double t, double wheel_angle, double wheel_rate, double V) {
+  return at_rod(t, wheel_angle, chain_.rod_demand(wheel_angle, wheel_rate), V);
+}
+
+TransientDutyCycleSample TransientDutyCycle::step(double t, double wheel_angle, double V) {
+  if (started_ && !(t > previous_t_s_))
+    throw_data(fmt::format("t_s = {} does not increase (previous sample {} s): time must go forward", t,
+                           previous_t_s_));
+  RodDemand rod = chain_.rod_demand(wheel_angle, 0.0);
+  rod.u_dot_m_per_s = started_ ? (rod.u_m - previous_u_m_) / (t - previous_t_s_) : 0.0;
+  return at_rod(t, wheel_angle, rod, V);
+}
+
+TransientDutyCycleSample TransientDutyCycle::at_rod(double t, double wheel_angle, const RodDemand& rod,
+                                                    double V) {
+  const double dt = started_ ? t - previous_t_s_ : 0.0;
+  TransientDutyCycleSample out;
+  out.v_m_per_s = V;
+  out.sample = chain_.at_rod(
+      t, wheel_angle, rod.u_m, rod.u_dot_m_per_s, rod.clamped,
+      [&](const AxleKinematicState& st, const HubRates& rates, double& M_R, double& M_L) {
+        const auto motion = axle_wheel_motions(wheels_.vehicle, V, st.gamma_R_rad, st.gamma_L_rad,
+                                               rates.gamma_dot_R, rates.gamma_dot_L);
+        out.right = dutycycle::step(wheels_.right, right_, motion[0], dt);
+        out.left = dutycycle::step(wheels_.left, left_, motion[1], dt);
+        M_R = out.right.hub_torque_Nm;
+        M_L = out.left.hub_torque_Nm;
+      });
+  started_ = true;
+  previous_t_s_ = t;
+  previous_u_m_ = out.sample.u_m;
+  return out;
+}
+
+std::string transient_duty_cycle_csv_header() {
+  std::string header = duty_cycle_csv_header();
+  header.pop_back();  // the newline
+  return header + ",v_m_per_s,M_sh_R_Nm,M_sh_L_Nm,mobilised_R,mobilised_L\n";
+}
+
+std::string transient_duty_cycle_csv_row(const TransientDutyCycleSample& s) {
+  std::string row = duty_cycle_csv_row(s.sample);
+  row.pop_back();  // the newline
+  // 1 µm/s, 1e-6 N·m as the other torques, 1e-9 of the available shear.
+  return row + fmt::format(",{},{},{},{},{}\n", format_fixed(s.v_m_per_s, 6),
+                           format_fixed(s.right.shear_Nm, 6), format_fixed(s.left.shear_Nm, 6),
+                           format_fixed(s.right.mobilised_fraction, 9),
+                           format_fixed(s.left.mobilised_fraction, 9));
+}
+
+}  // namespace dutycycle
