@@ -119,8 +119,6 @@ void check_options(const CLI::App& app, const Options& o) {
     throw_usage("--transient-grid applies to --model transient only");
   if (transient && !o.contact.empty())
     throw_usage("--model transient solves its own contact from the catalogs: give --soil, not --contact");
-  if (o.speed_m_per_s && !(std::abs(*o.speed_m_per_s) <= 20.0))
-    throw_usage(fmt::format("--speed-m-per-s {}: expected a speed within +-20 m/s", *o.speed_m_per_s));
   if (transient && o.contact_options.wheel == "locked" && o.speed_m_per_s && *o.speed_m_per_s != 0.0)
     throw_usage(
         fmt::format("--wheel locked with --speed-m-per-s {}: a locked wheel cannot drive (it only "

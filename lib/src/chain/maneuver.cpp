@@ -204,6 +204,9 @@ std::unique_ptr<Maneuver> make_maneuver(const ManeuverSpec& spec, double lock_an
                                         std::istream& log, const std::string& log_name) {
   const double rate = units::deg_to_rad(spec.wheel_rate_deg_per_s);
   const double speed = spec.speed_m_per_s.value_or(0.0);
+  if (!(std::abs(speed) <= max_vehicle_speed_m_per_s))
+    throw_parameter("speed_m_per_s", fmt::format("{}: expected a tractor speed within +-{} m/s", speed,
+                                                 max_vehicle_speed_m_per_s));
   if (spec.kind == "file") {
     auto logged = std::make_unique<LoggedManeuver>(log, log_name, sample_rate_hz, speed);
     if (spec.speed_m_per_s && logged->has_speed())

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "dutycycle/core/error.hpp"
 
 namespace dutycycle {
@@ -21,6 +23,9 @@ bool ManeuverLogReader::next(ManeuverLogRow& row) {
   row.t_s = reader_.number(fields_, static_cast<std::size_t>(t_column_));
   row.wheel_angle_deg = reader_.number(fields_, static_cast<std::size_t>(angle_column_));
   row.v_m_per_s = has_speed() ? reader_.number(fields_, static_cast<std::size_t>(speed_column_)) : 0.0;
+  if (!(std::abs(row.v_m_per_s) <= max_vehicle_speed_m_per_s))
+    throw_data(fmt::format("{}: v_m_per_s = {}: expected a tractor speed within +-{} m/s", reader_.where(),
+                           row.v_m_per_s, max_vehicle_speed_m_per_s));
   if (started_ && !(row.t_s > previous_t_s_))
     throw_data(fmt::format("{}: t_s = {} does not increase (previous sample {} s): time must go forward",
                            reader_.where(), row.t_s, previous_t_s_));

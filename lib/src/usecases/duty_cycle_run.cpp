@@ -69,7 +69,26 @@ ContactReport contact_of(const DutyCycleRequest& r, const JsonDocument& tractor_
   return report;
 }
 
+/// The transient preset's hub torque (model.md §10), in place of the static contact's formula.
+constexpr const char* transient_hub_torque =
+    "M = cos(delta) * (M_sh + M_roll + M_bu) + M_lift, M_sh about the kingpin's ground point from each "
+    "wheel's "
+    "shear-displacement field (model.md section 10)";
+
 }  // namespace
+
+void DutyCycleRun::check_speed(double v_m_per_s, const std::function<std::string()>& where) const {
+  if (v_m_per_s == 0.0 || (transient_ && transient_->right.wheel == WheelFreedom::rolling)) return;
+  if (!transient_)
+    throw_parameter("model",
+                    fmt::format("{}: v_m_per_s = {}: the paper and extended presets stand the tractor "
+                                "still; the transient preset drives (model.md section 10)",
+                                where(), v_m_per_s));
+  if (transient_->right.wheel == WheelFreedom::locked)
+    throw_parameter("wheel", fmt::format("{}: v_m_per_s = {}: a locked wheel cannot drive (it only steers "
+                                         "standing, model.md section 10)",
+                                         where(), v_m_per_s));
+}
 
 DutyCycleRun::DutyCycleRun(const DutyCycleRequest& r)
     : request_(r),
@@ -84,11 +103,12 @@ DutyCycleRun::DutyCycleRun(const DutyCycleRequest& r)
   const oj& upstream = contact_.document["provenance"];
   Provenance provenance = downstream_provenance("dutycycle-gen", upstream);
   provenance.inputs.push_back({"bench", bench_.id, bench_document_.sha256});
-  provenance.parameters = {{"contact", upstream["parameters"]},
-                           {"hub_torque", contact_.document["model"]["hub_torque"]},
-                           {"maneuver", maneuver_parameters()},
-                           {"sample_rate_hz", r.stream ? oj(nullptr) : oj(r.sample_rate_hz)},
-                           {"omega_eps_deg_per_s", r.omega_eps_deg_per_s}};
+  provenance.parameters = {
+      {"contact", upstream["parameters"]},
+      {"hub_torque", transient_ ? oj(transient_hub_torque) : contact_.document["model"]["hub_torque"]},
+      {"maneuver", maneuver_parameters()},
+      {"sample_rate_hz", r.stream ? oj(nullptr) : oj(r.sample_rate_hz)},
+      {"omega_eps_deg_per_s", r.omega_eps_deg_per_s}};
   // The transient preset (model.md §10) on the extended contact; the static presets add nothing.
   if (transient_) {
     const TransientModel& m = transient_->right;
@@ -153,6 +173,12 @@ void DutyCycleRun::write_rows(Maneuver& maneuver, TextSink& out) const {
   std::optional<TransientDutyCycle> transient;
   if (transient_) transient.emplace(chain_, *transient_);
   while (maneuver.next(sample)) {
+    check_speed(sample.v_m_per_s, [&] {
+      const std::string what = request_.maneuver.kind == "file"
+                                   ? request_.log_name
+                                   : "the " + request_.maneuver.kind + " manoeuvre";
+      return fmt::format("{} at t = {} s", what, sample.t_s);
+    });
     if (transient)
       out.write(transient_duty_cycle_csv_row(
           transient->at(sample.t_s, sample.wheel_angle_rad, sample.wheel_rate_rad_per_s, sample.v_m_per_s)));
@@ -184,6 +210,7 @@ void DutyCycleRun::write_stream(std::istream& in, const std::string& source, Tex
     TransientDutyCycle transient(chain_, *transient_);
     while (log.next(row)) {
       const double V = log.has_speed() ? row.v_m_per_s : speed.value_or(0.0);
+      check_speed(V, [&] { return log.where(); });
       out.write(
           transient_duty_cycle_csv_row(transient.step(row.t_s, units::deg_to_rad(row.wheel_angle_deg), V)));
       out.flush();
@@ -192,6 +219,7 @@ void DutyCycleRun::write_stream(std::istream& in, const std::string& source, Tex
   }
   DutyCycleStream stream(chain_);
   while (log.next(row)) {
+    check_speed(row.v_m_per_s, [&] { return log.where(); });
     out.write(duty_cycle_csv_row(stream.step(row.t_s, units::deg_to_rad(row.wheel_angle_deg))));
     out.flush();
   }

@@ -9,6 +9,9 @@
 
 namespace dutycycle {
 
+/// The largest |V| a manoeuvre may drive at (72 km/h, above any tractor's road speed).
+inline constexpr double max_vehicle_speed_m_per_s = 20.0;
+
 struct ManeuverLogRow {
   double t_s = 0.0;
   double wheel_angle_deg = 0.0;

@@ -1,6 +1,7 @@
 #pragma once
 // dutycycle-gen's use case: the duty cycle of the steering cylinder for a steering manoeuvre,
 // sample by sample (model.md §0, §6, §7), from the catalogs and the contact.
+#include <functional>
 #include <istream>
 #include <memory>
 #include <optional>
@@ -69,6 +70,9 @@ class DutyCycleRun {
 
  private:
   nlohmann::ordered_json maneuver_parameters() const;
+  /// ParameterError unless the preset can drive at v (a static preset or a locked wheel stands
+  /// still); `where` names the sample.
+  void check_speed(double v_m_per_s, const std::function<std::string()>& where) const;
 
   DutyCycleRequest request_;
   std::optional<TransientWheels> transient_;
