@@ -74,6 +74,11 @@ add_test(NAME structure.format
 add_test(NAME reference.selftest
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/reference/test_reference.py"
                  --source-dir "${PROJECT_SOURCE_DIR}")
+# The transient preset through dutycycle-gen (model.md §10): a locked pivot against its own
+# integral, the K_s -> 0, large-K_s and V -> 0 limits, the speed trend.
+add_test(NAME cli.transient_chain
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_transient_chain.py"
+                 --bin-dir "$<TARGET_FILE_DIR:dutycycle-gen>" --source-dir "${PROJECT_SOURCE_DIR}")
 add_test(NAME cli.physics_columns
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_physics_columns.py"
                  --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>" --source-dir "${PROJECT_SOURCE_DIR}")

@@ -34,8 +34,15 @@ TransientDutyCycleSample TransientDutyCycle::at_rod(double t, double wheel_angle
   out.sample = chain_.at_rod(
       t, wheel_angle, rod.u_m, rod.u_dot_m_per_s, rod.clamped,
       [&](const AxleKinematicState& st, const HubRates& rates, double& M_R, double& M_L) {
-        const auto motion = axle_wheel_motions(wheels_.vehicle, V, st.gamma_R_rad, st.gamma_L_rad,
-                                               rates.gamma_dot_R, rates.gamma_dot_L);
+        // Over a sample each field turns with the hub's secant rate, so that it turns through
+        // exactly the hub's change of angle: the rate at the sample's end is not the rate over
+        // it where the manoeuvre has a kink (a hold begins, the steering reverses).
+        const double rate_R = dt > 0.0 ? (st.gamma_R_rad - previous_gamma_R_) / dt : rates.gamma_dot_R;
+        const double rate_L = dt > 0.0 ? (st.gamma_L_rad - previous_gamma_L_) / dt : rates.gamma_dot_L;
+        const auto motion =
+            axle_wheel_motions(wheels_.vehicle, V, st.gamma_R_rad, st.gamma_L_rad, rate_R, rate_L);
+        previous_gamma_R_ = st.gamma_R_rad;
+        previous_gamma_L_ = st.gamma_L_rad;
         out.right = dutycycle::step(wheels_.right, right_, motion[0], dt);
         out.left = dutycycle::step(wheels_.left, left_, motion[1], dt);
         M_R = out.right.hub_torque_Nm;

@@ -27,7 +27,8 @@ class TransientDutyCycle {
   TransientDutyCycle(const DutyCycleChain& chain, const TransientWheels& wheels);
 
   /// A sample of a manoeuvre that gives the steering wheel's rate (the analytic and the logged
-  /// manoeuvres); the fields advance over the time since the previous sample (none for the first).
+  /// manoeuvres); the fields advance over the time since the previous sample (none for the first)
+  /// at the hubs' secant rates, the sample's rates stay those of the chain.
   TransientDutyCycleSample at(double t_s, double wheel_angle_rad, double wheel_rate_rad_per_s,
                               double v_m_per_s);
   /// A co-simulation sample: the rod's rate by backward difference (as DutyCycleStream).
@@ -41,7 +42,7 @@ class TransientDutyCycle {
   const TransientWheels& wheels_;
   TransientState right_, left_;
   bool started_ = false;
-  double previous_t_s_ = 0.0, previous_u_m_ = 0.0;
+  double previous_t_s_ = 0.0, previous_u_m_ = 0.0, previous_gamma_R_ = 0.0, previous_gamma_L_ = 0.0;
 };
 
 /// duty_cycle_csv_header()'s columns followed by the transient preset's: the speed, each wheel's

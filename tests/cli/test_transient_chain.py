@@ -1,0 +1,400 @@
+#!/usr/bin/python3
+"""dutycycle-gen --model transient at the chain level, against independent evaluations.
+
+Usage: test_transient_chain.py --bin-dir DIR --source-dir SRC
+
+Runs the real executable and holds its columns to evaluations that share no code with the
+library (the Python reference of tests/reference for the contact, the linkage and the static
+terms; the pivot integral below for the shear):
+
+  pivot      A locked wheel pivoting at V = 0 about its kingpin's ground point K (model.md
+             section 10): the soil element now at p has slipped along the circle about K through
+             the angle it spent in contact, min(dpsi, alpha(p)), alpha(p) the angle back to where
+             it entered the static patch; so M_sh = int tau rho (1 - e^{-rho min(dpsi, alpha)/K_s})
+             dA over the tread area r dtheta dy, rho = |p - K|. Evaluated here by composite
+             Gauss-Legendre (its own error estimated by halving the panels) for the catalog's K_s
+             on a cohesive soil and on asphalt, both wheels, at hub-angle changes of 1 to 12 deg.
+  K_s -> 0   The same run with K_s = 1 nm: the extended locked preset's shear term at every row
+             past the first degrees, mobilised fraction 1, and the whole row (M_R, M_L, force,
+             delta p) the static reference's.
+  assembly   M_R - cos(delta) M_sh_R is the static terms (bulldozing with the direction sign,
+             the exact lift) for a locked pivot, and the force is the virtual work of M_R, M_L.
+  K_s large  At the schema's largest K_s (1 m) the law is linear in j to O(j/K_s): the pivot
+             integral's first-order term.
+  V -> 0     A rolling pivot at V tends to the standing one as V -> 0, linearly, while the hub
+             moves (standing still, the boundary cells' quadrature switches: model.md section 10).
+  speed      The plateau of a headland turn falls as the speed grows (fresh soil per degree).
+
+Prints "ok NAME" or "FAIL NAME: reason" per check and "N passed, M failed"; exits 1 if anything
+failed. About 3 s.
+"""
+import argparse
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import time
+import traceback
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "reference"))
+import kinematics  # noqa: E402
+import terramechanics  # noqa: E402
+from model import Reference  # noqa: E402
+
+RAD = math.pi / 180.0
+
+
+class Failure(Exception):
+    pass
+
+
+def run(bin_dir, args, cwd):
+    p = subprocess.run([os.path.join(bin_dir, "dutycycle-gen")] + args, cwd=cwd, capture_output=True,
+                       text=True, env={"LC_ALL": "C", "PATH": "/usr/bin:/bin"})
+    if p.returncode != 0 or p.stderr:
+        raise Failure("dutycycle-gen %s: exit %d, %s" % (" ".join(args), p.returncode, p.stderr.strip()))
+    lines = [l for l in p.stdout.splitlines() if not l.startswith("#")]
+    header = lines[0].split(",")
+    return [dict(zip(header, l.split(","))) for l in lines[1:]]
+
+
+def soil_with_ks(source_dir, soil, ks, tmp):
+    """A copy of a shipped soil with K_s replaced (the text edit keeps every other byte)."""
+    path = os.path.join(source_dir, "soils", soil + ".json")
+    text = open(path, encoding="utf-8").read()
+    key = '"shear_deformation_modulus_m": '
+    start = text.index(key) + len(key)
+    end = text.index(",", start)
+    out = os.path.join(tmp, "%s-ks-%g.json" % (soil, ks))
+    with open(out, "w", encoding="utf-8") as f:
+        f.write(text[:start] + repr(ks) + text[end:])
+    return out
+
+
+def catalog_ks(source_dir, soil):
+    import json
+    return json.load(open(os.path.join(source_dir, "soils", soil + ".json")))["shear_deformation_modulus_m"]
+
+
+# --- the pivot integral ----------------------------------------------------------------------
+
+def gauss_legendre(n):
+    """Nodes and weights on [-1, 1] (Newton on P_n, to machine precision)."""
+    nodes = []
+    for i in range(1, n + 1):
+        x = math.cos(math.pi * (i - 0.25) / (n + 0.5))
+        for _ in range(100):
+            p0, p1 = 1.0, x
+            for k in range(2, n + 1):
+                p0, p1 = p1, ((2 * k - 1) * x * p1 - (k - 1) * p0) / k
+            dp = n * (x * p1 - p0) / (x * x - 1)
+            dx = p1 / dp
+            x -= dx
+            if abs(dx) < 1e-16:
+                break
+        nodes.append((x, 2 / ((1 - x * x) * dp * dp)))
+    return nodes
+
+
+GL6 = gauss_legendre(6)
+
+
+def composite(a, b, panels):
+    h = (b - a) / panels
+    return [(a + h * (i + 0.5) + h / 2 * x, h / 2 * w) for i in range(panels) for x, w in GL6]
+
+
+def shear_limit(soil, k):
+    """model.md section 6's tau(theta) on the static patch: min(mu sigma, c + sigma tan phi)."""
+    cos_ts = math.cos(k.theta_s)
+
+    def tau(t):
+        s = k.C * max(math.cos(t) - cos_ts, 0.0) ** k.n
+        return soil.mu * s if soil.rigid else min(soil.mu * s, soil.c + s * math.tan(soil.phi))
+    kinks = []
+    if not soil.rigid and soil.mu > math.tan(soil.phi):
+        star = soil.c / (soil.mu - math.tan(soil.phi))
+        if k.peak > star:  # sigma(theta*) = sigma*: cos theta* = cos theta_s + (sigma*/C)^(1/n)
+            kinks.append(math.acos(cos_ts + (star / k.C) ** (1 / k.n)))
+    return tau, kinks
+
+
+def entry_angle(x, y, X, B, Ky):
+    """The angle back along the circle about K = (0, Ky) to where the soil now at (x, y) entered
+    the rectangle |x| <= X, |y| <= B (the first crossing of a side's line: the region is convex)."""
+    vx, vy = x, y - Ky
+    rho = math.hypot(vx, vy)
+    phi0 = math.atan2(vy, vx)
+    best = math.inf
+    candidates = []
+    for c in (X / rho, -X / rho):
+        if abs(c) <= 1:
+            a = math.acos(c)
+            candidates += [a, -a]
+    for s in ((B - Ky) / rho, (-B - Ky) / rho):
+        if abs(s) <= 1:
+            a = math.asin(s)
+            candidates += [a, math.pi - a]
+    for phi in candidates:
+        alpha = (phi - phi0) % (2 * math.pi)
+        if 1e-12 < alpha < best:
+            best = alpha
+    return best
+
+
+def pivot_shear(soil, tractor, k, side, dpsi, ks, panels):
+    """M_sh of a locked pivot through dpsi at V = 0 (see the module's docstring)."""
+    tau, kinks = shear_limit(soil, k)
+    r, B, X, Ky = tractor.r, tractor.b / 2, tractor.r * math.sin(k.theta_s), -side * k.d
+    edges = sorted({-k.theta_s, k.theta_s, *kinks, *[-t for t in kinks]})
+    thetas = [q for a, b in zip(edges, edges[1:]) for q in composite(a, b, panels)]
+    ys = composite(-B, B, panels)
+    total = 0.0
+    for t, wt in thetas:
+        x, tt = r * math.sin(t), tau(t) * r * wt
+        for y, wy in ys:
+            rho = math.hypot(x, y - Ky)
+            slip = rho * min(abs(dpsi), entry_angle(x, y, X, B, Ky))
+            g = 1.0 - math.exp(-slip / ks) if ks > 0 else 1.0
+            total += tt * wy * rho * g
+    return math.copysign(total, dpsi)
+
+
+# --- the checks ------------------------------------------------------------------------------
+
+class Checks:
+    def __init__(self, bin_dir, source_dir, tmp):
+        self.bin, self.src, self.tmp = bin_dir, source_dir, tmp
+        self.ref = Reference(source_dir)
+
+    def pivot_rows(self, soil_path, extra=()):
+        return run(self.bin, ["--soil", soil_path, "--model", "transient", "--wheel", "locked",
+                              "--sample-rate-hz", "200", *extra], self.tmp)
+
+    def check_pivot(self, soil):
+        """Catalog K_s: the chain's M_sh against the pivot integral."""
+        ks = catalog_ks(self.src, soil)
+        rows = self.pivot_rows(soil)
+        s, t = self.ref.soil(soil), self.ref.tractor("t4-75-4rm")
+        k, _ = self.ref.contact(soil, "t4-75-4rm", preset="extended", wheel="locked")
+        g0 = {side: float(rows[0]["gamma_%s_deg" % side]) for side in "RL"}
+        misses, compared, worst = [], 0, 0.0
+        for target in (1.0, 3.0, 6.0, 12.0):
+            row = min(rows, key=lambda rw: abs(float(rw["gamma_R_deg"]) - g0["R"] - target))
+            for side, sign in (("R", 1), ("L", -1)):
+                dpsi = (float(row["gamma_%s_deg" % side]) - g0[side]) * RAD
+                coarse = pivot_shear(s, t, k, sign, dpsi, ks, 12)
+                fine = pivot_shear(s, t, k, sign, dpsi, ks, 24)
+                # The evaluation's own error: the kink of min(dpsi, alpha) cuts the panels, so
+                # composite Gauss converges at second order; the halving's change bounds it.
+                if abs(fine - coarse) > 2e-4 * abs(fine):
+                    raise Failure("the pivot integral is not converged: %g against %g" % (coarse, fine))
+                got = float(row["M_sh_%s_Nm" % side])
+                # 0.5 %: model.md section 10's closed-form check of a square patch finds 0.1-0.5 %
+                # at 1-10 deg on the default grid (the layers of fresh soil entering along the
+                # faces, thinner than a cell, set a floor that does not shrink with the grid);
+                # + 0.02 N m for the hub angle's 6 printed decimals (dM/dpsi dpsi).
+                tol = 5e-3 * abs(fine) + 0.02
+                compared += 1
+                worst = max(worst, abs(got - fine) / abs(fine))
+                if not abs(got - fine) <= tol:
+                    misses.append("%s at %.3f deg: %s, integral %.6f (|diff| %.3g > %.3g)"
+                                  % (side, dpsi / RAD, row["M_sh_%s_Nm" % side], fine, abs(got - fine), tol))
+        if misses:
+            raise Failure("%d of %d off: %s" % (len(misses), compared, "; ".join(misses)))
+        return "largest deviation %.2g relative" % worst
+
+    def check_ks_to_zero(self, soil):
+        """K_s = 1 nm: extended locked's shear and whole row; every cell fully mobilised."""
+        rows = self.pivot_rows(soil_with_ks(self.src, soil, 1e-9, self.tmp))
+        case = self.ref.duty_case(soil, "t4-75-4rm", preset="extended", wheel="locked")
+        k, t = case.contact, case.torques
+        g0 = float(rows[0]["gamma_R_deg"])
+        misses, compared, worst = [], 0, 0.0
+        for row in rows:
+            # Past the first degrees: before that the fresh soil entering the faces in thin
+            # layers is not yet a small share (model.md section 10: "once past a few degrees").
+            # At rest (u_dot = 0) the static preset's regularised sign gives no shear, while the
+            # transient field holds its stress: the presets differ there by design.
+            if abs(float(row["gamma_R_deg"]) - g0) < 3.0 or float(row["u_dot_m_per_s"]) == 0.0:
+                continue
+            u, u_dot = float(row["u_m"]), float(row["u_dot_m_per_s"])
+            st = case.axle.state(u)
+            for side in "RL":
+                compared += 1
+                got = float(row["M_sh_%s_Nm" % side])
+                # 0.1 %: the default grid's lever quadrature against the exact shear term
+                # (model.md section 10: 0.02-0.1 %, order 2).
+                worst = max(worst, abs(got - t.shear) / t.shear)
+                if not abs(got - t.shear) <= 1e-3 * t.shear:
+                    misses.append("M_sh_%s at t=%s: %s, extended locked %.6f" % (side, row["t_s"], got, t.shear))
+                mob = float(row["mobilised_%s" % side])
+                # 1e-8: every cell that has slipped is saturated (K_s = 1e-9 m against slips of
+                # at least (d - b/2)*3 deg ~ 5 mm), but the fresh layer entering along a face
+                # carries j from 0 over a width ~K_s: a share ~K_s/L of the patch.
+                if not abs(mob - 1.0) <= 1e-8:
+                    misses.append("mobilised_%s at t=%s: %s, expected 1" % (side, row["t_s"], row["mobilised_%s" % side]))
+            gd = {side: getattr(st, "dg%s_du" % side) * u_dot / RAD for side in "RL"}
+            M = {}
+            for side in "RL":
+                gamma = getattr(st, "gamma_%s" % side)
+                M[side], scale = terramechanics.hub_torque(t, k, "extended", gamma, gd[side], case.omega_eps)
+                compared += 1
+                got = float(row["M_%s_Nm" % side])
+                # The shear's 0.1 % (above) times cos(delta), + 1e-6 printed.
+                if not abs(got - M[side]) <= 1e-3 * t.shear + 1e-6:
+                    misses.append("M_%s at t=%s: %s, static reference %.6f" % (side, row["t_s"], got, M[side]))
+            F = kinematics.actuator_force(st, M["R"], M["L"])
+            compared += 1
+            sF = 1e-3 * t.shear * (abs(st.dgR_du) + abs(st.dgL_du))
+            if not abs(float(row["force_N"]) - F) <= sF + 1e-6:
+                misses.append("force_N at t=%s: %s, static reference %.6f" % (row["t_s"], row["force_N"], F))
+        if compared < 100:
+            raise Failure("only %d comparisons" % compared)
+        if misses:
+            raise Failure("%d of %d off: %s" % (len(misses), compared, "; ".join(misses[:6])))
+        return "shear within %.2g relative of extended locked's" % worst
+
+    def check_assembly(self, soil):
+        """Catalog K_s, locked pivot: M_R = cos(delta) M_sh_R + the static non-shear terms."""
+        rows = self.pivot_rows(soil)
+        case = self.ref.duty_case(soil, "t4-75-4rm", preset="extended", wheel="locked")
+        k, t = case.contact, case.torques
+        no_shear = terramechanics.Torques(shear=0.0, bulldozing=t.bulldozing, rolling=t.rolling,
+                                          rolling_resistance=t.rolling_resistance,
+                                          lift_amplitude=t.lift_amplitude, lift_law=t.lift_law)
+        misses, compared = [], 0
+        for row in rows[1:]:
+            # A sample at rest reports u_dot = 0, but its field advanced over the sample at the
+            # hubs' secant rate (model.md section 10), which also signs the bulldozing.
+            if float(row["u_dot_m_per_s"]) == 0.0:
+                continue
+            st = case.axle.state(float(row["u_m"]))
+            u_dot = float(row["u_dot_m_per_s"])
+            M = {}
+            for side in "RL":
+                gamma = getattr(st, "gamma_%s" % side)
+                gd = getattr(st, "dg%s_du" % side) * u_dot / RAD
+                rest, scale = terramechanics.hub_torque(no_shear, k, "extended", gamma, gd, case.omega_eps)
+                M[side] = float(row["M_%s_Nm" % side])
+                expected = math.cos(k.delta) * float(row["M_sh_%s_Nm" % side]) + rest
+                compared += 1
+                # 1e-10 of the terms (the reference's contact accuracy) + the half units of the
+                # printed M and M_sh (0.5e-6 each) and the rounding of the printed u_dot.
+                if not abs(M[side] - expected) <= 1e-10 * scale + 2e-6:
+                    misses.append("M_%s at t=%s: %s, cos(delta) M_sh + static %.6f" % (side, row["t_s"], M[side], expected))
+            F = kinematics.actuator_force(st, M["R"], M["L"])
+            compared += 1
+            # The printed M's half units through dgamma/du, the force's own, and the printed u's
+            # half unit (5e-10 m) through d2gamma/du2 (central differences of the reference).
+            h = 1e-6
+            up, down = case.axle.state(st.u + h), case.axle.state(st.u - h)
+            d2R, d2L = (up.dgR_du - down.dgR_du) / (2 * h), (up.dgL_du - down.dgL_du) / (2 * h)
+            tol_F = (0.5e-6 * (abs(st.dgR_du) + abs(st.dgL_du)) + 0.5e-6
+                     + 5e-10 * (abs(M["R"] * d2R) + abs(M["L"] * d2L)))
+            if not abs(float(row["force_N"]) - F) <= tol_F:
+                misses.append("force_N at t=%s: %s, virtual work %.6f" % (row["t_s"], row["force_N"], F))
+        if misses:
+            raise Failure("%d of %d off: %s" % (len(misses), compared, "; ".join(misses[:6])))
+
+    def check_large_ks(self, soil):
+        """K_s = 1 m: M_sh = (first-order pivot integral) * (1 + O(j/K_s))."""
+        rows = self.pivot_rows(soil_with_ks(self.src, soil, 1.0, self.tmp))
+        s, t = self.ref.soil(soil), self.ref.tractor("t4-75-4rm")
+        k, _ = self.ref.contact(soil, "t4-75-4rm", preset="extended", wheel="locked")
+        g0 = float(rows[0]["gamma_R_deg"])
+        for target in (2.0, 5.0):
+            row = min(rows, key=lambda rw: abs(float(rw["gamma_R_deg"]) - g0 - target))
+            dpsi = (float(row["gamma_R_deg"]) - g0) * RAD
+            full = pivot_shear(s, t, k, 1, dpsi, 1.0, 12)
+            # The linear law, g = rho*min(dpsi, alpha)/K_s: the exponential's first term.
+            linear = pivot_shear(s, t, k, 1, dpsi, 1e12, 12) * 1e12
+            got = float(row["M_sh_R_Nm"])
+            j_max = dpsi * (k.d + t.b / 2)
+            # The evaluation itself: 1 - e^{-q} lies between q - q^2/2 and q.
+            if not (linear > full and linear - full <= j_max / 2 * linear):
+                raise Failure("the evaluation: linear %g against full %g" % (linear, full))
+            # The chain against the linear law: the grid's 0.5 % (as the pivot check) plus the
+            # second-order term, at most j_max/(2 K_s) of it.
+            if not abs(got - linear) <= (5e-3 + j_max / 2) * linear:
+                raise Failure("M_sh_R at %.2f deg: %s, linear law %.6f (tolerance %.3g relative)"
+                              % (dpsi / RAD, got, linear, 5e-3 + j_max / 2))
+
+    def check_speed_to_zero(self):
+        """Rolling pivot while steering: max |M(V) - M(0)| shrinks linearly with V."""
+        def torques(v):
+            rows = run(self.bin, ["--soil", "fertile-loam", "--model", "transient", "--maneuver", "ramp-hold",
+                                  "--target-deg", "360", "--hold-s", "0", "--sample-rate-hz", "200",
+                                  "--speed-m-per-s", repr(v)], self.tmp)
+            return [(float(r["M_R_Nm"]), float(r["M_L_Nm"])) for r in rows if float(r["u_dot_m_per_s"]) != 0]
+        base = torques(0.0)
+        diffs = []
+        # Speeds well below omega_eps * d (0.5 deg/s x 0.28 m = 2.4 mm/s), the scale of the
+        # regularised rolling-resistance sign: beyond it M(V) is not linear.
+        for v in (1e-5, 1e-4):
+            m = torques(v)
+            diffs.append(max(max(abs(a[0] - b[0]), abs(a[1] - b[1])) for a, b in zip(m, base)))
+        scale = max(max(abs(a), abs(b)) for a, b in base)
+        # Linear in V: a tenth of the speed, a tenth of the change (within 30 %: the printed
+        # 1e-6 N m and the second-order term), and small at 0.1 mm/s.
+        ratio = diffs[1] / diffs[0]
+        note = "max |M(V) - M(0)| %.3g and %.3g N m at 1e-5 and 1e-4 m/s" % tuple(diffs)
+        if not (7 < ratio < 13 and diffs[1] < 1e-3 * scale):
+            raise Failure("max |M(V) - M(0)| = %.4g at 0.01 mm/s, %.4g at 0.1 mm/s (ratio %.3g, scale %.4g N m)"
+                          % (diffs[0], diffs[1], ratio, scale))
+        return note
+
+    def check_speed_trend(self):
+        """Headland turns: the torque at the end of the ramp falls as the speed grows."""
+        ends = []
+        for v in (0.0, 0.5, 1.0, 2.0, 3.0):
+            rows = run(self.bin, ["--soil", "fertile-loam", "--model", "transient", "--maneuver", "headland",
+                                  "--hold-s", "0.5", "--sample-rate-hz", "200", "--speed-m-per-s", repr(v)],
+                       self.tmp)
+            at_lock = [r for r in rows if float(r["u_dot_m_per_s"]) > 0][-1]
+            ends.append(float(at_lock["M_sh_R_Nm"]) + float(at_lock["M_sh_L_Nm"]))
+        if not all(a > b for a, b in zip(ends, ends[1:])):
+            raise Failure("shear at the lock, 0-3 m/s: %s does not fall" % ends)
+        return "M_sh_R + M_sh_L at the lock, 0/0.5/1/2/3 m/s: " + ", ".join("%.1f" % e for e in ends)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--bin-dir", required=True)
+    parser.add_argument("--source-dir", required=True)
+    args = parser.parse_args()
+    start = time.time()
+    passed = failed = 0
+    with tempfile.TemporaryDirectory() as tmp:
+        c = Checks(os.path.abspath(args.bin_dir), os.path.abspath(args.source_dir), tmp)
+        checks = [
+            ("pivot: fertile loam, catalog K_s, against the pivot integral", lambda: c.check_pivot("fertile-loam")),
+            ("pivot: asphalt, catalog K_s, against the pivot integral", lambda: c.check_pivot("asphalt")),
+            ("K_s -> 0: fertile loam, extended locked's shear and rows", lambda: c.check_ks_to_zero("fertile-loam")),
+            ("K_s -> 0: asphalt, extended locked's shear and rows", lambda: c.check_ks_to_zero("asphalt")),
+            ("assembly: moist heavy clay, M = cos(delta) M_sh + static terms", lambda: c.check_assembly("moist-heavy-clay")),
+            ("K_s = 1 m: standard sandy loam, the linear law to O(j/K_s)", lambda: c.check_large_ks("standard-sandy-loam")),
+            ("V -> 0: a rolling pivot tends to the standing one, linearly", c.check_speed_to_zero),
+            ("speed: the headland's shear at the lock falls from 0 to 3 m/s", c.check_speed_trend),
+        ]
+        for name, check in checks:
+            try:
+                note = check()
+                print("ok", name + (" (%s)" % note if note else ""))
+                passed += 1
+            except Failure as e:
+                print("FAIL %s: %s" % (name, e))
+                failed += 1
+            except Exception:
+                print("FAIL %s: %s" % (name, traceback.format_exc()))
+                failed += 1
+    print("# %.1f s" % (time.time() - start))
+    print("%d passed, %d failed" % (passed, failed))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
