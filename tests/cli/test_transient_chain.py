@@ -24,6 +24,7 @@ terms; the pivot integral below for the shear):
   V -> 0     A rolling pivot at V tends to the standing one as V -> 0, linearly, while the hub
              moves (standing still, the boundary cells' quadrature switches: model.md section 10).
   speed      The plateau of a headland turn falls as the speed grows (fresh soil per degree).
+  lut-export The table of a rolling lock-to-lock is its two sweeps, branch by branch.
 
 Prints "ok NAME" or "FAIL NAME: reason" per check and "N passed, M failed"; exits 1 if anything
 failed. About 3 s.
@@ -360,6 +361,56 @@ class Checks:
             raise Failure("shear at the lock, 0-3 m/s: %s does not fall" % ends)
         return "M_sh_R + M_sh_L at the lock, 0/0.5/1/2/3 m/s: " + ", ".join("%.1f" % e for e in ends)
 
+    def check_lut_export(self):
+        """lut-export on a rolling lock-to-lock: each branch's table is the duty cycle's sweep."""
+        dc = os.path.join(self.tmp, "l2l.csv")
+        p = subprocess.run([os.path.join(self.bin, "dutycycle-gen"), "--soil", "fertile-loam", "--model",
+                            "transient", "--maneuver", "lock-to-lock", "--return", "--speed-m-per-s", "2",
+                            "--sample-rate-hz", "200", "-o", dc], capture_output=True, text=True,
+                           env={"LC_ALL": "C"})
+        if p.returncode != 0:
+            raise Failure("dutycycle-gen: %s" % p.stderr.strip())
+        table = os.path.join(self.tmp, "l2l.tsv")
+        p = subprocess.run([os.path.join(self.bin, "lut-export"), "-o", table], stdin=open(dc), capture_output=True,
+                           text=True, env={"LC_ALL": "C"})
+        if p.returncode != 0:
+            raise Failure("lut-export: exit %d, %s" % (p.returncode, p.stderr.strip()))
+        import json
+        sidecar = json.load(open(table + ".json"))
+        maneuver = sidecar["provenance"]["parameters"]["duty_cycle"]["maneuver"]
+        if maneuver.get("speed_m_per_s") != 2.0 or "transient" not in sidecar["provenance"]["parameters"]["duty_cycle"]:
+            raise Failure("the sidecar does not carry the speed and the transient preset: %s" % maneuver)
+        rows = [l.split(",") for l in open(dc) if not l.startswith("#")]
+        header, rows = rows[0], rows[1:]
+        iu, iud, iF = header.index("u_m"), header.index("u_dot_m_per_s"), header.index("force_N")
+        branches = {+1: [], -1: []}
+        for r in rows:
+            if float(r[iud]) != 0:
+                branches[1 if float(r[iud]) > 0 else -1].append((float(r[iu]) * 1e3, float(r[iF])))
+        for b in branches.values():
+            b.sort()
+        lines = [l.rstrip("\n").split("\t") for l in open(table)]
+        names, points = lines[0], lines[1:]
+        compared = 0
+        for pt in points:
+            u = float(pt[0])
+            for sign, column in ((1, "force_pos_N"), (-1, "force_neg_N")):
+                b = branches[sign]
+                if not b[0][0] <= u <= b[-1][0]:
+                    continue
+                i = next(k for k in range(1, len(b)) if b[k][0] >= u)
+                (u0, f0), (u1, f1) = b[i - 1], b[i]
+                force = sign * (f0 + (f1 - f0) * (u - u0) / (u1 - u0) if u1 > u0 else f0)
+                compared += 1
+                # The table's 3 printed decimals and the duty cycle's printed u (1e-6 mm) through
+                # dF/du, at most ~1e3 N/mm here.
+                if not abs(float(pt[names.index(column)]) - max(0.0, force)) <= 5e-4 + 1e-3:
+                    raise Failure("%s at u = %s mm: %s, the duty cycle's branch %.4f"
+                                  % (column, pt[0], pt[names.index(column)], force))
+        if compared < len(points):
+            raise Failure("only %d of %d table points compared" % (compared, 2 * len(points)))
+        return "%d points, max grid error %.3g N" % (len(points), sidecar["grid"]["max_error_N"])
+
 
 def main():
     parser = argparse.ArgumentParser()
@@ -379,6 +430,7 @@ def main():
             ("K_s = 1 m: standard sandy loam, the linear law to O(j/K_s)", lambda: c.check_large_ks("standard-sandy-loam")),
             ("V -> 0: a rolling pivot tends to the standing one, linearly", c.check_speed_to_zero),
             ("speed: the headland's shear at the lock falls from 0 to 3 m/s", c.check_speed_trend),
+            ("lut-export: a lock-to-lock at 2 m/s, each branch's table is the sweep", c.check_lut_export),
         ]
         for name, check in checks:
             try:
