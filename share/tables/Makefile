@@ -1,6 +1,7 @@
 # Every table of the catalogs: for each tractor x soil x preset, the duty cycle (lock to lock and
 # back at 1 kHz), its look-up table as tsv (+ provenance sidecar) and tdms, and the table's plot;
-# plus the paper's Fig. 5.1 and Fig. 5.2, and the flexible tyre across the inflation pressure.
+# plus the paper's Fig. 5.1 and Fig. 5.2, the flexible tyre across the inflation pressure, and the
+# transient contact's steering while driving.
 #
 #   make -C share/tables -j2                      # with the tools of build/apps
 #   make -C share/tables BIN=/usr/local/bin       # with installed tools
@@ -33,7 +34,7 @@ CASES := $(foreach t,$(TRACTORS),$(foreach s,$(SOILS),$(foreach p,$(PRESETS),$(t
 
 all: tables figures
 tables: $(foreach c,$(CASES),$(OUT)/$(c).tsv $(OUT)/$(c).tdms $(OUT)/$(c).svg)
-figures: $(OUT)/fig5.1.svg $(OUT)/fig5.2.svg $(OUT)/inflation.svg
+figures: $(OUT)/fig5.1.svg $(OUT)/fig5.2.svg $(OUT)/inflation.svg $(OUT)/transient.svg
 
 $(OUT):
 	mkdir -p $@
@@ -85,6 +86,26 @@ endef
 $(foreach t,$(TRACTORS),$(foreach s,$(SOILS),$(foreach p,$(PRESETS),$(eval $(call INFLATION,$(t),$(s),$(p))))))
 $(OUT)/inflation.svg: $(foreach c,$(CASES),$(OUT)/inflation_$(c).csv) $(PLOTS)/inflation.gp
 	$(GNUPLOT) -e "dir='$(OUT)'; output='$@.tmp'" $(PLOTS)/inflation.gp
+	mv $@.tmp $@
+
+# Steering while driving (share/doc/model.md section 10): the T4.75.4RM's headland turn (steer
+# from straight ahead to the right stop at 180 deg/s of steering wheel, straight back) on each
+# soil at each speed, transient preset, and at rest with the extended preset for comparison; 100 Hz
+# resolves the hub angle to 0.08 deg. One figure: torque against hub angle standing (a pivot),
+# and the torque at the end of the steer-in against the speed.
+TRANSIENT_SPEEDS := 0 0.25 0.5 1 1.5 2 2.5 3
+TRANSIENT_TRACTOR := $(CATALOG)/tractors/t4-75-4rm.json
+TRANSIENT_RUN = --tractor $(TRANSIENT_TRACTOR) --bench $(BENCH) --maneuver headland --hold-s 0 --sample-rate-hz 100
+define TRANSIENT
+$(OUT)/transient_$(1)_$(2).dc.csv: $(TRANSIENT_TRACTOR) $(CATALOG)/soils/$(1).json $(BENCH) $(DUTYCYCLE_GEN) | $(OUT)
+	$(DUTYCYCLE_GEN) --soil $(CATALOG)/soils/$(1).json $(TRANSIENT_RUN) --model transient --speed-m-per-s $(2) -o $$@
+endef
+$(foreach s,$(SOILS),$(foreach v,$(TRANSIENT_SPEEDS),$(eval $(call TRANSIENT,$(s),$(v)))))
+$(OUT)/transient_%_extended.dc.csv: $(TRANSIENT_TRACTOR) $(CATALOG)/soils/%.json $(BENCH) $(DUTYCYCLE_GEN) | $(OUT)
+	$(DUTYCYCLE_GEN) --soil $(CATALOG)/soils/$*.json $(TRANSIENT_RUN) --model extended -o $@
+TRANSIENT_DATA := $(foreach s,$(SOILS),$(OUT)/transient_$(s)_extended.dc.csv $(foreach v,$(TRANSIENT_SPEEDS),$(OUT)/transient_$(s)_$(v).dc.csv))
+$(OUT)/transient.svg: $(TRANSIENT_DATA) $(PLOTS)/transient.gp
+	$(GNUPLOT) -e "dir='$(OUT)'; speeds='$(TRANSIENT_SPEEDS)'; output='$@.tmp'" $(PLOTS)/transient.gp
 	mv $@.tmp $@
 
 clean:

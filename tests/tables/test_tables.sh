@@ -23,11 +23,14 @@ n_tsv=$(ls "$work/a"/*.tsv 2>/dev/null | wc -l)
 n_tdms=$(ls "$work/a"/*.tdms 2>/dev/null | wc -l)
 n_svg=$(ls "$work/a"/*.svg 2>/dev/null | wc -l)
 n_sweep=$(ls "$work/a"/inflation_*.csv 2>/dev/null | wc -l)
-# 2 tractors x 4 soils x 2 presets = 16 tables, each as tsv, tdms and svg, plus three figures
-# (Fig. 5.1, Fig. 5.2 and the inflation-pressure figure from 16 sweeps).
-[ "$n_tsv" -eq 16 ] && [ "$n_tdms" -eq 16 ] && [ "$n_svg" -eq 19 ] && [ "$n_sweep" -eq 16 ] &&
-  ok "16 tables (tsv, tdms, svg), 16 inflation sweeps and 3 figures" \
-  || fail "expected 16 tsv, 16 tdms, 19 svg, 16 sweeps; found $n_tsv, $n_tdms, $n_svg, $n_sweep"
+n_transient=$(ls "$work/a"/transient_*.dc.csv 2>/dev/null | wc -l)
+# 2 tractors x 4 soils x 2 presets = 16 tables, each as tsv, tdms and svg, plus four figures
+# (Fig. 5.1, Fig. 5.2, the inflation-pressure figure from 16 sweeps, the transient figure from
+# 4 soils x (8 speeds + the extended preset) = 36 headland runs).
+[ "$n_tsv" -eq 16 ] && [ "$n_tdms" -eq 16 ] && [ "$n_svg" -eq 20 ] && [ "$n_sweep" -eq 16 ] &&
+  [ "$n_transient" -eq 36 ] &&
+  ok "16 tables (tsv, tdms, svg), 16 inflation sweeps, 36 headland runs and 4 figures" \
+  || fail "expected 16 tsv, 16 tdms, 20 svg, 16 sweeps, 36 runs; found $n_tsv, $n_tdms, $n_svg, $n_sweep, $n_transient"
 if run_make "$work/b" -j1 > "$work/make-b.log" 2>&1 && diff -r "$work/a" "$work/b" > "$work/diff.txt"; then
   ok "a second run from clean (at -j1) gives identical bytes"
 else
@@ -67,6 +70,13 @@ expected() {
     for f in "$@"; do echo "$f"; done
   } | sort
 }
+# The transient figure's headland runs (T4.75.4RM) on the soils matching a pattern.
+transient_runs() {
+  for s in $soils; do
+    case "$s" in $1) ;; *) continue ;; esac
+    for v in 0 0.25 0.5 1 1.5 2 2.5 3 extended; do echo "transient_${s}_${v}.dc.csv"; done
+  done
+}
 check_touch() {  # name file expected-list
   local got
   got=$(remade_after_touching "$2")
@@ -78,19 +88,22 @@ check_touch() {  # name file expected-list
 }
 all_kinds="dc.csv tsv tdms svg"
 # A soil: its 4 duty cycles (2 tractors x 2 presets) with their tables and plots, its 4
-# inflation sweeps, Fig. 5.2 and the inflation figure (which show every soil); Fig. 5.1 is the
+# inflation sweeps, its 9 headland runs, Fig. 5.2, the inflation and the transient figures (which
+# show every soil); Fig. 5.1 is the
 # T4.75.4RM on fertile loam and stays.
 check_touch "a soil (standard-sandy-loam)" "$work/catalog/soils/standard-sandy-loam.json" \
-  "$(expected '*' standard-sandy-loam "$all_kinds sweep" fig5.2.svg inflation.svg)"
-# A tractor: its 8 cases and sweeps, and all three figures (Fig. 5.1's multibody run reads the
+  "$(expected '*' standard-sandy-loam "$all_kinds sweep" fig5.2.svg inflation.svg transient.svg \
+     $(transient_runs standard-sandy-loam))"
+# A tractor: its 8 cases and sweeps, and all the figures (Fig. 5.1's multibody run reads the
 # T4.75.4RM itself).
 check_touch "a tractor (t4-75-4rm)" "$work/catalog/tractors/t4-75-4rm.json" \
-  "$(expected t4-75-4rm '*' "$all_kinds sweep" fig5.1.multibody.csv fig5.1.svg fig5.2.svg inflation.svg)"
+  "$(expected t4-75-4rm '*' "$all_kinds sweep" fig5.1.multibody.csv fig5.1.svg fig5.2.svg inflation.svg \
+     transient.svg $(transient_runs '*'))"
 check_touch "the other tractor (t6-180)" "$work/catalog/tractors/t6-180.json" \
   "$(expected t6-180 '*' "$all_kinds sweep" fig5.2.svg inflation.svg)"
 # The bench: every duty cycle and table reads it, so all of those; the sweeps do not.
 check_touch "the bench" "$work/catalog/share/bench/paper-platform.json" \
-  "$(expected '*' '*' "$all_kinds" fig5.1.multibody.csv fig5.1.svg fig5.2.svg)"
+  "$(expected '*' '*' "$all_kinds" fig5.1.multibody.csv fig5.1.svg fig5.2.svg transient.svg $(transient_runs '*'))"
 # Tools: lut-export makes every table (and so every plot) but no duty cycle, sweep or figure;
 # axle-kin only Fig. 5.1's multibody curve; soil-sinkage the sweeps and their figure.
 check_touch "lut-export" "$work/bin/lut-export" "$(expected '*' '*' "tsv tdms svg")"
