@@ -62,7 +62,7 @@ void add_options(CLI::App& app, Options& o) {
       ->capture_default_str();
   app.add_option("--bench", r.bench, "Bench catalog (steering unit, cylinders, pressure limit)")
       ->capture_default_str();
-  add_contact_options(app, o.contact_options);
+  add_contact_options(app, o.contact_options, true);
   add_number_option(app, "--omega-eps-deg-per-s", r.omega_eps_deg_per_s,
                     "Hub rate that regularises the direction sign tanh(gamma_dot/omega_eps), deg/s");
 }
@@ -79,6 +79,7 @@ DutyCycleRequest request_of(const CLI::App& app, Options& o) {
   if (!(r.omega_eps_deg_per_s > 0))
     throw_usage(fmt::format("--omega-eps-deg-per-s {}: expected a positive value", r.omega_eps_deg_per_s));
   r.contact_options = contact_case_options(o.contact_options);
+  if (o.contact_options.model == "transient") r.transient = TransientRequest{};  // the step's V drives it
   if (!o.contact.empty())
     r.contact = ContactDocumentText{read_file_bytes(o.contact), o.contact};
   else if (r.soil.empty())

@@ -12,7 +12,9 @@
  * Real time: dc_rt_create reads files and allocates; call it before the timed loop.
  * dc_rt_step allocates nothing, takes no lock, performs no I/O and lets no exception out; its
  * time does not depend on the values (no iteration in the step for the paper and extended
- * presets). The same sequence of calls gives the same bits.
+ * presets; the transient preset solves each free wheel's rolling speed and sub-steps where the
+ * soil would cross more than one cell, so its time grows with the speed: about 20 us per wheel
+ * per sample on the default grid). The same sequence of calls gives the same bits.
  *
  * Threads: handles are independent. Calls on different handles may run concurrently from any
  * threads (LabVIEW: "run in any thread"); calls on one handle must not overlap. The last-error
@@ -71,7 +73,9 @@ typedef struct dc_rt dc_rt; /* opaque */
  * an unwired string as ""). Ids are looked up in
  * $DUTYCYCLE_DATA_DIR, else in <prefix>/share/dutycycle next to the installed library.
  * options_json: NULL, "", or a JSON object with any of
- *   "model": "paper" (default) | "extended"        "wheel": "rolling" (default) | "locked" (extended)
+ *   "model": "paper" (default) | "extended" | "transient" (steering while driving: the shear builds
+ *   up on a rolling contact, share/doc/model.md section 10; needs the soil)
+ *   "wheel": "rolling" (default) | "locked" (extended, transient)
  *   "wheel_load_N": N, or "wheel_load_fraction": share of the front-axle load (default 1.0 paper, 0.5
  * extended) "sinkage_m": a forced static sinkage           "omega_eps_deg_per_s": direction-sign
  * regularisation (0.5) "sample_rate_hz": the DAQ's nominal scan rate (accepted; rates come from t_s)
@@ -87,7 +91,9 @@ DC_RT_API int dc_rt_create(const char* soil, const char* tractor, const char* be
  * Advances by one sample. t_s: the sample's time in s (must increase; |t_s| <= 1e10).
  * input: per input_kind, the steering-wheel angle in deg (|angle| <= 36000; beyond the lock the
  * rod rests on the stop, DC_RT_STATUS_END_STOP) or the rod position in m (within the end stops).
- * v_m_per_s: the vehicle's speed (|v| <= 50); the paper and extended presets do not use it.
+ * v_m_per_s: the vehicle's speed (|v| <= 50, signed); the paper and extended presets do not use
+ * it; the transient preset drives at it (a locked wheel with v != 0 is an input error; a sample
+ * more than 0.1 s after the last integrated one restarts both wheels at rest).
  * Outputs: force_N, the actuator force toward +u (N); p_A_bar, p_B_bar, the set-points of the
  * load generator's valves A and B (bar; the inactive one 0); status, DC_RT_STATUS_* bits.
  * Returns DC_RT_OK whenever the outputs are valid, including the fail-safe outputs of an

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <initializer_list>
 #include <new>
 
@@ -38,7 +39,9 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 int main() {
   int failed = 0, passed = 0;
-  for (const char* options : {"{\"model\":\"paper\"}", "{\"model\":\"extended\",\"wheel\":\"locked\"}"}) {
+  for (const char* options :
+       {"{\"model\":\"paper\"}", "{\"model\":\"extended\",\"wheel\":\"locked\"}", "{\"model\":\"transient\"}",
+        "{\"model\":\"transient\",\"wheel\":\"locked\"}"}) {
     dc_rt* h = nullptr;
     if (dc_rt_create(DUTYCYCLE_TEST_DATA_DIR "/soils/fertile-loam.json",
                      DUTYCYCLE_TEST_DATA_DIR "/tractors/t4-75-4rm.json",
@@ -52,10 +55,12 @@ int main() {
     double force = 0, p_A = 0, p_B = 0;
     uint32_t status = 0;
     double t = 0;
+    // The transient preset drives (a locked wheel refuses each such sample: an input error).
+    const double speed = std::strstr(options, "transient") ? 1.5 : 0.0;
     for (int i = 0; i < 20000; ++i) {
       t += 1e-3;
       const double angle = 900.0 * std::sin(i * 1e-3);  // beyond the locks (679.6 deg) and back
-      dc_rt_step(h, t, angle, DC_RT_INPUT_WHEEL_ANGLE_DEG, 0.0, &force, &p_A, &p_B, &status);
+      dc_rt_step(h, t, angle, DC_RT_INPUT_WHEEL_ANGLE_DEG, speed, &force, &p_A, &p_B, &status);
       if (i % 97 == 0) dc_rt_step(h, t, angle, DC_RT_INPUT_WHEEL_ANGLE_DEG, 0.0, &force, &p_A, &p_B, &status);
       if (i % 101 == 0)
         dc_rt_step(h, t + 1, NAN, DC_RT_INPUT_WHEEL_ANGLE_DEG, 0.0, &force, &p_A, &p_B, &status);

@@ -9,8 +9,8 @@ Library against server: the reply's doubles travel as IEEE-754 bits, so each val
 to 1e-12 relative (in fact bit for bit). Against dutycycle-gen, which prints fixed decimals
 (force 1e-6 N, set-point 1e-6 bar, rod position 1e-9 m), the library's and the server's values
 printed with the tool's own format must give the tool's text exactly: the same doubles, up to
-the CSV's rounding. Both presets; a sweep beyond both locks with reversals; and the rod-position
-input against the wheel-angle one.
+the CSV's rounding. Both static presets, and the transient one driving at a varying speed; a
+sweep beyond both locks with reversals; and the rod-position input against the wheel-angle one.
 """
 import math
 import os
@@ -48,13 +48,24 @@ def main():
     samples = sweep()
     # The third: friction regularised over 200 deg/s, so that the lift makes the model ask the
     # passive generator to assist on the way back (passive-limited samples).
-    for preset, options, flags in [("paper", '{"model":"paper"}', []),
-                                   ("extended", '{"model":"extended","wheel":"rolling"}', ["--model", "extended"]),
-                                   ("paper, omega_eps 200", '{"omega_eps_deg_per_s":200}',
-                                    ["--omega-eps-deg-per-s", "200"])]:
+    # The transient preset drives (model.md §10): the speed rises from 0 to 2.5 m/s and back to
+    # reversing at -1 m/s over the sequence, as the stream's v_m_per_s column and the step's V.
+    n = len(samples)
+    speeds = ["%.6f" % (2.5 * math.sin(math.pi * k / n) - (1.0 if k > 0.8 * n else 0.0)) for k in range(n)]
+    for preset, options, flags, speed in [("paper", '{"model":"paper"}', [], None),
+                                          ("extended", '{"model":"extended","wheel":"rolling"}',
+                                           ["--model", "extended"], None),
+                                          ("paper, omega_eps 200", '{"omega_eps_deg_per_s":200}',
+                                           ["--omega-eps-deg-per-s", "200"], None),
+                                          ("transient, driving", '{"model":"transient"}', ["--model", "transient"],
+                                           speeds)]:
         catalogs = ["--soil", soil, "--tractor", tractor, "--bench", bench] + flags
+        v_of = (lambda i: float(speed[i])) if speed else (lambda i: 0.0)
         # 1. dutycycle-gen --stream.
-        text = "t_s,wheel_angle_deg\n" + "".join("%s,%s\n" % s for s in samples)
+        if speed:
+            text = "t_s,wheel_angle_deg,v_m_per_s\n" + "".join("%s,%s,%s\n" % (t, a, v) for (t, a), v in zip(samples, speed))
+        else:
+            text = "t_s,wheel_angle_deg\n" + "".join("%s,%s\n" % s for s in samples)
         gen = subprocess.run([os.path.join(o.bin_dir, "dutycycle-gen"), "--stream"] + catalogs, input=text.encode(),
                              capture_output=True, env=cs.child_env(), timeout=120)
         lines = [l for l in gen.stdout.decode().splitlines() if not l.startswith("#")]
@@ -64,13 +75,13 @@ def main():
         # 2. The library.
         code, handle, error = lib.create(soil, tractor, bench, options)
         check("%s: dc_rt_create" % preset, code == 0, error)
-        by_lib = [lib.step(handle, float(t), float(a)) for t, a in samples]
+        by_lib = [lib.step(handle, float(t), float(a), 0, v_of(i)) for i, (t, a) in enumerate(samples)]
         lib.lib.dc_rt_destroy(handle)
         # 3. The server, one datagram per sample.
         server = cs.Server(o.bin_dir, catalogs + ["--watchdog-ms", "10000"])
         by_server = []
         for i, (t, a) in enumerate(samples):
-            by_server.append(server.ask(cs.request(i + 1, float(t), float(a))))
+            by_server.append(server.ask(cs.request(i + 1, float(t), float(a), v=v_of(i))))
         exit_code, _ = server.stop()
         check("%s: the server answered every sample and ended cleanly" % preset,
               None not in by_server and exit_code == 0, "exit %d" % exit_code)

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "dutycycle/chain/duty_cycle_stream.hpp"
+#include "dutycycle/chain/transient_duty_cycle.hpp"
 #include "dutycycle/core/error.hpp"
 #include "dutycycle/core/units.hpp"
 #include "dutycycle/io/catalogs.hpp"
@@ -247,6 +249,46 @@ TEST_CASE("rt step: reset starts at rest; the speed passes through; runs are bit
   CHECK(restarted.p_B_bar == 0.0);
 }
 
+TEST_CASE("rt step: the transient preset drives at the step's speed (model.md §10)", "[rt]") {
+  DutyCycleRequest r = request(ModelPreset::extended);
+  r.transient = TransientRequest{};
+  RtStep moving(r), standing(r);
+  // The chain the step should run, built on its own: the transient duty cycle at the same speed.
+  const DutyCycleRun run(r);
+  TransientDutyCycle reference(run.chain(), *run.transient_wheels());
+  const std::vector<RtInput> in = sweep(lock_deg(moving));
+  double largest_difference = 0.0;
+  for (std::size_t i = 0; i < in.size(); i += 2) {  // 2 ms samples: half the work
+    RtInput at_speed = in[i];
+    at_speed.v_m_per_s = 2.0;
+    const RtOutput x = moving.step(at_speed);
+    const TransientDutyCycleSample y = reference.step(in[i].t_s, units::deg_to_rad(in[i].value), 2.0);
+    REQUIRE(x.status == (x.status & ~(rt_status::not_integrated | rt_status::input_error)));
+    CHECK(std::memcmp(&x.force_N, &y.sample.force_N, sizeof(double)) == 0);  // the same bits
+    CHECK(x.v_m_per_s == 2.0);
+    largest_difference = std::max(largest_difference, std::abs(x.force_N - standing.step(in[i]).force_N));
+  }
+  // The speed is not passed through unused: rolling at 2 m/s the shear is a fraction of the
+  // standing pivot's (model.md §10's speed table: hundreds of N m at the hubs, kN at the rod).
+  CHECK(largest_difference > 500.0);
+  // A locked wheel cannot drive: an input error, not integrated, the fail-safe outputs.
+  DutyCycleRequest locked = r;
+  locked.contact_options.wheel = WheelFreedom::locked;
+  RtStep braked(locked);
+  CHECK(braked.step({0.0, 10.0, RtInputKind::wheel_angle_deg, 0.0}).status == 0);
+  const RtOutput refused = braked.step({0.001, 11.0, RtInputKind::wheel_angle_deg, 1.0});
+  CHECK(refused.status == (rt_status::input_error | rt_status::not_integrated));
+  CHECK(refused.p_A_bar == 0.0);
+  // reset, and a gap longer than transient_gap_s, restart both wheels at rest: bit for bit a
+  // fresh step's first sample.
+  RtStep fresh(r), fresh2(r);
+  const RtInput first{100.0, 90.0, RtInputKind::wheel_angle_deg, 1.5};
+  moving.reset();
+  CHECK(same_bits(moving.step(first), fresh.step(first)));
+  const RtInput later{100.0 + 1.01 * RtInputLimits::transient_gap_s, 90.0, RtInputKind::wheel_angle_deg, 1.5};
+  CHECK(same_bits(moving.step(later), fresh2.step(later)));
+}
+
 TEST_CASE("rt options: the JSON keys map onto the request; every mistake names its key", "[rt]") {
   const DutyCycleRequest defaults = rt_request(nullptr, nullptr, nullptr, nullptr);
   CHECK(defaults.soil == "fertile-loam");
@@ -263,6 +305,13 @@ TEST_CASE("rt options: the JSON keys map onto the request; every mistake names i
   CHECK(r.contact_options.wheel == WheelFreedom::locked);
   CHECK(*r.contact_options.wheel_load_fraction == 0.4);
   CHECK(r.omega_eps_deg_per_s == 2.0);
+  CHECK(!r.transient);
+  // The transient preset: the extended preset's contact and the transient wheels (model.md §10).
+  const DutyCycleRequest t =
+      rt_request("asphalt", nullptr, nullptr, R"({"model":"transient","wheel":"locked"})");
+  CHECK(t.transient);
+  CHECK(t.contact_options.preset == ModelPreset::extended);
+  CHECK(t.contact_options.wheel == WheelFreedom::locked);
   const auto parameter_of = [](const char* soil, const char* options) {
     try {
       rt_request(soil, nullptr, nullptr, options);

@@ -11,7 +11,16 @@ TransientDutyCycle::TransientDutyCycle(const DutyCycleChain& chain, const Transi
     : chain_(chain),
       wheels_(wheels),
       right_(make_transient_state(wheels.right)),
-      left_(make_transient_state(wheels.left)) {}
+      left_(make_transient_state(wheels.left)),
+      rest_right_(right_),
+      rest_left_(left_) {}
+
+void TransientDutyCycle::reset() {
+  // Copy-assigning vectors of the same sizes reuses their storage: no allocation.
+  right_ = rest_right_;
+  left_ = rest_left_;
+  started_ = false;
+}
 
 TransientDutyCycleSample TransientDutyCycle::at(double t, double wheel_angle, double wheel_rate, double V) {
   return at_rod(t, wheel_angle, chain_.rod_demand(wheel_angle, wheel_rate), V);
@@ -21,8 +30,16 @@ TransientDutyCycleSample TransientDutyCycle::step(double t, double wheel_angle, 
   if (started_ && !(t > previous_t_s_))
     throw_data(fmt::format("t_s = {} does not increase (previous sample {} s): time must go forward", t,
                            previous_t_s_));
-  RodDemand rod = chain_.rod_demand(wheel_angle, 0.0);
-  rod.u_dot_m_per_s = started_ ? (rod.u_m - previous_u_m_) / (t - previous_t_s_) : 0.0;
+  const RodDemand rod = chain_.rod_demand(wheel_angle, 0.0);
+  return step_at_rod(t, wheel_angle, rod.u_m, rod.clamped, V);
+}
+
+TransientDutyCycleSample TransientDutyCycle::step_at_rod(double t, double wheel_angle, double u, bool clamped,
+                                                         double V) {
+  RodDemand rod;
+  rod.u_m = u;
+  rod.clamped = clamped;
+  rod.u_dot_m_per_s = started_ ? (u - previous_u_m_) / (t - previous_t_s_) : 0.0;
   return at_rod(t, wheel_angle, rod, V);
 }
 
@@ -31,20 +48,30 @@ TransientDutyCycleSample TransientDutyCycle::at_rod(double t, double wheel_angle
   const double dt = started_ ? t - previous_t_s_ : 0.0;
   TransientDutyCycleSample out;
   out.v_m_per_s = V;
+  // The hub torques' callback captures one pointer, so that std::function keeps it in place:
+  // no allocation per sample (the co-simulation step's guarantee, model.md §12).
+  struct Context {
+    TransientDutyCycle& self;
+    TransientDutyCycleSample& out;
+    double dt, V;
+  } context{*this, out, dt, V};
   out.sample = chain_.at_rod(
       t, wheel_angle, rod.u_m, rod.u_dot_m_per_s, rod.clamped,
-      [&](const AxleKinematicState& st, const HubRates& rates, double& M_R, double& M_L) {
+      [c = &context](const AxleKinematicState& st, const HubRates& rates, double& M_R, double& M_L) {
+        TransientDutyCycle& self = c->self;
+        TransientDutyCycleSample& out = c->out;
+        const double dt = c->dt, V = c->V;
         // Over a sample each field turns with the hub's secant rate, so that it turns through
         // exactly the hub's change of angle: the rate at the sample's end is not the rate over
         // it where the manoeuvre has a kink (a hold begins, the steering reverses).
-        const double rate_R = dt > 0.0 ? (st.gamma_R_rad - previous_gamma_R_) / dt : rates.gamma_dot_R;
-        const double rate_L = dt > 0.0 ? (st.gamma_L_rad - previous_gamma_L_) / dt : rates.gamma_dot_L;
+        const double rate_R = dt > 0.0 ? (st.gamma_R_rad - self.previous_gamma_R_) / dt : rates.gamma_dot_R;
+        const double rate_L = dt > 0.0 ? (st.gamma_L_rad - self.previous_gamma_L_) / dt : rates.gamma_dot_L;
         const auto motion =
-            axle_wheel_motions(wheels_.vehicle, V, st.gamma_R_rad, st.gamma_L_rad, rate_R, rate_L);
-        previous_gamma_R_ = st.gamma_R_rad;
-        previous_gamma_L_ = st.gamma_L_rad;
-        out.right = dutycycle::step(wheels_.right, right_, motion[0], dt);
-        out.left = dutycycle::step(wheels_.left, left_, motion[1], dt);
+            axle_wheel_motions(self.wheels_.vehicle, V, st.gamma_R_rad, st.gamma_L_rad, rate_R, rate_L);
+        self.previous_gamma_R_ = st.gamma_R_rad;
+        self.previous_gamma_L_ = st.gamma_L_rad;
+        out.right = dutycycle::step(self.wheels_.right, self.right_, motion[0], dt);
+        out.left = dutycycle::step(self.wheels_.left, self.left_, motion[1], dt);
         M_R = out.right.hub_torque_Nm;
         M_L = out.left.hub_torque_Nm;
       });

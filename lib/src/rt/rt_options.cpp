@@ -70,9 +70,11 @@ DutyCycleRequest rt_request(const char* soil, const char* tractor, const char* b
   for (const auto& [key, value] : options.items()) {
     if (key == "model") {
       const std::string model = text(options, key);
-      if (model != "paper" && model != "extended")
-        throw_parameter(key, fmt::format("\"{}\": expected \"paper\" or \"extended\"", model));
-      c.preset = model == "paper" ? ModelPreset::paper : ModelPreset::extended;
+      if (model != "paper" && model != "extended" && model != "transient")
+        throw_parameter(key, fmt::format("\"{}\": expected \"paper\", \"extended\" or \"transient\"", model));
+      c.preset =
+          model == "paper" ? ModelPreset::paper : ModelPreset::extended;  // transient: extended's contact
+      if (model == "transient") r.transient = TransientRequest{};
     } else if (key == "wheel") {
       const std::string wheel = text(options, key);
       if (wheel != "rolling" && wheel != "locked")
@@ -108,7 +110,8 @@ DutyCycleRequest rt_request(const char* soil, const char* tractor, const char* b
     throw_parameter("wheel_load_fraction", "give either wheel_load_N or wheel_load_fraction, not both");
   if (r.contact) {
     if (soil) throw_parameter("contact", "the contact is given: the soil must be null (it made the contact)");
-    if (c.preset != ModelPreset::paper || c.wheel || c.wheel_load_N || c.wheel_load_fraction || c.sinkage_m)
+    if (c.preset != ModelPreset::paper || r.transient || c.wheel || c.wheel_load_N || c.wheel_load_fraction ||
+        c.sinkage_m)
       throw_parameter("contact",
                       "model, wheel, wheel_load_N, wheel_load_fraction and sinkage_m define the contact; "
                       "with a contact document they were already applied by soil-sinkage");

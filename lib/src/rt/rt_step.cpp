@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dutycycle/core/error.hpp"
 #include "dutycycle/core/units.hpp"
 #include "dutycycle/rt/rt_status.hpp"
 
@@ -33,11 +34,15 @@ RtOutput rt_fail_safe_output(std::uint32_t status) {
 }
 
 RtStep::RtStep(const DutyCycleRequest& request)
-    : run_(std::make_unique<DutyCycleRun>(stream_request(request))), stream_(run_->chain()) {}
+    : run_(std::make_unique<DutyCycleRun>(stream_request(request))), stream_(run_->chain()) {
+  if (run_->transient_wheels()) transient_.emplace(run_->chain(), *run_->transient_wheels());
+}
 
 void RtStep::reset() {
   stream_.reset();
+  if (transient_) transient_->reset();
   last_ = RtOutput{};
+  last_integrated_ = false;
 }
 
 bool RtStep::accepts(const RtInput& in) const {
@@ -51,17 +56,41 @@ RtOutput RtStep::step(const RtInput& in) {
   const bool rod_input = in.kind == RtInputKind::rod_position_m;
   // model.md §12: a value that is not a number, or out of range, is never integrated.
   if (!accepts(in)) return rt_fail_safe_output(rt_status::input_error | rt_status::not_integrated);
-  if (!stream_.follows(in.t_s)) {  // stale, duplicate or out of order: the last outputs hold
+  if (!(transient_ ? transient_->follows(in.t_s) : stream_.follows(in.t_s))) {
+    // stale, duplicate or out of order: the last outputs hold
     RtOutput held = last_;
     held.status |= rt_status::not_integrated;
     return held;
   }
-  // The speed: the static presets (paper, extended) do not depend on it (model.md §12); a
-  // speed-dependent preset (model.md §10) takes in.v_m_per_s here, with the sample.
+  // The speed: the static presets (paper, extended) do not depend on it (model.md §12); the
+  // transient preset (model.md §10) drives at in.v_m_per_s, except a locked wheel, which cannot.
+  if (transient_ && in.v_m_per_s != 0.0 && run_->transient_wheels()->right.wheel == WheelFreedom::locked)
+    return rt_fail_safe_output(rt_status::input_error | rt_status::not_integrated);
   DutyCycleSample s;
+  double u = 0.0;
   if (rod_input) {
     bool beyond = false;  // reach() passed: at most a rounding hair past a stop, which is the stop
-    const double u = chain.kinematics().end_stops().clamp(in.value, beyond);
+    u = chain.kinematics().end_stops().clamp(in.value, beyond);
+  }
+  // A long gap (the DAQ paused) restarts the transient wheels at rest, as the watchdog does:
+  // the field cannot be advanced over it within a real-time step (its sub-steps grow with the
+  // distance the soil moves, model.md §10).
+  if (transient_ && last_integrated_ && in.t_s - last_t_s_ > RtInputLimits::transient_gap_s) reset();
+  if (transient_) {
+    // The transient step refuses a sample that moves the soil beyond its sub-step bound (a
+    // long gap at speed): an input error, after which the wheels start again at rest. Only
+    // that path throws (and so allocates).
+    try {
+      s = rod_input
+              ? transient_
+                    ->step_at_rod(in.t_s, chain.steering_unit().wheel_angle_rad(u), u, false, in.v_m_per_s)
+                    .sample
+              : transient_->step(in.t_s, units::deg_to_rad(in.value), in.v_m_per_s).sample;
+    } catch (const Error&) {
+      reset();
+      return rt_fail_safe_output(rt_status::input_error | rt_status::not_integrated);
+    }
+  } else if (rod_input) {
     s = stream_.step_at_rod(in.t_s, chain.steering_unit().wheel_angle_rad(u), u, false);
   } else {
     s = stream_.step(in.t_s, units::deg_to_rad(in.value));
@@ -80,6 +109,8 @@ RtOutput RtStep::step(const RtInput& in) {
   out.v_m_per_s = in.v_m_per_s;
   out.status = status_of(s);
   last_ = out;
+  last_integrated_ = true;
+  last_t_s_ = in.t_s;
   return out;
 }
 

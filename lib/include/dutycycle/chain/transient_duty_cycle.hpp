@@ -34,6 +34,15 @@ class TransientDutyCycle {
   /// A co-simulation sample: the rod's rate by backward difference (as DutyCycleStream).
   /// Error(data) unless t_s exceeds the previous sample's.
   TransientDutyCycleSample step(double t_s, double wheel_angle_rad, double v_m_per_s);
+  /// The same for a rod position measured directly (within the end stops); precondition:
+  /// follows(t_s). Allocates nothing; throws what the wheels' step throws (model.md §10).
+  TransientDutyCycleSample step_at_rod(double t_s, double wheel_angle_rad, double u_m, bool clamped,
+                                       double v_m_per_s);
+  /// Whether a sample at t_s may follow: time must go forward (any time for the first sample).
+  bool follows(double t_s) const { return !started_ || t_s > previous_t_s_; }
+  /// Both wheels back at rest on their static patches, unsheared; the next sample is the first.
+  /// Allocates nothing.
+  void reset();
 
  private:
   TransientDutyCycleSample at_rod(double t_s, double wheel_angle_rad, const RodDemand& rod, double v_m_per_s);
@@ -41,6 +50,7 @@ class TransientDutyCycle {
   const DutyCycleChain& chain_;
   const TransientWheels& wheels_;
   TransientState right_, left_;
+  TransientState rest_right_, rest_left_;  ///< the states at rest, for reset()
   bool started_ = false;
   double previous_t_s_ = 0.0, previous_u_m_ = 0.0, previous_gamma_R_ = 0.0, previous_gamma_L_ = 0.0;
 };

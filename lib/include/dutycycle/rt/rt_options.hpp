@@ -10,7 +10,8 @@ namespace dutycycle {
 
 /// `soil`, `tractor`, `bench`: catalog files or ids, null or "" for the defaults (fertile-loam,
 /// t4-75-4rm, paper-platform). `options_json`: null, "" or a JSON object with the keys
-///   "model": "paper" | "extended", "wheel": "rolling" | "locked" (extended only),
+///   "model": "paper" | "extended" | "transient" (model.md §10: the step drives at its speed),
+///   "wheel": "rolling" | "locked" (extended and transient),
 ///   "wheel_load_N", "wheel_load_fraction", "sinkage_m", "omega_eps_deg_per_s": numbers,
 ///   "sample_rate_hz": the DAQ's nominal scan rate (accepted as dutycycle-gen --stream accepts
 ///     --sample-rate-hz; the step takes its rates from the samples' times),

@@ -6,8 +6,10 @@
 // sequence of inputs gives the same bits.
 #include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "dutycycle/chain/duty_cycle_stream.hpp"
+#include "dutycycle/chain/transient_duty_cycle.hpp"
 #include "dutycycle/usecases/duty_cycle_run.hpp"
 
 namespace dutycycle {
@@ -44,6 +46,9 @@ struct RtInputLimits {
   static constexpr double speed_m_per_s = 50.0;
   /// |t_s| up to 1e10 s holds a LabVIEW time stamp in seconds since 1904 (3.9e9 s in 2025).
   static constexpr double time_s = 1e10;
+  /// The transient preset (model.md §10): a sample more than this after the last integrated one
+  /// restarts both wheels at rest (100 samples at 1 kHz; the server's watchdog trips at 50 ms).
+  static constexpr double transient_gap_s = 0.1;
 };
 
 class RtStep {
@@ -69,7 +74,10 @@ class RtStep {
  private:
   std::unique_ptr<DutyCycleRun> run_;
   DutyCycleStream stream_;
+  std::optional<TransientDutyCycle> transient_;  ///< the transient preset's chain (model.md §10)
   RtOutput last_;
+  bool last_integrated_ = false;
+  double last_t_s_ = 0.0;
 };
 
 /// The fail-safe outputs (everything 0, both set-points 0 bar) with `status`.

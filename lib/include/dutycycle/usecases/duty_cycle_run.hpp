@@ -66,6 +66,8 @@ class DutyCycleRun {
   void write_stream(std::istream& in, const std::string& source, TextSink& out) const;
 
   const DutyCycleChain& chain() const { return chain_; }
+  /// Both wheels of the transient preset (model.md §10); empty for the static presets.
+  const std::optional<TransientWheels>& transient_wheels() const { return transient_; }
   const nlohmann::ordered_json& provenance() const { return provenance_; }
 
  private:
