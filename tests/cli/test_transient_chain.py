@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """dutycycle-gen --model transient at the chain level, against independent evaluations.
 
-Usage: test_transient_chain.py --bin-dir DIR --source-dir SRC
+Usage: test_transient_chain.py --bin-dir DIR --source-dir SRC [--matrix]
 
 Runs the real executable and holds its columns to evaluations that share no code with the
 library (the Python reference of tests/reference for the contact, the linkage and the static
@@ -25,6 +25,8 @@ terms; the pivot integral below for the shear):
              moves (standing still, the boundary cells' quadrature switches: model.md section 10).
   speed      The plateau of a headland turn falls as the speed grows (fresh soil per degree).
   lut-export The table of a rolling lock-to-lock is its two sweeps, branch by branch.
+  --matrix   Instead: every manoeuvre at a forward and a reversing speed, both tractors, every
+             surface, runs and gives finite numbers (a separate CTest entry, run in parallel).
 
 Prints "ok NAME" or "FAIL NAME: reason" per check and "N passed, M failed"; exits 1 if anything
 failed. About 3 s.
@@ -411,11 +413,36 @@ class Checks:
             raise Failure("only %d of %d table points compared" % (compared, 2 * len(points)))
         return "%d points, max grid error %.3g N" % (len(points), sidecar["grid"]["max_error_N"])
 
+    def check_matrix(self):
+        """Every manoeuvre at a forward and a reversing speed, both tractors, every surface:
+        exit 0, no stderr, every number finite, every row of the transient columns."""
+        log = os.path.join(self.tmp, "log.csv")
+        with open(log, "w") as f:
+            f.write("t_s,wheel_angle_deg\n0,0\n1,300\n2,-200\n3,0\n")
+        maneuvers = ["lock-to-lock", "sine", "ramp-hold", "headland", "file"]
+        runs = 0
+        for i, (tractor, soil) in enumerate((t, s) for t in ("t4-75-4rm", "t6-180")
+                                            for s in ("asphalt", "fertile-loam", "moist-heavy-clay",
+                                                      "standard-sandy-loam")):
+            for k, v in enumerate(("-2", "3")):
+                m = maneuvers[(2 * i + k) % len(maneuvers)]
+                rows = run(self.bin, ["--tractor", tractor, "--soil", soil, "--model", "transient", "--maneuver", m,
+                                      "--input", log, "--speed-m-per-s", v, "--sample-rate-hz", "50"], self.tmp)
+                runs += 1
+                for r in rows:
+                    if len(r) != 21 or r["v_m_per_s"] != "%.6f" % float(v):
+                        raise Failure("%s %s %s at %s m/s: row %r" % (tractor, soil, m, v, r))
+                    for key, value in r.items():
+                        if key != "valve" and not math.isfinite(float(value)):
+                            raise Failure("%s %s %s at %s m/s: %s = %s" % (tractor, soil, m, v, key, value))
+        return "%d runs, every manoeuvre" % runs
+
 
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--bin-dir", required=True)
     parser.add_argument("--source-dir", required=True)
+    parser.add_argument("--matrix", action="store_true", help="only the tractor x surface x manoeuvre matrix")
     args = parser.parse_args()
     start = time.time()
     passed = failed = 0
@@ -432,7 +459,8 @@ def main():
             ("speed: the headland's shear at the lock falls from 0 to 3 m/s", c.check_speed_trend),
             ("lut-export: a lock-to-lock at 2 m/s, each branch's table is the sweep", c.check_lut_export),
         ]
-        for name, check in checks:
+        matrix = [("every manoeuvre at -2 and 3 m/s, both tractors, every surface", c.check_matrix)]
+        for name, check in (matrix if args.matrix else checks):
             try:
                 note = check()
                 print("ok", name + (" (%s)" % note if note else ""))
