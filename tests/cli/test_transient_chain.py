@@ -14,6 +14,8 @@ terms; the pivot integral below for the shear):
              dA over the tread area r dtheta dy, rho = |p - K|. Evaluated here by composite
              Gauss-Legendre (its own error estimated by halving the panels) for the catalog's K_s
              on a cohesive soil and on asphalt, both wheels, at hub-angle changes of 1 to 12 deg.
+  hold       A short ramp then a hold: the held shear is the pivot integral at the whole ramp's
+             angle (the field turns over each sample with the hub's secant rate).
   K_s -> 0   The same run with K_s = 1 nm: the extended locked preset's shear term at every row
              past the first degrees, mobilised fraction 1, and the whole row (M_R, M_L, force,
              delta p) the static reference's.
@@ -150,12 +152,17 @@ def entry_angle(x, y, X, B, Ky):
 
 def pivot_shear(soil, tractor, k, side, dpsi, ks, panels):
     """M_sh of a locked pivot through dpsi at V = 0 (see the module's docstring)."""
+    return pivot_integrals(soil, tractor, k, side, dpsi, ks, panels)[0]
+
+
+def pivot_integrals(soil, tractor, k, side, dpsi, ks, panels):
+    """(M_sh, mobilised fraction int tau g dA / int tau dA) of a locked pivot through dpsi."""
     tau, kinks = shear_limit(soil, k)
     r, B, X, Ky = tractor.r, tractor.b / 2, tractor.r * math.sin(k.theta_s), -side * k.d
     edges = sorted({-k.theta_s, k.theta_s, *kinks, *[-t for t in kinks]})
     thetas = [q for a, b in zip(edges, edges[1:]) for q in composite(a, b, panels)]
     ys = composite(-B, B, panels)
-    total = 0.0
+    total = capacity = mobilised = 0.0
     for t, wt in thetas:
         x, tt = r * math.sin(t), tau(t) * r * wt
         for y, wy in ys:
@@ -163,7 +170,9 @@ def pivot_shear(soil, tractor, k, side, dpsi, ks, panels):
             slip = rho * min(abs(dpsi), entry_angle(x, y, X, B, Ky))
             g = 1.0 - math.exp(-slip / ks) if ks > 0 else 1.0
             total += tt * wy * rho * g
-    return math.copysign(total, dpsi)
+            capacity += tt * wy
+            mobilised += tt * wy * g
+    return math.copysign(total, dpsi), mobilised / capacity
 
 
 # --- the checks ------------------------------------------------------------------------------
@@ -184,13 +193,13 @@ class Checks:
         s, t = self.ref.soil(soil), self.ref.tractor("t4-75-4rm")
         k, _ = self.ref.contact(soil, "t4-75-4rm", preset="extended", wheel="locked")
         g0 = {side: float(rows[0]["gamma_%s_deg" % side]) for side in "RL"}
-        misses, compared, worst = [], 0, 0.0
+        misses, compared, worst, worst_mob = [], 0, 0.0, 0.0
         for target in (1.0, 3.0, 6.0, 12.0):
             row = min(rows, key=lambda rw: abs(float(rw["gamma_R_deg"]) - g0["R"] - target))
             for side, sign in (("R", 1), ("L", -1)):
                 dpsi = (float(row["gamma_%s_deg" % side]) - g0[side]) * RAD
                 coarse = pivot_shear(s, t, k, sign, dpsi, ks, 12)
-                fine = pivot_shear(s, t, k, sign, dpsi, ks, 24)
+                fine, fraction = pivot_integrals(s, t, k, sign, dpsi, ks, 24)
                 # The evaluation's own error: the kink of min(dpsi, alpha) cuts the panels, so
                 # composite Gauss converges at second order; the halving's change bounds it.
                 if abs(fine - coarse) > 2e-4 * abs(fine):
@@ -203,12 +212,42 @@ class Checks:
                 tol = 5e-3 * abs(fine) + 0.02
                 compared += 1
                 worst = max(worst, abs(got - fine) / abs(fine))
+                # The mobilised fraction (capacity-weighted, model.md section 10) of each wheel:
+                # the same 0.5 % of the grid, + the printed 9 decimals.
+                mob = float(row["mobilised_%s" % side])
+                worst_mob = max(worst_mob, abs(mob - fraction) / fraction)
+                compared += 1
+                if not abs(mob - fraction) <= 5e-3 * fraction + 5e-10:
+                    misses.append("mobilised_%s at %.3f deg: %s, integral %.9f" % (side, dpsi / RAD, row["mobilised_%s" % side], fraction))
                 if not abs(got - fine) <= tol:
                     misses.append("%s at %.3f deg: %s, integral %.6f (|diff| %.3g > %.3g)"
                                   % (side, dpsi / RAD, row["M_sh_%s_Nm" % side], fine, abs(got - fine), tol))
         if misses:
             raise Failure("%d of %d off: %s" % (len(misses), compared, "; ".join(misses)))
-        return "largest deviation %.2g relative" % worst
+        return "largest deviation %.2g relative, of the mobilised fraction %.2g" % (worst, worst_mob)
+
+    def check_hold(self, soil):
+        """A short ramp then a hold, locked, V = 0: the field turned through the whole ramp, its
+        last sample included (the hub's secant rate over a sample, model.md section 10)."""
+        ks = catalog_ks(self.src, soil)
+        rows = run(self.bin, ["--soil", soil, "--model", "transient", "--wheel", "locked", "--maneuver", "ramp-hold",
+                              "--target-deg", "30", "--hold-s", "0.05", "--sample-rate-hz", "200"], self.tmp)
+        s, t = self.ref.soil(soil), self.ref.tractor("t4-75-4rm")
+        k, _ = self.ref.contact(soil, "t4-75-4rm", preset="extended", wheel="locked")
+        held = [r for r in rows if float(r["u_dot_m_per_s"]) == 0.0 and float(r["t_s"]) > 0]
+        if len(held) < 5:
+            raise Failure("only %d held rows" % len(held))
+        for side, sign in (("R", 1), ("L", -1)):
+            dpsi = (float(held[0]["gamma_%s_deg" % side]) - float(rows[0]["gamma_%s_deg" % side])) * RAD
+            expected = pivot_shear(s, t, k, sign, dpsi, ks, 24)
+            for r in held:
+                # 0.5 % as the pivot check; a lost last increment (0.04 of the 1.3 deg ramp)
+                # would be several times that in the build-up.
+                got = float(r["M_sh_%s_Nm" % side])
+                if not abs(got - expected) <= 5e-3 * abs(expected) + 0.02:
+                    raise Failure("M_sh_%s held at %.3f deg, t = %s: %s, pivot integral %.6f"
+                                  % (side, dpsi / RAD, r["t_s"], got, expected))
+        return "held %.3f deg" % (dpsi / RAD)
 
     def check_ks_to_zero(self, soil):
         """K_s = 1 nm: extended locked's shear and whole row; every cell fully mobilised."""
@@ -451,6 +490,7 @@ def main():
         checks = [
             ("pivot: fertile loam, catalog K_s, against the pivot integral", lambda: c.check_pivot("fertile-loam")),
             ("pivot: asphalt, catalog K_s, against the pivot integral", lambda: c.check_pivot("asphalt")),
+            ("hold: a ramp's last sample turns the field too (fertile loam)", lambda: c.check_hold("fertile-loam")),
             ("K_s -> 0: fertile loam, extended locked's shear and rows", lambda: c.check_ks_to_zero("fertile-loam")),
             ("K_s -> 0: asphalt, extended locked's shear and rows", lambda: c.check_ks_to_zero("asphalt")),
             ("assembly: moist heavy clay, M = cos(delta) M_sh + static terms", lambda: c.check_assembly("moist-heavy-clay")),
