@@ -337,4 +337,9 @@ TEST_CASE("rt options: the JSON keys map onto the request; every mistake names i
   CHECK(parameter_of(nullptr, R"({"model":)") == "Error 64");
   CHECK(parameter_of(nullptr, R"({"contact":"/no/such/contact.json"})") == "Error 66");
   CHECK(parameter_of(nullptr, "{}") == "accepted");
+  // The transient preset solves its own contact (its K_s is not in soil-sinkage's document).
+  const std::string with_contact =
+      R"({"model":"transient","contact":")" + data_dir + R"(/soils/asphalt.json"})";
+  CHECK(parameter_of(nullptr, with_contact.c_str()) == "contact");
+  CHECK(parameter_of(nullptr, R"({"model":"transient"})") == "accepted");
 }
