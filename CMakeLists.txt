@@ -31,7 +31,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE) # libeigen3-dev
 find_package(fmt REQUIRED)              # libfmt-dev
 find_package(Boost 1.74 REQUIRED)       # libboost-math-dev (header-only parts)
 find_package(valijson REQUIRED)         # libvalijson-dev
-find_package(OpenSSL REQUIRED)          # libssl-dev: SHA-256 of catalog bytes for provenance
+find_package(PkgConfig REQUIRED)        # pkgconf: nettle ships a .pc file, no CMake package
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle) # nettle-dev: SHA-256 of catalog bytes for provenance
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -82,7 +83,9 @@ install(TARGETS dutycycle_rt LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
 install(PROGRAMS share/cosim/replay.py DESTINATION ${CMAKE_INSTALL_DATADIR}/dutycycle/cosim)
 install(DIRECTORY soils tractors schemas DESTINATION ${CMAKE_INSTALL_DATADIR}/dutycycle)
 install(DIRECTORY share/bench DESTINATION ${CMAKE_INSTALL_DATADIR}/dutycycle)
-install(FILES README.md share/doc/model.md share/doc/architecture.md share/doc/bench-operator.md share/doc/cosim.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md share/doc/model.md share/doc/architecture.md share/doc/bench-operator.md share/doc/cosim.md
+        share/doc/axles.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY share/doc/axles DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # Manual pages from each tool's --help and --version (help2man, Debian package help2man).
 find_program(HELP2MAN help2man)

@@ -7,6 +7,10 @@ target_link_libraries(dutycycle_benchmarks PRIVATE dutycycle dutycycle_apps benc
 target_include_directories(dutycycle_benchmarks PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_compile_definitions(dutycycle_benchmarks PRIVATE DUTYCYCLE_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}")
 
+# The parse + format floor under soil-sinkage's filter mode (filter_floor.cpp).
+add_executable(dutycycle_filter_floor filter_floor.cpp)
+target_link_libraries(dutycycle_filter_floor PRIVATE dutycycle)
+
 # The co-simulation server's round trip at the DAQ's pace (run_benchmarks.py --rt-seconds).
 add_executable(rt_roundtrip rt_roundtrip.cpp)
 target_link_libraries(rt_roundtrip PRIVATE dutycycle)

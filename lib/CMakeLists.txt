@@ -17,11 +17,13 @@ configure_file(include/dutycycle/core/version.hpp.in
 
 add_library(dutycycle STATIC
   src/core/error.cpp
+  src/core/monotone_inverse.cpp
   src/core/number_format.cpp
   src/core/sha256.cpp
   src/model/bench.cpp
   src/model/soil.cpp
   src/model/tractor.cpp
+  src/model/trapezoid_linkages.cpp
   src/model/valve_calibration.cpp
   src/io/catalog_path.cpp
   src/io/catalogs.cpp
@@ -34,19 +36,34 @@ add_library(dutycycle STATIC
   src/io/text_input.cpp
   src/terramechanics/bulldozing.cpp
   src/terramechanics/contact.cpp
+  src/terramechanics/edge_pressure.cpp
   src/terramechanics/gauss_jacobi.cpp
   src/terramechanics/hub_torque.cpp
+  src/terramechanics/quadrature.cpp
+  src/terramechanics/quadrature_rules.cpp
   src/terramechanics/flexible_tyre.cpp
   src/terramechanics/sinkage_terms.cpp
   src/terramechanics/rolling_arc.cpp
   src/terramechanics/transient_shear.cpp
   src/terramechanics/vehicle_motion.cpp
+  src/kinematics/ackermann.cpp
   src/kinematics/axle_statics.cpp
   src/kinematics/axle_table.cpp
+  src/kinematics/constraint_model.cpp
   src/kinematics/end_stops.cpp
+  src/kinematics/hub_kinematics.cpp
+  src/kinematics/knuckle_cylinder.cpp
+  src/kinematics/knuckle_point.cpp
   src/kinematics/linkage_kinematics.cpp
   src/kinematics/multibody_axle.cpp
+  src/kinematics/multibody_trapezoid.cpp
+  src/kinematics/plan_view.cpp
+  src/kinematics/steering_axle.cpp
+  src/kinematics/steering_axles.cpp
   src/kinematics/steering_unit.cpp
+  src/kinematics/through_rod_axle.cpp
+  src/kinematics/track_rod_closure.cpp
+  src/kinematics/trapezoid_axle.cpp
   src/chain/duty_cycle.cpp
   src/chain/duty_cycle_stream.cpp
   src/chain/load_generator.cpp
@@ -73,7 +90,7 @@ target_compile_definitions(dutycycle PRIVATE
   DUTYCYCLE_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dutycycle
   PUBLIC nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen Boost::headers
-  PRIVATE valijson OpenSSL::Crypto)
+  PRIVATE valijson PkgConfig::NETTLE)
 # Position-independent, so that the shared C library below links it in; without semantic
 # interposition the compiler still inlines across the library's own functions as it does for
 # the tools (the code and its results are those of a non-PIC build).
@@ -95,6 +112,12 @@ set_target_properties(dutycycle_rt PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION 0
   C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden
   LINK_DEPENDS "${DUTYCYCLE_RT_VERSION_SCRIPT}"
-  # The libraries it needs (libfmt, libcrypto) may sit next to it on the DAQ (share/doc/cosim.md).
+  # The library it needs (libfmt) may sit next to it on the DAQ (share/doc/cosim.md).
   INSTALL_RPATH "$ORIGIN"
   PUBLIC_HEADER "${CMAKE_CURRENT_SOURCE_DIR}/include/dutycycle_rt.h")
+
+# The contact model's quadrature node loops (model.md §8) vectorise only where sqrt need not set
+# errno (the library never reads errno); the results are the same bits either way.
+set_source_files_properties(
+  src/terramechanics/contact.cpp src/terramechanics/edge_pressure.cpp src/terramechanics/hub_torque.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

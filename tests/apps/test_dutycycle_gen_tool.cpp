@@ -12,6 +12,7 @@
 #include "dutycycle/io/catalogs.hpp"
 #include "dutycycle/io/csv_reader.hpp"
 #include "dutycycle/kinematics/axle_statics.hpp"
+#include "dutycycle/kinematics/through_rod_axle.hpp"
 #include "dutycycle/usecases/contact_case.hpp"
 #include "dutycycle_apps/tool_runner.hpp"
 #include "dutycycle_apps/tools.hpp"
@@ -59,6 +60,7 @@ struct Case {
   Tractor tractor = load_tractor(data_dir + "/tractors/t4-75-4rm.json");
   Bench bench = load_bench(data_dir + "/share/bench/paper-platform.json");
   AxleKinematics kinematics{tractor.linkage, bench.steering_cylinder.stroke_m};
+  ThroughRodAxle axle{tractor.linkage, bench.steering_cylinder};
   SteeringUnit unit{bench};
   TorqueTerms terms;
   explicit Case(const std::string& soil, ModelPreset preset = ModelPreset::paper) {
@@ -77,7 +79,7 @@ struct Case {
 /// only, by the midpoint rule Σ M(γ̄)·Δγ per side. A wrong dγ/du anywhere (a factor, a sign,
 /// the printed cos(β − α)) breaks the balance wherever M is not zero.
 std::pair<double, double> stroke_work(const Case& c, const TorqueTerms& terms) {
-  const DutyCycleChain chain(c.kinematics, c.unit, c.bench, terms, 0.5 * deg);
+  const DutyCycleChain chain(c.axle, c.unit, c.bench, terms, 0.5 * deg);
   const double half = c.kinematics.half_stroke(), u_dot = 0.025;  // ≈ 180°/s of steering wheel
   const auto force = [&](double u) {
     return chain.at_rod(0.0, c.unit.wheel_angle_rad(u), u, u_dot, false).force_N;
@@ -106,7 +108,7 @@ std::pair<double, double> stroke_work(const Case& c, const TorqueTerms& terms) {
 /// the actuator, in each hub angle for the hubs): the sampled chain, reversals and the
 /// regularised sign included.
 std::pair<double, double> maneuver_work(const Case& c, Maneuver& m) {
-  const DutyCycleChain chain(c.kinematics, c.unit, c.bench, c.terms, 0.5 * deg);
+  const DutyCycleChain chain(c.axle, c.unit, c.bench, c.terms, 0.5 * deg);
   ManeuverSample sample;
   REQUIRE(m.next(sample));
   DutyCycleSample previous = chain.at(sample.t_s, sample.wheel_angle_rad, sample.wheel_rate_rad_per_s);

@@ -114,6 +114,13 @@ class Tractor:
 def load_tractor(path):
     d = read_json(path)
     k = d["steering_linkage"]
+    # The reference models the paper's through-rod linkage only (model.md section 3); the
+    # trapezoids of section 13 are checked elsewhere (tests/kinematics, the 40-digit reference
+    # of axle-kin's sweeps). Refuse them by name instead of reading a through-rod answer into them.
+    linkage_type = k.get("type", "through-rod")
+    if linkage_type != "through-rod":
+        raise ValueError("%s: /steering_linkage/type is %r; the reference models the through-rod "
+                         "linkage only (model.md section 3)" % (path, linkage_type))
     return Tractor(id=d["id"], name=d["name"], front_axle_load=float(d["front_axle_load_N"]),
                    b=float(d["tyre"]["width_m"]), r=float(d["tyre"]["radius_m"]),
                    e=float(d["kingpin_offset_m"]),

@@ -18,7 +18,8 @@ by a second, different method:
   * the slider-crank: ds/dalpha against a central difference and against model.md's
     a cos(alpha + beta)/sin(beta), dgamma/du against finite differences of gamma(u), the inverse
     round trip, and virtual work F du = M_R dgamma_R + M_L dgamma_L over finite steps
-    (integrated, so that it does not just restate F = sum M dgamma/du).
+    (integrated, so that it does not just restate F = sum M dgamma/du);
+  * the trapezoid catalogs (model.md section 13), which it does not model, are refused by name.
 Prints "ok NAME" / "FAIL NAME: reason"; exits 1 if anything failed.
 """
 import argparse
@@ -223,6 +224,18 @@ def test_kinematics(ref):
     close("virtual work over the stroke", work_F, work_M, 1e-6)  # two trapezoid rules, h^2 ~ 2e-9
 
 
+def test_refuses_trapezoids(ref):
+    """The trapezoid catalogs (model.md section 13) are refused by name, never read as a through rod."""
+    for tractor in ("t6-180-trapezoid", "t6-180-twin-cylinder"):
+        try:
+            ref.tractor(tractor)
+        except ValueError as e:
+            if "/steering_linkage/type" not in str(e) or "through-rod" not in str(e):
+                raise Failure("%s: refused with an unclear message: %s" % (tractor, e))
+        else:
+            raise Failure("%s: the reference read a trapezoid as a through-rod linkage" % tractor)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--source-dir", required=True)
@@ -237,7 +250,8 @@ def main():
             ("shear and bulldozing by scipy quadrature", test_torques_by_quadpack, (ref,)),
             ("flexible tyre's flat patch by scipy and at 45 digits", test_flat_patch, (ref,)),
             ("Rankine D1, square-patch lever", test_outside_anchors, ()),
-            ("slider-crank derivatives, inverse, virtual work", test_kinematics, (ref,))]:
+            ("slider-crank derivatives, inverse, virtual work", test_kinematics, (ref,)),
+            ("the trapezoid catalogs are refused by name", test_refuses_trapezoids, (ref,))]:
         try:
             function(*args)
         except Failure as e:

@@ -57,7 +57,7 @@ TransientDutyCycleSample TransientDutyCycle::at_rod(double t, double wheel_angle
   } context{*this, out, dt, V};
   out.sample = chain_.at_rod(
       t, wheel_angle, rod.u_m, rod.u_dot_m_per_s, rod.clamped,
-      [c = &context](const AxleKinematicState& st, const HubRates& rates, double& M_R, double& M_L) {
+      [c = &context](const AxleState& st, const HubRates& rates, double& M_R, double& M_L) {
         TransientDutyCycle& self = c->self;
         TransientDutyCycleSample& out = c->out;
         const double dt = c->dt, V = c->V;

@@ -47,7 +47,7 @@ void RtStep::reset() {
 
 bool RtStep::accepts(const RtInput& in) const {
   return within(in.t_s, RtInputLimits::time_s) && within(in.v_m_per_s, RtInputLimits::speed_m_per_s) &&
-         (in.kind == RtInputKind::rod_position_m ? run_->chain().kinematics().end_stops().reach(in.value)
+         (in.kind == RtInputKind::rod_position_m ? run_->chain().axle().end_stops().reach(in.value)
                                                  : within(in.value, RtInputLimits::wheel_angle_deg));
 }
 
@@ -70,7 +70,7 @@ RtOutput RtStep::step(const RtInput& in) {
   double u = 0.0;
   if (rod_input) {
     bool beyond = false;  // reach() passed: at most a rounding hair past a stop, which is the stop
-    u = chain.kinematics().end_stops().clamp(in.value, beyond);
+    u = chain.axle().end_stops().clamp(in.value, beyond);
   }
   // A long gap (the DAQ paused) restarts the transient wheels at rest, as the watchdog does:
   // the field cannot be advanced over it within a real-time step (its sub-steps grow with the

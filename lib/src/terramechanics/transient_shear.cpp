@@ -7,10 +7,11 @@
 #include <limits>
 
 #include <fmt/format.h>
+#include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/math/tools/roots.hpp>
 
 #include "dutycycle/core/error.hpp"
-#include "dutycycle/terramechanics/quadrature.hpp"
 
 namespace dutycycle {
 namespace {
@@ -36,6 +37,25 @@ struct BlendedPressure {
     return sigma;
   }
 };
+
+// The model's tables are integrated once, when it is built (never per sample), with adaptive
+// rules: tanh-sinh for integrands with endpoint singularities, 30-point Gauss–Legendre for the
+// smooth bulldozing moments. The contact model itself runs on fixed rules (model.md §8).
+constexpr double tanh_sinh_tolerance = 1e-10;
+
+template <class F>
+double integrate_endpoint_singular(const F& f, double a, double b) {
+  // Not const in Boost 1.74 (abscissas are extended lazily): one rule per thread.
+  static thread_local boost::math::quadrature::tanh_sinh<double> rule;
+  if (!(b > a)) return 0.0;
+  return rule.integrate(f, a, b, tanh_sinh_tolerance);
+}
+
+template <class F>
+double integrate_smooth(const F& f, double a, double b) {
+  if (!(b > a)) return 0.0;
+  return boost::math::quadrature::gauss<double, 30>::integrate(f, a, b);
+}
 
 /// ∫_a^b f over the pieces between the sorted breakpoints inside (a, b): every integrand here has
 /// its singular points (pressure edges, the arc's jump at θ = 0, kinks of τ) at breakpoints, where

@@ -10,6 +10,7 @@
 #include "dutycycle/io/catalog_path.hpp"
 #include "dutycycle/io/catalogs.hpp"
 #include "dutycycle/io/provenance.hpp"
+#include "dutycycle/kinematics/steering_axles.hpp"
 
 namespace dutycycle {
 namespace {
@@ -96,10 +97,10 @@ DutyCycleRun::DutyCycleRun(const DutyCycleRequest& r)
       bench_document_(read_json_document(resolve_catalog(r.bench, "bench"))),
       tractor_(tractor_from_catalog(tractor_document_)),
       bench_(bench_from_catalog(bench_document_)),
-      kinematics_(tractor_.linkage, bench_.steering_cylinder.stroke_m, tractor_document_.source),
-      unit_(bench_),
+      axle_(make_steering_axle(tractor_, bench_, tractor_document_.source)),
+      unit_(bench_, *axle_),
       contact_(contact_of(r, tractor_document_, transient_)),
-      chain_(kinematics_, unit_, bench_, contact_.terms, units::deg_to_rad(r.omega_eps_deg_per_s)) {
+      chain_(*axle_, unit_, bench_, contact_.terms, units::deg_to_rad(r.omega_eps_deg_per_s)) {
   const oj& upstream = contact_.document["provenance"];
   Provenance provenance = downstream_provenance("dutycycle-gen", upstream);
   provenance.inputs.push_back({"bench", bench_.id, bench_document_.sha256});
@@ -156,8 +157,8 @@ oj DutyCycleRun::maneuver_parameters() const {
 }
 
 std::unique_ptr<Maneuver> DutyCycleRun::maneuver(std::istream& log) const {
-  const double lock_angle = unit_.wheel_angle_rad(kinematics_.half_stroke());
-  return make_maneuver(request_.maneuver, lock_angle, request_.sample_rate_hz, log, request_.log_name);
+  const WheelLocks locks{unit_.wheel_angle_rad(axle_->u_min()), unit_.wheel_angle_rad(axle_->u_max())};
+  return make_maneuver(request_.maneuver, locks, request_.sample_rate_hz, log, request_.log_name);
 }
 
 std::string DutyCycleRun::preamble() const {
@@ -198,6 +199,9 @@ void DutyCycleRun::write_rows(Maneuver& maneuver, TextSink& out) const {
 
 void DutyCycleRun::write_stream(std::istream& in, const std::string& source, TextSink& out) const {
   ManeuverLogReader log(in, source);
+  // Each row goes out before the reader waits for the next sample, so a co-simulation that
+  // waits for each answer gets it at once; samples already buffered are answered in one write.
+  log.on_wait([&out] { out.flush(); });
   ManeuverLogRow row;
   if (transient_) {
     // The speed: the stream's v_m_per_s column, or the request's constant (not both).
@@ -213,16 +217,16 @@ void DutyCycleRun::write_stream(std::istream& in, const std::string& source, Tex
       check_speed(V, [&] { return log.where(); });
       out.write(
           transient_duty_cycle_csv_row(transient.step(row.t_s, units::deg_to_rad(row.wheel_angle_deg), V)));
-      out.flush();
     }
+    out.flush();
     return;
   }
   DutyCycleStream stream(chain_);
   while (log.next(row)) {
     check_speed(row.v_m_per_s, [&] { return log.where(); });
     out.write(duty_cycle_csv_row(stream.step(row.t_s, units::deg_to_rad(row.wheel_angle_deg))));
-    out.flush();
   }
+  out.flush();
 }
 
 }  // namespace dutycycle

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "dutycycle/chain/load_generator.hpp"
-#include "dutycycle/kinematics/linkage_kinematics.hpp"
+#include "dutycycle/kinematics/steering_axle.hpp"
 #include "dutycycle/kinematics/steering_unit.hpp"
 #include "dutycycle/model/bench.hpp"
 #include "dutycycle/terramechanics/hub_torque.hpp"
@@ -35,7 +35,8 @@ struct RodDemand {
 class DutyCycleChain {
  public:
   /// `omega_eps_rad_per_s` regularises the direction sign: s = tanh(γ̇/ω_ε) (model.md §6).
-  DutyCycleChain(const AxleKinematics& kinematics, const SteeringUnit& unit, const Bench& bench,
+  /// Any axle of the library (model.md §13); u is its generalised coordinate.
+  DutyCycleChain(const SteeringAxle& axle, const SteeringUnit& unit, const Bench& bench,
                  const TorqueTerms& terms, double omega_eps_rad_per_s);
 
   /// The rod for a wheel angle and rate through the steering unit, within the end stops.
@@ -49,18 +50,22 @@ class DutyCycleChain {
   DutyCycleSample at_rod(double t_s, double wheel_angle_rad, double u_m, double u_dot, bool clamped) const;
 
   /// The hub torques (M_R, M_L) of a sample from its hubs' state and rates.
-  using HubTorques =
-      std::function<void(const AxleKinematicState&, const HubRates&, double& M_R, double& M_L)>;
+  using HubTorques = std::function<void(const AxleState&, const HubRates&, double& M_R, double& M_L)>;
   /// at_rod with the hub torques from `torques` instead of the static terms (the transient
   /// contact of model.md §10, which has a state).
   DutyCycleSample at_rod(double t_s, double wheel_angle_rad, double u_m, double u_dot, bool clamped,
                          const HubTorques& torques) const;
 
-  const AxleKinematics& kinematics() const { return kinematics_; }
+  const SteeringAxle& axle() const { return axle_; }
   const SteeringUnit& steering_unit() const { return unit_; }
 
  private:
-  const AxleKinematics& kinematics_;
+  /// Everything of at_rod but the hub torques, which `torques(st, rates, M_R, M_L)` gives.
+  template <class Torques>
+  DutyCycleSample assemble(double t_s, double wheel_angle_rad, double u_m, double u_dot, bool clamped,
+                           Torques&& torques) const;
+
+  const SteeringAxle& axle_;
   const SteeringUnit& unit_;
   const Bench& bench_;
   TorqueTerms terms_;

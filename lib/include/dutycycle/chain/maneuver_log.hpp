@@ -1,6 +1,7 @@
 #pragma once
 // A logged manoeuvre read row by row: the bench log of a `file` manoeuvre and the samples of a
 // co-simulation stream share one reader, so they share every check.
+#include <functional>
 #include <istream>
 #include <string>
 #include <vector>
@@ -33,6 +34,9 @@ class ManeuverLogReader {
   std::string where() const { return reader_.where(); }
   /// Whether the header has a v_m_per_s column.
   bool has_speed() const { return speed_column_ >= 0; }
+
+  /// See CsvReader::on_wait: called before the reader waits for more input.
+  void on_wait(std::function<void()> hook) { reader_.on_wait(std::move(hook)); }
 
  private:
   CsvReader reader_;

@@ -1,7 +1,9 @@
 #pragma once
-// A tractor's front axle from the catalog (paper Table 4.2; linkage of model.md §2–3).
+// A tractor's front axle from the catalog (paper Table 4.2; linkage of model.md §2–3, §13).
 #include <optional>
 #include <string>
+
+#include "dutycycle/model/trapezoid_linkages.hpp"
 
 namespace dutycycle {
 
@@ -42,10 +44,16 @@ struct Tractor {
   Tyre tyre;
   double kingpin_offset_m = 0.0;   ///< e (Eq. 3.17)
   double kingpin_angle_rad = 0.0;  ///< δ (Eq. 3.1, 3.17)
-  SteeringLinkage linkage;
-  /// ℓ, rear axle to front axle, and t, between the kingpins' ground points (model.md §10);
-  /// optional in a catalog, needed by the transient preset.
+  /// The catalog's steering_linkage.type (model.md §13); exactly the matching linkage is set.
+  LinkageType linkage_type = LinkageType::through_rod;
+  SteeringLinkage linkage;  ///< through-rod (model.md §3)
+  std::optional<SingleCylinderLinkage> single_cylinder;
+  std::optional<TwinCylinderLinkage> twin_cylinder;
+  /// ℓ, rear axle to front axle: the Ackermann condition (model.md §13) and the transient
+  /// preset's vehicle (§10); optional in a catalog.
   std::optional<double> wheelbase_m;
+  /// t, between the kingpins' ground points (model.md §10); optional, needed by the transient
+  /// preset.
   std::optional<double> front_track_m;
 };
 
