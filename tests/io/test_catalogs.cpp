@@ -105,7 +105,11 @@ TEST_CASE("the trapezoid tractors and the differential bench load as their JSON 
   const Tractor through = load_tractor(data_dir + "/tractors/t6-180.json");
   CHECK(through.linkage_type == LinkageType::through_rod);  // no type: the default
   CHECK_FALSE(through.single_cylinder);
-  CHECK_FALSE(through.wheelbase_m);
+  // The transient preset's vehicle (model.md §10): the wheelbase of its axle variants, a track.
+  REQUIRE(through.wheelbase_m);
+  CHECK(*through.wheelbase_m == 2.64);
+  REQUIRE(through.front_track_m);
+  CHECK(*through.front_track_m == 1.85);
   const Tractor single = load_tractor(data_dir + "/tractors/t6-180-trapezoid.json");
   REQUIRE(single.linkage_type == LinkageType::single_cylinder);
   REQUIRE(single.single_cylinder);
