@@ -43,6 +43,9 @@ add_library(dutycycle STATIC
   src/terramechanics/quadrature_rules.cpp
   src/terramechanics/flexible_tyre.cpp
   src/terramechanics/sinkage_terms.cpp
+  src/terramechanics/rolling_arc.cpp
+  src/terramechanics/transient_shear.cpp
+  src/terramechanics/vehicle_motion.cpp
   src/kinematics/ackermann.cpp
   src/kinematics/axle_statics.cpp
   src/kinematics/axle_table.cpp
@@ -66,6 +69,7 @@ add_library(dutycycle STATIC
   src/chain/load_generator.cpp
   src/chain/maneuver.cpp
   src/chain/maneuver_log.cpp
+  src/chain/transient_duty_cycle.cpp
   src/tables/lookup_table.cpp
   src/tables/table_formats.cpp
   src/usecases/axle_kin_run.cpp

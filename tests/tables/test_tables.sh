@@ -23,12 +23,15 @@ n_tsv=$(ls "$work/a"/*.tsv 2>/dev/null | wc -l)
 n_tdms=$(ls "$work/a"/*.tdms 2>/dev/null | wc -l)
 n_svg=$(ls "$work/a"/*.svg 2>/dev/null | wc -l)
 n_sweep=$(ls "$work/a"/inflation_*.csv 2>/dev/null | wc -l)
-# 4 tractors x 4 soils x 2 presets = 32 tables, each as tsv, tdms and svg, plus six figures
+n_transient=$(ls "$work/a"/transient_*.dc.csv 2>/dev/null | wc -l)
+# 4 tractors x 4 soils x 2 presets = 32 tables, each as tsv, tdms and svg, plus seven figures
 # (Fig. 5.1, Fig. 5.2, the inflation-pressure figure from 16 sweeps of the paper's two tractors,
-# the axles figure and the plan views of the two trapezoid tractors).
-[ "$n_tsv" -eq 32 ] && [ "$n_tdms" -eq 32 ] && [ "$n_svg" -eq 38 ] && [ "$n_sweep" -eq 16 ] &&
-  ok "32 tables (tsv, tdms, svg), 16 inflation sweeps and 6 figures" \
-  || fail "expected 32 tsv, 32 tdms, 38 svg, 16 sweeps; found $n_tsv, $n_tdms, $n_svg, $n_sweep"
+# the axles figure, the plan views of the two trapezoid tractors, and the transient figure from
+# 4 soils x (8 speeds + the extended preset) = 36 headland runs of the T4.75.4RM).
+[ "$n_tsv" -eq 32 ] && [ "$n_tdms" -eq 32 ] && [ "$n_svg" -eq 39 ] && [ "$n_sweep" -eq 16 ] &&
+  [ "$n_transient" -eq 36 ] &&
+  ok "32 tables (tsv, tdms, svg), 16 inflation sweeps, 36 headland runs and 7 figures" \
+  || fail "expected 32 tsv, 32 tdms, 39 svg, 16 sweeps, 36 runs; found $n_tsv, $n_tdms, $n_svg, $n_sweep, $n_transient"
 # Every table of every tractor passes lut-export --check (the new axles' included).
 unchecked=""
 for f in "$work/a"/*.tsv; do "$bin/lut-export" --check "$f" > /dev/null 2>&1 || unchecked="$unchecked $(basename "$f")"; done
@@ -95,6 +98,13 @@ expected() {
     for f in "$@"; do echo "$f"; done
   } | sort
 }
+# The transient figure's headland runs (T4.75.4RM) on the soils matching a pattern.
+transient_runs() {
+  for s in $soils; do
+    case "$s" in $1) ;; *) continue ;; esac
+    for v in 0 0.25 0.5 1 1.5 2 2.5 3 extended; do echo "transient_${s}_${v}.dc.csv"; done
+  done
+}
 check_touch() {  # name file expected-list
   local got
   got=$(remade_after_touching "$2")
@@ -106,14 +116,17 @@ check_touch() {  # name file expected-list
 }
 all_kinds="dc.csv tsv tdms svg"
 # A soil: its 8 duty cycles (4 tractors x 2 presets) with their tables and plots, its 4
-# inflation sweeps, Fig. 5.2 and the inflation figure (which show every soil); Fig. 5.1 is the
-# T4.75.4RM on fertile loam and the axles figure shows fertile loam: both stay.
+# inflation sweeps, its 9 headland runs, Fig. 5.2, the inflation and the transient figures (which
+# show every soil); Fig. 5.1 is the T4.75.4RM on fertile loam and the axles figure shows fertile
+# loam: both stay.
 check_touch "a soil (standard-sandy-loam)" "$work/catalog/soils/standard-sandy-loam.json" \
-  "$(expected '*' standard-sandy-loam "$all_kinds sweep" fig5.2.svg inflation.svg)"
-# A tractor: its 8 cases and sweeps, and all three figures (Fig. 5.1's multibody run reads the
+  "$(expected '*' standard-sandy-loam "$all_kinds sweep" fig5.2.svg inflation.svg transient.svg \
+     $(transient_runs standard-sandy-loam))"
+# A tractor: its 8 cases and sweeps, and all the figures (Fig. 5.1's multibody run reads the
 # T4.75.4RM itself).
 check_touch "a tractor (t4-75-4rm)" "$work/catalog/tractors/t4-75-4rm.json" \
-  "$(expected t4-75-4rm '*' "$all_kinds sweep" fig5.1.multibody.csv fig5.1.svg fig5.2.svg inflation.svg)"
+  "$(expected t4-75-4rm '*' "$all_kinds sweep" fig5.1.multibody.csv fig5.1.svg fig5.2.svg inflation.svg \
+     transient.svg $(transient_runs '*'))"
 check_touch "the other tractor (t6-180)" "$work/catalog/tractors/t6-180.json" \
   "$(expected t6-180 '*' "$all_kinds sweep" fig5.2.svg inflation.svg axles.svg)"
 # A trapezoid: its 8 cases, the axles figure and its plan view; not the paper's figures.
@@ -123,7 +136,8 @@ check_touch "a trapezoid tractor (t6-180-trapezoid)" "$work/catalog/tractors/t6-
 # which is tested on the differential bench) and the figures made from them; the sweeps do not.
 tractors="t4-75-4rm t6-180 t6-180-twin-cylinder"
 check_touch "the bench" "$work/catalog/share/bench/paper-platform.json" \
-  "$(expected '*' '*' "$all_kinds" fig5.1.multibody.csv fig5.1.svg fig5.2.svg axles.svg)"
+  "$(expected '*' '*' "$all_kinds" fig5.1.multibody.csv fig5.1.svg fig5.2.svg axles.svg transient.svg \
+     $(transient_runs '*'))"
 tractors="t6-180-trapezoid"
 check_touch "the differential bench" "$work/catalog/share/bench/differential-platform.json" \
   "$(expected '*' '*' "$all_kinds" axles.svg)"

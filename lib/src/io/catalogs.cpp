@@ -148,6 +148,8 @@ Soil soil_from_catalog(const JsonDocument& document) {
     soil.friction_angle_rad = units::deg_to_rad(v.at("friction_angle_deg").get<double>());
     soil.unit_weight_N_per_m3 = v.at("unit_weight_N_per_m3").get<double>();
   }
+  if (v.contains("shear_deformation_modulus_m"))
+    soil.shear_deformation_modulus_m = v.at("shear_deformation_modulus_m").get<double>();
   check_soil(soil, document.source);
   return soil;
 }
@@ -172,6 +174,7 @@ Tractor tractor_from_catalog(const JsonDocument& document) {
   t.kingpin_angle_rad = units::deg_to_rad(v.at("kingpin_angle_deg").get<double>());
   if (v.contains("wheelbase_m")) t.wheelbase_m = v.at("wheelbase_m").get<double>();
   linkage_from_json(v.at("steering_linkage"), t);
+  if (v.contains("front_track_m")) t.front_track_m = v.at("front_track_m").get<double>();
   check_tractor(t, document.source);
   return t;
 }

@@ -41,6 +41,12 @@ void check_tractor(const Tractor& t, const std::string& where) {
   if (!(delta_deg >= 0 && delta_deg < 30))
     throw_data(
         fmt::format("{}: /kingpin_angle_deg = {}: expected 0 <= delta < 30 degrees", where, delta_deg));
+  // The vehicle of model.md §10: a track wider than the tyre (the two contacts cannot overlap).
+  if (t.front_track_m && !(std::isfinite(*t.front_track_m) && *t.front_track_m > b && *t.front_track_m <= 10))
+    throw_data(
+        fmt::format("{}: /front_track_m = {}: expected a track in (b, 10] m, wider than the tyre "
+                    "(b = {} m)",
+                    where, *t.front_track_m, b));
   if (t.wheelbase_m && !(*t.wheelbase_m > 0 && std::isfinite(*t.wheelbase_m)))
     throw_data(fmt::format("{}: /wheelbase_m = {}: expected a positive length in m", where, *t.wheelbase_m));
   if (t.linkage_type == LinkageType::single_cylinder)

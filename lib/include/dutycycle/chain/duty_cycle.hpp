@@ -1,6 +1,7 @@
 #pragma once
 // The chain of model.md §0 at one sample: steering-wheel angle → rod → hubs → hub torques →
 // actuator force → load-generator set-point.
+#include <functional>
 #include <string>
 
 #include "dutycycle/chain/load_generator.hpp"
@@ -48,10 +49,22 @@ class DutyCycleChain {
   /// force and the set-point at rod position u, moving at u̇.
   DutyCycleSample at_rod(double t_s, double wheel_angle_rad, double u_m, double u_dot, bool clamped) const;
 
+  /// The hub torques (M_R, M_L) of a sample from its hubs' state and rates.
+  using HubTorques = std::function<void(const AxleState&, const HubRates&, double& M_R, double& M_L)>;
+  /// at_rod with the hub torques from `torques` instead of the static terms (the transient
+  /// contact of model.md §10, which has a state).
+  DutyCycleSample at_rod(double t_s, double wheel_angle_rad, double u_m, double u_dot, bool clamped,
+                         const HubTorques& torques) const;
+
   const SteeringAxle& axle() const { return axle_; }
   const SteeringUnit& steering_unit() const { return unit_; }
 
  private:
+  /// Everything of at_rod but the hub torques, which `torques(st, rates, M_R, M_L)` gives.
+  template <class Torques>
+  DutyCycleSample assemble(double t_s, double wheel_angle_rad, double u_m, double u_dot, bool clamped,
+                           Torques&& torques) const;
+
   const SteeringAxle& axle_;
   const SteeringUnit& unit_;
   const Bench& bench_;

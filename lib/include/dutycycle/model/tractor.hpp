@@ -49,7 +49,12 @@ struct Tractor {
   SteeringLinkage linkage;  ///< through-rod (model.md §3)
   std::optional<SingleCylinderLinkage> single_cylinder;
   std::optional<TwinCylinderLinkage> twin_cylinder;
-  std::optional<double> wheelbase_m;  ///< ℓ, for the Ackermann condition (model.md §13)
+  /// ℓ, rear axle to front axle: the Ackermann condition (model.md §13) and the transient
+  /// preset's vehicle (§10); optional in a catalog.
+  std::optional<double> wheelbase_m;
+  /// t, between the kingpins' ground points (model.md §10); optional, needed by the transient
+  /// preset.
+  std::optional<double> front_track_m;
 };
 
 /// Physical-sense checks beyond the schema; `where` prefixes messages (the catalog file).

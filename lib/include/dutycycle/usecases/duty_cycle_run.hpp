@@ -1,6 +1,7 @@
 #pragma once
 // dutycycle-gen's use case: the duty cycle of the steering cylinder for a steering manoeuvre,
 // sample by sample (model.md §0, §6, §7), from the catalogs and the contact.
+#include <functional>
 #include <istream>
 #include <memory>
 #include <optional>
@@ -10,6 +11,7 @@
 
 #include "dutycycle/chain/duty_cycle.hpp"
 #include "dutycycle/chain/maneuver.hpp"
+#include "dutycycle/chain/transient_duty_cycle.hpp"
 #include "dutycycle/io/json_document.hpp"
 #include "dutycycle/io/text_sink.hpp"
 #include "dutycycle/usecases/contact_case.hpp"
@@ -21,6 +23,11 @@ namespace dutycycle {
 struct ContactDocumentText {
   std::string text;
   std::string source;
+};
+
+/// The transient preset's own parameters (model.md §10); its contact is the extended preset's.
+struct TransientRequest {
+  TransientGrid grid;
 };
 
 struct DutyCycleRequest {
@@ -35,6 +42,9 @@ struct DutyCycleRequest {
   std::string log_name;  ///< a file manoeuvre's log, as named in messages and provenance
   double sample_rate_hz = 1000.0;
   double omega_eps_deg_per_s = 0.5;  ///< regularises the direction sign tanh(γ̇/ω_ε) (model.md §6)
+  /// The transient preset (model.md §10): the hub torques from each wheel's shear field, with the
+  /// extended preset's contact (contact_options.preset must be extended), computed from `soil`.
+  std::optional<TransientRequest> transient;
 };
 
 class DutyCycleRun {
@@ -56,12 +66,18 @@ class DutyCycleRun {
   void write_stream(std::istream& in, const std::string& source, TextSink& out) const;
 
   const DutyCycleChain& chain() const { return chain_; }
+  /// Both wheels of the transient preset (model.md §10); empty for the static presets.
+  const std::optional<TransientWheels>& transient_wheels() const { return transient_; }
   const nlohmann::ordered_json& provenance() const { return provenance_; }
 
  private:
   nlohmann::ordered_json maneuver_parameters() const;
+  /// ParameterError unless the preset can drive at v (a static preset or a locked wheel stands
+  /// still); `where` names the sample.
+  void check_speed(double v_m_per_s, const std::function<std::string()>& where) const;
 
   DutyCycleRequest request_;
+  std::optional<TransientWheels> transient_;
   JsonDocument tractor_document_, bench_document_;
   Tractor tractor_;
   Bench bench_;
