@@ -12,6 +12,9 @@ Measured in one run on this machine (issue "Performance at the limit"):
     Debian's python3-scipy), in the same run: the ratio of the slowest case of each, the smallest
     ratio case by case (on the rigid surface SciPy has no root to find), and SciPy's deviation
     from the library;
+  * the transient contact (model.md §10): one wheel's step per sample on the default grid (each
+    surface, a pivot and 2 m/s; target 20 us) and a 10 s headland cycle of both wheels at 1 kHz
+    in-process (target 0.5 s);
   * soil-sinkage's filter mode: rows/s of CPU time through the real executable on one core, with
     n, k_c, k_phi, c, phi and W varying per row, against the floor of reading, parsing, checking
     and formatting the same rows without the solve (dutycycle_filter_floor);
@@ -123,6 +126,20 @@ def main():
         times = [b["cpu_time"] for b in results if b["name"] == name and b.get("run_type") == "iteration"]
         if times:
             row(figure, "", unit % min(times), "")
+
+    # The transient contact (model.md §10): one wheel's step per sample on the default grid, and a
+    # 10 s headland cycle of both wheels in-process.
+    transient = {}
+    for b in results:
+        if b["name"].startswith("BM_TransientStep") and b.get("run_type") == "iteration":
+            us = b["cpu_time"] if b["time_unit"] == "us" else b["cpu_time"] / 1000.0
+            transient[b["label"]] = min(us, transient.get(b["label"], float("inf")))
+    for label, us in transient.items():
+        row("transient step, one wheel " + label, "<= 20 us", "%.1f us" % us, verdict(us <= 20))
+    cycle = [b["cpu_time"] for b in results if b["name"] == "BM_TransientHeadlandCycle" and b.get("run_type") == "iteration"]
+    if cycle:
+        row("transient headland cycle 10 s at 1 kHz, both wheels", "<= 500 ms", "%.0f ms" % min(cycle),
+            verdict(min(cycle) <= 500), "in-process CPU time")
 
     with tempfile.TemporaryDirectory() as tmp:
         # 2. The same cases through the plain SciPy implementation, in this run.
