@@ -6,6 +6,9 @@ file(GLOB_RECURSE DUTYCYCLE_TEST_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp")
 add_executable(dutycycle_tests catch_main.cpp ${DUTYCYCLE_TEST_SOURCES})
 target_link_libraries(dutycycle_tests PRIVATE dutycycle dutycycle_apps Catch2::Catch2)
+# The test files keep file-local helpers under the same names: compiled one by one even in a
+# unity build (CMAKE_UNITY_BUILD, .ci/run's sanitizer build).
+set_target_properties(dutycycle_tests PROPERTIES UNITY_BUILD OFF)
 target_include_directories(dutycycle_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(dutycycle_tests PRIVATE
   DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")

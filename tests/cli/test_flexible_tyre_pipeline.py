@@ -63,7 +63,9 @@ class Context:
 def check_case(ctx, tmp, tractor, soil, preset):
     problems = []
     contact_args = ["--soil", soil, "--tractor", tractor, "--model", preset]
-    maneuver = ["--maneuver", "lock-to-lock", "--return"]
+    # 100 Hz: what is checked (bytes, provenance, modes, a table that passes --check) does not
+    # depend on the rate, and the sanitizer run pays for every sample.
+    maneuver = ["--maneuver", "lock-to-lock", "--return", "--sample-rate-hz", "100"]
     ss = run(ctx, "soil-sinkage", contact_args + ["--inflation-bar", "1.0"])
     if ss.returncode != 0:
         return ["soil-sinkage exit %d: %s" % (ss.returncode, ss.stderr.decode().strip())], None

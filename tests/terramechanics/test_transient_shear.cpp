@@ -42,8 +42,6 @@ double representative_Ks(const std::string& soil) {
   return 0.006;  // moist heavy clay
 }
 
-const char* const soils[] = {"asphalt", "standard-sandy-loam", "fertile-loam", "moist-heavy-clay"};
-
 struct Wheel {
   Soil soil;
   Tractor tractor;

@@ -142,14 +142,6 @@ inline void mobilisation(double q, double inv_K, double& G, double& dG) {
   }
 }
 
-/// g = 1 − e^{−q/K} and dg/dq.
-inline void mobilised(double q, double inv_K, double& g, double& dg) {
-  double G, dG;
-  mobilisation(q, inv_K, G, dG);
-  g = G * q;
-  dg = dG * q + G;
-}
-
 /// For the face-side half of a cell next to a face where soil enters, the mean of g over the
 /// profile OldField reconstructs: a fresh layer j = κ s of width w and the older soil beyond,
 /// (1 − 2w/h)·g(q) + (2w/h)·ḡ(q), with ḡ(q) = 1 − K·g(q)/q the mean of g over a ramp from 0 to q
