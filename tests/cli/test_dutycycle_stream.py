@@ -10,24 +10,12 @@ same samples sent in one piece, and that a bad line ends the stream with exit 65
 """
 import argparse
 import os
-import select
 import subprocess
 import sys
 
-
-def read_line(process, timeout_s=5.0):
-    """One line of stdout, or None if none arrives within the timeout."""
-    data = b""
-    fd = process.stdout.fileno()
-    while not data.endswith(b"\n"):
-        ready, _, _ = select.select([fd], [], [], timeout_s)
-        if not ready:
-            return None
-        chunk = os.read(fd, 1)
-        if not chunk:
-            return None
-        data += chunk
-    return data.decode()
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from line_reader import read_line  # noqa: E402
 
 
 def main():
@@ -57,7 +45,7 @@ def main():
     process.stdin.write(b"t_s,wheel_angle_deg\n")
     header = None
     for _ in range(3):  # two '#' provenance lines, then the CSV header
-        header = read_line(process)
+        header = read_line(process.stdout)
         if header is None or not header.startswith("#"):
             break
     check("header arrives before any sample is sent", header is not None and header.startswith("t_s,"),
@@ -65,7 +53,7 @@ def main():
     rows = []
     for sample in samples:
         process.stdin.write((sample + "\n").encode())
-        row = read_line(process)
+        row = read_line(process.stdout)
         check("row for %s arrives before the next line is written" % sample, row is not None)
         if row is None:
             break

@@ -9,24 +9,12 @@ its answers until a buffer filled, or until the end of the input, times out here
 """
 import argparse
 import os
-import select
 import subprocess
 import sys
 
-
-def read_line(process, timeout_s=5.0):
-    """One line of stdout, or None if none arrives within the timeout."""
-    data = b""
-    fd = process.stdout.fileno()
-    while not data.endswith(b"\n"):
-        ready, _, _ = select.select([fd], [], [], timeout_s)
-        if not ready:
-            return None
-        chunk = os.read(fd, 1)
-        if not chunk:
-            return None
-        data += chunk
-    return data.decode()
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from line_reader import read_line  # noqa: E402
 
 
 def main():
@@ -43,14 +31,14 @@ def main():
     process = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                env=env, bufsize=0)
     process.stdin.write(b"wheel_load_N,n\n")
-    header = read_line(process)
+    header = read_line(process.stdout)
     ok = header is not None and header.startswith("wheel_load_N,theta_s_rad")
     print("ok" if ok else "FAIL", "header arrives before any row is sent", "" if ok else repr(header))
     failed += not ok
     answers = []
     for row in rows_in:
         process.stdin.write((row + "\n").encode())
-        answer = read_line(process)
+        answer = read_line(process.stdout)
         ok = answer is not None and answer.startswith("%.6f," % float(row.split(",")[0]))
         print("ok" if ok else "FAIL", "answer to %s arrives before the next row is written" % row,
               "" if ok else repr(answer))

@@ -11,6 +11,10 @@ import struct
 import subprocess
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from line_reader import read_line  # noqa: E402
+
 REQUEST = struct.Struct(">IHHIIddd")   # 40 bytes: magic, version, flags, sequence, reserved, t_s, input, v
 REPLY = struct.Struct(">IHHIIddddd")   # 56 bytes: magic, version, status, sequence, reserved, force, pA, pB, u, compute_us
 MAGIC, VERSION = 0x44435254, 1
@@ -129,17 +133,7 @@ class Server:
         self.sock.connect(self.address)
 
     def _stderr_line(self, timeout_s):
-        fd = self.process.stderr.fileno()
-        data = b""
-        while not data.endswith(b"\n"):
-            ready, _, _ = select.select([fd], [], [], timeout_s)
-            if not ready:
-                return None
-            chunk = os.read(fd, 1)
-            if not chunk:
-                return None
-            data += chunk
-        return data.decode()
+        return read_line(self.process.stderr, timeout_s)
 
     def send(self, data):
         self.sock.send(data)
