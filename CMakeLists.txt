@@ -18,6 +18,16 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# A unity build by default: CMake compiles each target's sources in batches of eight, one
+# compiler run per batch, so the large headers (nlohmann-json, Eigen, Catch2, CLI11) are parsed
+# a few times instead of once per file; a clean build takes about half the time on two cores.
+# The numbers do not change (the catalog and README examples compare byte-identical: no file's
+# arithmetic depends on its neighbours, and floating-point contraction is off, below).
+# -DCMAKE_UNITY_BUILD=OFF compiles file by file, which also shows an #include a file forgot.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+
 option(DUTYCYCLE_BUILD_TESTS "Build the test suite" ON)
 option(DUTYCYCLE_WERROR "Treat warnings as errors" OFF)
 option(DUTYCYCLE_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
@@ -35,6 +45,10 @@ find_package(PkgConfig REQUIRED)        # pkgconf: nettle ships a .pc file, no C
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle) # nettle-dev: SHA-256 of catalog bytes for provenance
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No fused multiply-add contraction: a*b + c rounds twice, as written, whatever the target CPU
+# (GCC contracts by default where the target has FMA, e.g. -march=native or aarch64), so the
+# tools print the same bits on every machine.
+add_compile_options(-ffp-contract=off)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   # GCC 12's -Wrestrict fires inside libstdc++ on `"literal" + std::string` (GCC bug 105329):
   # a false positive that would fail a -Werror build.

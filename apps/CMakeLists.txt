@@ -8,9 +8,6 @@ add_library(dutycycle_apps STATIC
   dutycycle-gen/dutycycle_gen_tool.cpp
   lut-export/lut_export_tool.cpp
   dutycycle-rt/dutycycle_rt_tool.cpp)
-# Each tool's file keeps its Options and help text file-local under the same names: compiled one
-# by one even in a unity build (CMAKE_UNITY_BUILD, .ci/run's sanitizer build).
-set_target_properties(dutycycle_apps PROPERTIES UNITY_BUILD OFF)
 target_include_directories(dutycycle_apps PUBLIC include)
 target_link_libraries(dutycycle_apps PUBLIC dutycycle PRIVATE CLI11::CLI11)
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "bench_data.hpp"
 #include "dutycycle/chain/duty_cycle.hpp"
 #include "dutycycle/chain/maneuver.hpp"
 #include "dutycycle/io/catalogs.hpp"
@@ -16,9 +17,9 @@
 #include "terramechanics/reference_adapters.hpp"
 
 using namespace dutycycle;
+using dutycycle::bench::data_dir;
 
 namespace {
-const std::string data_dir = DUTYCYCLE_BENCH_DATA_DIR;
 const char* soils[] = {"asphalt", "standard-sandy-loam", "fertile-loam", "moist-heavy-clay"};
 
 struct Case {

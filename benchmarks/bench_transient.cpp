@@ -8,14 +8,15 @@
 #include <cmath>
 #include <numbers>
 
+#include "bench_data.hpp"
 #include "dutycycle/io/catalogs.hpp"
 #include "dutycycle/terramechanics/transient_shear.hpp"
 
 using namespace dutycycle;
+using dutycycle::bench::data_dir;
 
 namespace {
 
-const std::string data_dir = DUTYCYCLE_BENCH_DATA_DIR;
 const char* const surfaces[] = {"asphalt", "standard-sandy-loam", "fertile-loam", "moist-heavy-clay"};
 const double shear_moduli[] = {0.005, 0.025, 0.015, 0.006};  // model.md §10, representative
 constexpr double deg = std::numbers::pi / 180.0;

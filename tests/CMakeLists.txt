@@ -4,11 +4,9 @@ include(Catch)
 # One Catch2 binary, one file per unit (tests/<area>/test_<unit>.cpp).
 file(GLOB_RECURSE DUTYCYCLE_TEST_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp")
-add_executable(dutycycle_tests catch_main.cpp ${DUTYCYCLE_TEST_SOURCES})
-target_link_libraries(dutycycle_tests PRIVATE dutycycle dutycycle_apps Catch2::Catch2)
-# The test files keep file-local helpers under the same names: compiled one by one even in a
-# unity build (CMAKE_UNITY_BUILD, .ci/run's sanitizer build).
-set_target_properties(dutycycle_tests PROPERTIES UNITY_BUILD OFF)
+# Catch2's runner and main() come compiled with the package (libCatch2WithMain.a).
+add_executable(dutycycle_tests ${DUTYCYCLE_TEST_SOURCES})
+target_link_libraries(dutycycle_tests PRIVATE dutycycle dutycycle_apps Catch2::Catch2WithMain)
 target_include_directories(dutycycle_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(dutycycle_tests PRIVATE
   DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
@@ -142,10 +140,19 @@ add_test(NAME cli.pipes_and_locale
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pipes_and_locale.py"
                  --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>" --source-dir "${PROJECT_SOURCE_DIR}")
 
-# The sanitizer build's run (.ci/run: `ctest -LE 'source-only|makefile'`) skips the tests that read
-# only the source tree (no compiled code: instrumenting the tools cannot change their result)
-# and the table Makefile's test (its dependency graph and the catalog's reproducibility; the
-# tools it runs are exercised case by case by the CLI and unit tests of that build, and under
-# instrumentation it alone took longer than the rest of that run).
+# The sanitizer build's run (.ci/run: `ctest -LE 'source-only|makefile|pipeline'`) skips:
+# - the tests that read only the source tree (no compiled code: instrumenting the tools cannot
+#   change their result);
+# - the table Makefile's test (its dependency graph and the catalog's reproducibility; under
+#   instrumentation it alone took longer than the rest of that run);
+# - the pipeline value checks: whole pipelines over the catalog whose job is the numbers
+#   (against the Python reference, the schemas, the flexible tyre's and the transient preset's
+#   every manoeuvre, the Monte Carlo bands). They feed the tools well-formed inputs along the
+#   code paths that the unit tests (every tool also in-process), the CLI case files, the
+#   bad-input matrix, the stream, co-simulation and table tests and the fuzzers run in that
+#   build too; instrumented, each tool start costs about 0.1 s (leak check at exit), and these
+#   suites start the tools thousands of times.
 set_tests_properties(structure.layers structure.format reference.selftest PROPERTIES LABELS source-only)
 set_tests_properties(tables.makefile PROPERTIES LABELS makefile)
+set_tests_properties(cli.physics_columns cli.flexible_tyre_pipeline cli.transient_matrix
+                     schemas.independent_validation montecarlo.bands PROPERTIES LABELS pipeline)

@@ -12,7 +12,9 @@
 #include "dutycycle_apps/tools.hpp"
 
 namespace dutycycle::apps {
-namespace {
+// The tool's options and help text, in a namespace of their own so that the tools' files can
+// be compiled together (CMAKE_UNITY_BUILD).
+namespace axle_kin_cli {
 
 constexpr const char* description =
     "Steering-linkage kinematics and statics of the front axle between its end stops, for any layout\n"
@@ -82,10 +84,11 @@ void check_options(const Options& o) {
     throw_usage(fmt::format("--kingpin-angle-deg {}: expected 0 <= delta < 30", *delta));
 }
 
-}  // namespace
+}  // namespace axle_kin_cli
 
 int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
              std::ostream& /*err*/) {
+  using namespace axle_kin_cli;
   CLI::App app(description, "axle-kin");
   Options o;
   add_options(app, o);

@@ -15,7 +15,9 @@
 #include "dutycycle_apps/tools.hpp"
 
 namespace dutycycle::apps {
-namespace {
+// The tool's options and help text, in a namespace of their own so that the tools' files can
+// be compiled together (CMAKE_UNITY_BUILD).
+namespace dutycycle_gen_cli {
 
 constexpr const char* description =
     "Duty cycle of the steering cylinder for a steering manoeuvre: at every sample the steering-\n"
@@ -172,10 +174,11 @@ DutyCycleRequest request_of(Options& o, std::istream& in) {
   return r;
 }
 
-}  // namespace
+}  // namespace dutycycle_gen_cli
 
 int dutycycle_gen(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
                   std::ostream& /*err*/) {
+  using namespace dutycycle_gen_cli;
   CLI::App app(description, "dutycycle-gen");
   Options o;
   add_options(app, o);

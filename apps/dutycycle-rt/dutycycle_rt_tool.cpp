@@ -19,7 +19,9 @@
 #include "dutycycle_apps/tools.hpp"
 
 namespace dutycycle::apps {
-namespace {
+// The tool's options and help text, in a namespace of their own so that the tools' files can
+// be compiled together (CMAKE_UNITY_BUILD).
+namespace dutycycle_rt_cli {
 
 constexpr const char* description =
     "Co-simulation server for the bench's DAQ (share/doc/model.md section 12, share/doc/cosim.md):\n"
@@ -131,10 +133,11 @@ class StopSignals {
   sigset_t old_mask_{}, wait_mask_{};
 };
 
-}  // namespace
+}  // namespace dutycycle_rt_cli
 
 int dutycycle_rt(const std::vector<std::string>& args, std::istream& /*in*/, std::ostream& out,
                  std::ostream& err) {
+  using namespace dutycycle_rt_cli;
   CLI::App app(description, "dutycycle-rt");
   Options o;
   add_options(app, o);

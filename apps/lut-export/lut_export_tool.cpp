@@ -12,7 +12,9 @@
 #include "dutycycle_apps/tools.hpp"
 
 namespace dutycycle::apps {
-namespace {
+// The tool's options and help text, in a namespace of their own so that the tools' files can
+// be compiled together (CMAKE_UNITY_BUILD).
+namespace lut_export_cli {
 
 constexpr const char* description =
     "Look-up tables for the bench's DAQ from a duty cycle (dutycycle-gen's CSV on stdin or --input):\n"
@@ -90,9 +92,10 @@ void check_options(const CLI::App& app, Options& o) {
   if (o.tolerance_N) r.tolerance_N = *o.tolerance_N;
 }
 
-}  // namespace
+}  // namespace lut_export_cli
 
 int lut_export(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+  using namespace lut_export_cli;
   CLI::App app(description, "lut-export");
   Options o;
   add_options(app, o);

@@ -15,7 +15,9 @@
 #include "dutycycle_apps/tools.hpp"
 
 namespace dutycycle::apps {
-namespace {
+// The tool's options and help text, in a namespace of their own so that the tools' files can
+// be compiled together (CMAKE_UNITY_BUILD).
+namespace soil_sinkage_cli {
 
 struct Options {
   std::string soil = "fertile-loam";
@@ -43,10 +45,11 @@ constexpr const char* description =
     "Exit status: 0 ok, 64 usage, 65 bad data, 66 unreadable input, 73 cannot create output,\n"
     "74 write error, 70 internal error.";
 
-}  // namespace
+}  // namespace soil_sinkage_cli
 
 int soil_sinkage(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
                  std::ostream& err) {
+  using namespace soil_sinkage_cli;
   CLI::App app(description, "soil-sinkage");
   Options o;
   app.add_option("--soil", o.soil, "Soil catalog: a file, or an id in soils/")->capture_default_str();

@@ -17,14 +17,14 @@
 #include "dutycycle_apps/tool_runner.hpp"
 #include "dutycycle_apps/tools.hpp"
 #include "support/independent_chain.hpp"
+#include "support/test_support.hpp"
 
 using namespace dutycycle;
+using namespace dutycycle::test;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
-constexpr double deg = std::numbers::pi / 180.0;
 
 struct Run {
   int code;

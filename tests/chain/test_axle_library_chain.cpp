@@ -25,28 +25,27 @@
 #include "dutycycle_apps/tool_runner.hpp"
 #include "dutycycle_apps/tools.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/test_support.hpp"
 
 using namespace dutycycle;
+using namespace dutycycle::test;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
-constexpr double pi = std::numbers::pi;
 const double A_bore = pi / 4 * 0.07 * 0.07, A_annulus = pi / 4 * (0.07 * 0.07 - 0.04 * 0.04);  // 70/40
 
-struct Axle {
+struct LibraryAxle {
   Tractor tractor;
   Bench bench;
   std::unique_ptr<SteeringAxle> axle;
-  explicit Axle(const std::string& tractor_id, const std::string& bench_id = "paper-platform")
+  explicit LibraryAxle(const std::string& tractor_id, const std::string& bench_id = "paper-platform")
       : tractor(load_tractor(data_dir + "/tractors/" + tractor_id + ".json")),
         bench(load_bench(data_dir + "/share/bench/" + bench_id + ".json")),
         axle(make_steering_axle(tractor, bench, tractor_id)) {}
 };
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 }  // namespace
 
 TEST_CASE("end stops between u_min and u_max", "[chain][axles][stops]") {
@@ -68,7 +67,7 @@ TEST_CASE("end stops between u_min and u_max", "[chain][axles][stops]") {
 
 TEST_CASE("the steering unit through the metered oil", "[chain][axles][steering-unit]") {
   SECTION("through rod: the same map as the bench's cylinder, bit for bit") {
-    const Axle a("t4-75-4rm");
+    const LibraryAxle a("t4-75-4rm");
     const SteeringUnit bench_unit(a.bench), axle_unit(a.bench, *a.axle);
     for (double theta : {-11.87, -3.0, 0.0, 0.4, 11.87}) {
       CHECK(same_bits(axle_unit.rod_position_m(theta), bench_unit.rod_position_m(theta)));
@@ -78,7 +77,7 @@ TEST_CASE("the steering unit through the metered oil", "[chain][axles][steering-
     CHECK(same_bits(axle_unit.lock_to_lock_turns(), bench_unit.lock_to_lock_turns()));
   }
   SECTION("single differential cylinder: the annulus one way, the bore the other") {
-    const Axle a("t6-180-trapezoid", "differential-platform");
+    const LibraryAxle a("t6-180-trapezoid", "differential-platform");
     const SteeringUnit unit(a.bench, *a.axle);
     const double V = 80e-6;  // m³ per turn
     // Steering right the right cylinder retracts (annulus fed), left it extends (bore fed):
@@ -93,7 +92,7 @@ TEST_CASE("the steering unit through the metered oil", "[chain][axles][steering-
   }
   SECTION("inverse and rate, any axle") {
     for (const char* id : {"t6-180-trapezoid", "t6-180-twin-cylinder"}) {
-      const Axle a(id);
+      const LibraryAxle a(id);
       const SteeringUnit unit(a.bench, *a.axle);
       for (double u : {a.axle->u_min(), -0.07, -1e-4, 0.0, 2e-3, 0.06, a.axle->u_max()}) {
         INFO(id << " u = " << u);
@@ -158,7 +157,7 @@ TEST_CASE("a differential load cylinder: each direction's set-point on its own c
 TEST_CASE("trapezoid axles: the actuator's work along lock to lock equals the hubs'",
           "[chain][axles][work]") {
   const std::string id = GENERATE(std::string("t6-180-trapezoid"), std::string("t6-180-twin-cylinder"));
-  const Axle a(id, id == "t6-180-trapezoid" ? "differential-platform" : "paper-platform");
+  const LibraryAxle a(id, id == "t6-180-trapezoid" ? "differential-platform" : "paper-platform");
   const SteeringUnit unit(a.bench, *a.axle);
   const TorqueTerms terms = solve_contact_case(read_json_document(data_dir + "/soils/fertile-loam.json"),
                                                read_json_document(data_dir + "/tractors/" + id + ".json"), {})
@@ -211,7 +210,7 @@ TEST_CASE("dutycycle-gen and lut-export for the differential single-cylinder axl
   // Every row: the force per direction against a direct evaluation of the closed form and the
   // torques (friction at full strength: the hubs turn at several degrees per second), and each
   // set-point on its own chamber.
-  const Axle a("t6-180-trapezoid", "differential-platform");
+  const LibraryAxle a("t6-180-trapezoid", "differential-platform");
   const TorqueTerms terms =
       solve_contact_case(read_json_document(data_dir + "/soils/fertile-loam.json"),
                          read_json_document(data_dir + "/tractors/t6-180-trapezoid.json"), {})

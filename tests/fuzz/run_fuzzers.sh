@@ -57,18 +57,32 @@ for input in "$src"/tests/fuzz/regressions/*; do
     failed=$((failed + 1)); echo "FAIL regression $name"; grep -E "ERROR|what\(\)" "$work/regression.log" | head -3
   fi
 done
-for target in catalog_json soil_sinkage_filter axle_kin_filter maneuver_log stream_samples duty_cycle_table valve_calibration table_check rt_datagram; do
+# The targets run side by side, as many at once as the machine has cores (FUZZ_JOBS to choose):
+# each is one single-threaded libFuzzer process, so two cores fuzz two targets in the time of one.
+fuzz_target() {
+  local target=$1
   mkdir -p "$findings/$target" "$work/corpus/$target"
   if (cd "$findings/$target" && "$bin/fuzz_$target" "$work/corpus/$target" "$seeds/$target" \
         -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
         > "$work/$target.log" 2>&1); then
-    passed=$((passed + 1))
-    echo "ok fuzz_$target: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$work/$target.log" | grep -o '[0-9]*$') runs in ${seconds} s, no finding"
+    echo "ok fuzz_$target: $(grep -o 'stat::number_of_executed_units: [0-9]*' "$work/$target.log" | grep -o '[0-9]*$') runs in ${seconds} s, no finding" > "$work/$target.result"
   else
-    failed=$((failed + 1))
-    echo "FAIL fuzz_$target: finding in $findings/$target"
-    grep -E "ERROR|SUMMARY|runtime error" "$work/$target.log" | head -5
+    { echo "FAIL fuzz_$target: finding in $findings/$target"
+      grep -E "ERROR|SUMMARY|runtime error" "$work/$target.log" | head -5; } > "$work/$target.result"
   fi
+}
+targets=(catalog_json soil_sinkage_filter axle_kin_filter maneuver_log stream_samples duty_cycle_table valve_calibration table_check rt_datagram)
+jobs=${FUZZ_JOBS:-$(nproc)}
+running=0
+for target in "${targets[@]}"; do
+  if [ "$running" -ge "$jobs" ]; then wait -n; running=$((running - 1)); fi
+  fuzz_target "$target" &
+  running=$((running + 1))
+done
+wait
+for target in "${targets[@]}"; do
+  cat "$work/$target.result"
+  if grep -q '^ok ' "$work/$target.result"; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
 done
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

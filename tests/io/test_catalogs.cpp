@@ -14,15 +14,15 @@
 #include "dutycycle/model/soil.hpp"
 #include "dutycycle/model/tractor.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/test_support.hpp"
 #include "terramechanics/reference_catalog.hpp"
 
 using namespace dutycycle;
+using namespace dutycycle::test;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
-constexpr double deg = std::numbers::pi / 180.0;
 
 std::string read(const std::string& path) {
   std::ifstream f(path);

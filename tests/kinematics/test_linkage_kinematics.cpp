@@ -11,24 +11,18 @@
 #include "dutycycle/kinematics/linkage_kinematics.hpp"
 #include "dutycycle/kinematics/steering_unit.hpp"
 #include "dutycycle/model/bench.hpp"
+#include "support/test_support.hpp"
 
 using namespace dutycycle;
+using namespace dutycycle::test;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
 const Tractor tractor = load_tractor(data_dir + "/tractors/t4-75-4rm.json");
 const Bench bench = load_bench(data_dir + "/share/bench/paper-platform.json");
 const double stroke = bench.steering_cylinder.stroke_m;
-constexpr double pi = std::numbers::pi;
 
-/// Central difference with step h: error ~ h²·f'''/6; h = 1e-5 keeps truncation near 1e-10
-/// and round-off (ε·f/h) near 1e-11 for these O(1) functions.
-template <class F>
-double central_difference(F&& f, double x, double h = 1e-5) {
-  return (f(x + h) - f(x - h)) / (2 * h);
-}
 }  // namespace
 
 TEST_CASE("slider-crank derivatives match finite differences", "[kinematics][derivatives]") {
@@ -40,8 +34,8 @@ TEST_CASE("slider-crank derivatives match finite differences", "[kinematics][der
   const auto ds = [&](double x) { return crank.ds_dalpha(x); };
   // s, ds/dα are O(0.1–0.5 m): the difference errs by h²·s'''/6 ≈ 3e-12 (truncation) plus
   // ε·f/h ≈ 1e-11 (round-off); 1e-10 m/rad (m/rad²) is ten times that.
-  CHECK_THAT(crank.ds_dalpha(alpha), WithinAbs(central_difference(s, alpha), 1e-10));
-  CHECK_THAT(crank.d2s_dalpha2(alpha), WithinAbs(central_difference(ds, alpha), 1e-10));
+  CHECK_THAT(crank.ds_dalpha(alpha), WithinAbs(central_difference(s, alpha, 1e-5), 1e-10));
+  CHECK_THAT(crank.d2s_dalpha2(alpha), WithinAbs(central_difference(ds, alpha, 1e-5), 1e-10));
 }
 
 TEST_CASE("hub-angle derivatives match finite differences over the stroke", "[kinematics][derivatives]") {

@@ -9,13 +9,13 @@
 #include "dutycycle/kinematics/linkage_kinematics.hpp"
 #include "dutycycle/kinematics/multibody_axle.hpp"
 #include "dutycycle/model/bench.hpp"
+#include "support/test_support.hpp"
 
 using namespace dutycycle;
+using namespace dutycycle::test;
 using Catch::Matchers::WithinRel;
 
-namespace {
-const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
-}
+namespace {}
 
 TEST_CASE("multibody equals the closed form when delta = 0", "[multibody][kinematics]") {
   const Tractor tractor = load_tractor(data_dir + "/tractors/" +

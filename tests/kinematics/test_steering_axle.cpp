@@ -11,15 +11,13 @@
 #include "dutycycle/io/catalogs.hpp"
 #include "dutycycle/kinematics/axle_statics.hpp"
 #include "dutycycle/kinematics/through_rod_axle.hpp"
+#include "support/test_support.hpp"
 
 using namespace dutycycle;
+using namespace dutycycle::test;
 using Catch::Matchers::WithinRel;
 
-namespace {
-const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-}  // namespace
+namespace {}  // namespace
 
 TEST_CASE("the through-rod axle behind the interface is bit-identical to its closed form",
           "[kinematics][axles]") {

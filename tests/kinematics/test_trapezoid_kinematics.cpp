@@ -14,18 +14,14 @@
 #include "dutycycle/kinematics/axle_statics.hpp"
 #include "dutycycle/kinematics/trapezoid_axle.hpp"
 #include "kinematics/trapezoid_geometries.hpp"
+#include "support/test_support.hpp"
 
 using namespace dutycycle;
+using namespace dutycycle::test;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-constexpr double deg = std::numbers::pi / 180.0;
-
-template <class F>
-double central_difference(F&& f, double x, double h) {
-  return (f(x + h) - f(x - h)) / (2 * h);
-}
 
 /// The three layouts behind the common interface.
 std::unique_ptr<TrapezoidAxle> axle(const std::string& layout) {

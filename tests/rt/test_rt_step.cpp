@@ -21,13 +21,14 @@
 #include "dutycycle/rt/rt_options.hpp"
 #include "dutycycle/rt/rt_status.hpp"
 #include "dutycycle/rt/rt_step.hpp"
+#include "support/test_support.hpp"
 
 using namespace dutycycle;
+using namespace dutycycle::test;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
 namespace {
-const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
 
 DutyCycleRequest request(ModelPreset preset = ModelPreset::paper, const std::string& bench = "") {
   DutyCycleRequest r;

@@ -20,14 +20,15 @@
 #include "dutycycle_apps/tools.hpp"
 #include "support/independent_chain.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/test_support.hpp"
 
 using namespace dutycycle;
+using namespace dutycycle::test;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
 
 std::string run_tool_text(const ToolFunction& tool, const std::vector<std::string>& args,
                           const std::string& in_text, int expected_code = 0) {
@@ -39,10 +40,6 @@ std::string run_tool_text(const ToolFunction& tool, const std::vector<std::strin
   return out.str();
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  return {std::istreambuf_iterator<char>(f), {}};
-}
 }  // namespace
 
 TEST_CASE("Fig. 5.1 table: every grid point is the model at that position, per direction", "[lut][paper]") {

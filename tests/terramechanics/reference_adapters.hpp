@@ -118,7 +118,7 @@ inline dutycycle_ref::Wheel to_ref(const dutycycle::Tractor& t) {
 }
 
 /// 20 significant digits, for messages.
-inline std::string fmt(ld v) {
+inline std::string digits20(ld v) {
   std::ostringstream o;
   o << std::setprecision(20) << v;
   return o.str();
@@ -133,13 +133,13 @@ inline ld rel_diff(ld value, ld reference) {
 
 // Relative comparison (absolute where the reference is exactly 0), both values printed to 20
 // digits on failure. For Catch2 test files.
-#define CHECK_REL(lib_expr, ref_expr, tol)                                               \
-  do {                                                                                   \
-    const reference_adapters::ld ref_ = (ref_expr);                                      \
-    const reference_adapters::ld lib_ = (lib_expr);                                      \
-    const reference_adapters::ld rel_ = reference_adapters::rel_diff(lib_, ref_);        \
-    INFO(#lib_expr << " = " << reference_adapters::fmt(lib_)                             \
-                   << ", reference = " << reference_adapters::fmt(ref_) << ", rel diff " \
-                   << reference_adapters::fmt(rel_) << " (tolerance " << (tol) << ")");  \
-    CHECK(rel_ <= (tol));                                                                \
+#define CHECK_REL(lib_expr, ref_expr, tol)                                                    \
+  do {                                                                                        \
+    const reference_adapters::ld ref_ = (ref_expr);                                           \
+    const reference_adapters::ld lib_ = (lib_expr);                                           \
+    const reference_adapters::ld rel_ = reference_adapters::rel_diff(lib_, ref_);             \
+    INFO(#lib_expr << " = " << reference_adapters::digits20(lib_)                             \
+                   << ", reference = " << reference_adapters::digits20(ref_) << ", rel diff " \
+                   << reference_adapters::digits20(rel_) << " (tolerance " << (tol) << ")");  \
+    CHECK(rel_ <= (tol));                                                                     \
   } while (false)

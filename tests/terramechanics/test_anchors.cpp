@@ -18,6 +18,7 @@
 #include "dutycycle/terramechanics/bulldozing.hpp"
 #include "dutycycle/terramechanics/contact.hpp"
 #include "dutycycle/terramechanics/hub_torque.hpp"
+#include "support/test_support.hpp"
 #include "terramechanics/reference_adapters.hpp"
 
 using Catch::Matchers::WithinAbs;
@@ -31,9 +32,9 @@ using dutycycle::WheelFreedom;
 using reference_adapters::soil_named;
 using reference_adapters::tractor_named;
 
+using namespace dutycycle::test;
+
 namespace {
-constexpr double pi = std::numbers::pi;
-constexpr double deg = pi / 180.0;
 const TorqueOptions paper{ModelPreset::paper, WheelFreedom::rolling};
 const TorqueOptions rolling{ModelPreset::extended, WheelFreedom::rolling};
 const TorqueOptions locked{ModelPreset::extended, WheelFreedom::locked};

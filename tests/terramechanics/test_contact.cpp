@@ -16,7 +16,10 @@
 #include "dutycycle/model/soil.hpp"
 #include "dutycycle/model/tractor.hpp"
 #include "dutycycle/terramechanics/contact.hpp"
+#include "support/test_support.hpp"
 #include "terramechanics/reference_adapters.hpp"
+
+using namespace dutycycle::test;
 
 namespace {
 
@@ -26,12 +29,10 @@ using dutycycle::ContactSolution;
 using dutycycle::ExitCode;
 using ld = long double;
 
-const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
-
 using reference_adapters::soil_named;
 using reference_adapters::tractor_named;
 
-using reference_adapters::fmt;
+using reference_adapters::digits20;
 using reference_adapters::rel_diff;
 using reference_adapters::to_ref;
 
@@ -50,7 +51,7 @@ std::optional<ExitCode> error_code_of(F f) {
 
 TEST_CASE("load_integral: n = 1 and n = 0 against their closed forms", "[contact][reference]") {
   const ld theta_s = GENERATE(0.02L, 0.1L, 0.3166L, 0.5L, 0.9L, 1.3L, 1.5707963267948966L);
-  CAPTURE(fmt(theta_s));
+  CAPTURE(digits20(theta_s));
   const double th = static_cast<double>(theta_s);
   // I_1 = θs/2 − sin θs cos θs/2 = (2θs − sin 2θs)/4, evaluated in long double.
   const ld closed_1 = (2 * ld(th) - std::sin(2 * ld(th))) / 4;
@@ -234,7 +235,7 @@ TEST_CASE("solve_contact: loads and sinkages the model cannot carry are data err
   const auto tractor = tractor_named(tractor_id);
   const double r = tractor.tyre.radius_m;
   const ld W_max = dutycycle_ref::max_load(to_ref(soil), to_ref(tractor));  // θs = 90°
-  CAPTURE(fmt(W_max));
+  CAPTURE(digits20(W_max));
 
   // 1 % over what θs = 90° carries: the wheel would sink past its axle.
   CHECK(
@@ -319,7 +320,7 @@ TEST_CASE("solve_contact: random soils, n from 0.1 to 1.3, loads from the imprin
     const auto rw = to_ref(tractor);
     const ld W_max = dutycycle_ref::max_load(rs, rw);
     const double W = static_cast<double>(W_max * std::exp(uniform(std::log(1e-4), std::log(0.98))));
-    CAPTURE(i, soil.n, soil.k_c, soil.k_phi, W, fmt(W_max));
+    CAPTURE(i, soil.n, soil.k_c, soil.k_phi, W, digits20(W_max));
     const ContactSolution c = dutycycle::solve_contact(soil, tractor.tyre, ContactRequest{W, {}});
     const auto ref = dutycycle_ref::solve_contact(rs, rw, W);
     CHECK(c.minimal_imprint == ref.minimal_imprint);
@@ -345,7 +346,7 @@ TEST_CASE("solve_contact: the minimal imprint decided at its boundary", "[contac
                     dutycycle_ref::load_integral(theta_min, soil.n);
   for (const ld factor : {1 - 1e-9L, 1 + 1e-9L, 1 - 1e-4L, 1 + 1e-4L}) {
     const double W = static_cast<double>(factor * W_edge);
-    CAPTURE(fmt(factor));
+    CAPTURE(digits20(factor));
     const ContactSolution c = dutycycle::solve_contact(soil, tractor.tyre, ContactRequest{W, {}});
     CHECK(c.minimal_imprint == (factor < 1));
     // 1e-12: §8 target, on either side.

@@ -28,7 +28,7 @@ using dutycycle::Tractor;
 using dutycycle::TyreContact;
 using dutycycle::WheelFreedom;
 using ld = long double;
-using reference_adapters::fmt;
+using reference_adapters::digits20;
 using reference_adapters::soil_named;
 using reference_adapters::tractor_named;
 
@@ -235,7 +235,7 @@ TEST_CASE("n = 0 soil, p_g equal to the rigid wheel's uniform pressure: the rigi
       TorqueOptions o_flat = o;
       const TorqueTerms tf = dutycycle::flat_patch_torque_terms(soil, tractor, flat, o_flat);
       const ld ratio = tf.shear_Nm / ld(tr.shear_Nm);
-      CAPTURE(fmt(ratio), fmt(cos_s));
+      CAPTURE(digits20(ratio), digits20(cos_s));
       if (o.preset == ModelPreset::paper) {
         // 1e-10: the rigid shear integral to §8's 1e-10.
         CHECK_REL(ratio, (1 + cos_s) / 2, 1e-10);

@@ -16,7 +16,10 @@
 #include "dutycycle/terramechanics/bulldozing.hpp"
 #include "dutycycle/terramechanics/contact.hpp"
 #include "dutycycle/terramechanics/hub_torque.hpp"
+#include "support/test_support.hpp"
 #include "terramechanics/reference_adapters.hpp"
+
+using namespace dutycycle::test;
 
 namespace {
 
@@ -30,12 +33,10 @@ using dutycycle::TorqueTerms;
 using dutycycle::WheelFreedom;
 using ld = long double;
 
-const std::string data_dir = DUTYCYCLE_TEST_DATA_DIR;
-
 using reference_adapters::soil_named;
 using reference_adapters::tractor_named;
 
-using reference_adapters::fmt;
+using reference_adapters::digits20;
 using reference_adapters::rel_diff;
 using reference_adapters::to_ref;
 
@@ -162,7 +163,7 @@ TEST_CASE("compute_torque_terms: the kink of min(μσ, c + σ tan φ) inside the
     const auto ref_contact = forced ? dutycycle_ref::solve_forced(to_ref(soil), to_ref(tractor), W, 0.2)
                                     : dutycycle_ref::solve_contact(to_ref(soil), to_ref(tractor), W);
     const ld t_kink = dutycycle_ref::kink_t(to_ref(soil), ref_contact);
-    CAPTURE(fmt(t_kink), fmt(ref_contact.theta_s));
+    CAPTURE(digits20(t_kink), digits20(ref_contact.theta_s));
     REQUIRE(t_kink > 0);  // the kink lies inside the contact
     REQUIRE(t_kink < ref_contact.theta_s);
     for (const Variant& v : variants) {

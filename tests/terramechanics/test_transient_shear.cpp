@@ -19,11 +19,13 @@
 #include "dutycycle/terramechanics/rolling_arc.hpp"
 #include "dutycycle/terramechanics/transient_shear.hpp"
 #include "dutycycle/terramechanics/vehicle_motion.hpp"
+#include "support/test_support.hpp"
 #include "terramechanics/reference_adapters.hpp"
 
 namespace {
 
 using namespace dutycycle;
+using namespace dutycycle::test;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 using reference_adapters::soil_named;
@@ -31,7 +33,6 @@ using reference_adapters::to_ref;
 using reference_adapters::tractor_named;
 using ld = long double;
 
-constexpr double deg = std::numbers::pi / 180.0;
 constexpr double omega_eps = 0.5 * deg;  // model.md §6's default
 
 /// model.md §10's representative shear-deformation moduli.
@@ -352,16 +353,17 @@ namespace {
 /// Both wheels of the T6.180's axle through a manoeuvre: drive at V, steer both hubs at `rate`
 /// from γ0 to γ1 (the left one by `ratio` as much), then hold for `hold_s`. Returns the last
 /// outputs, right and left.
-struct Axle {
+struct TransientAxle {
   Wheel right, left;
   VehicleGeometry geometry{2.65, 1.85};  // model.md §10's representative T6.180
 };
-Axle make_axle(const std::string& soil, WheelFreedom wheel = WheelFreedom::rolling, TransientGrid grid = {}) {
+TransientAxle make_axle(const std::string& soil, WheelFreedom wheel = WheelFreedom::rolling,
+                        TransientGrid grid = {}) {
   return {make_wheel(soil, "t6-180", wheel, std::nullopt, grid, std::nullopt, WheelSide::right),
           make_wheel(soil, "t6-180", wheel, std::nullopt, grid, std::nullopt, WheelSide::left)};
 }
-std::array<TransientOutputs, 2> drive(Axle& a, double V, double gR0, double gR1, double ratio, double rate,
-                                      double hold_s, double dt) {
+std::array<TransientOutputs, 2> drive(TransientAxle& a, double V, double gR0, double gR1, double ratio,
+                                      double rate, double hold_s, double dt) {
   std::array<TransientOutputs, 2> out;
   const int n_steer = int(std::lround(std::abs(gR1 - gR0) / rate / dt)),
             n_hold = int(std::lround(hold_s / dt));
@@ -385,7 +387,7 @@ TEST_CASE("transient: the two wheels mirror", "[transient][symmetry]") {
   CAPTURE(soil_id, V);
   // A right turn (the inner right hub turns 1.2 times the left one) and its mirror image, a left
   // turn: the mirrored manoeuvre swaps the wheels and flips every torque.
-  Axle right_turn = make_axle(soil_id), left_turn = make_axle(soil_id);
+  TransientAxle right_turn = make_axle(soil_id), left_turn = make_axle(soil_id);
   const auto a = drive(right_turn, V, 0.0, 20 * deg, 1 / 1.2, 20 * deg, 0.3, 1e-3);
   const auto b = drive(left_turn, V, 0.0, -20 * deg / 1.2, 1.2, 20 * deg / 1.2, 0.3, 1e-3);
   for (int side = 0; side < 2; ++side) {
@@ -414,7 +416,7 @@ TEST_CASE("transient: rolling, a steady turn's torque hardly depends on the spee
   CAPTURE(soil_id);
   std::vector<double> torque;
   for (const double V : {0.5, 1.0, 3.0}) {
-    Axle a = make_axle(soil_id);
+    TransientAxle a = make_axle(soil_id);
     // Hold 10° from the start and drive 2.5 m: the static patch (λ = 0) rolls into the rut
     // (λ = 1) within L_s, the soil under the patch is replaced after its length.
     const auto out = drive(a, V, 10 * deg, 10 * deg, 1.0, 1.0, 2.5 / V, 2e-3);
@@ -442,7 +444,7 @@ TEST_CASE("transient: rolling, at a given wheel rate the torque falls as the spe
   CAPTURE(soil_id);
   double previous = std::numeric_limits<double>::infinity();
   for (const double V : {0.25, 0.5, 1.0, 2.0, 3.0}) {
-    Axle a = make_axle(soil_id);
+    TransientAxle a = make_axle(soil_id);
     drive(a, V, 0.0, 0.0, 1.0, 1.0, 1.0 / V, 1e-3);
     const auto out = drive(a, V, 0.0, 20 * deg, 1.0, 20 * deg, 0.0, 1e-3);
     CAPTURE(V, out[0].shear_Nm, out[1].shear_Nm);

@@ -7,15 +7,10 @@
 #include <Eigen/Geometry>
 
 #include "dutycycle/core/error.hpp"
+#include "dutycycle/kinematics/rigid_body_algebra.hpp"
 
 namespace dutycycle {
 namespace {
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
 
 /// Two unit vectors completing `axis` to an orthonormal frame.
 void perpendiculars(const Eigen::Vector3d& axis, Eigen::Vector3d& e1, Eigen::Vector3d& e2) {
@@ -23,11 +18,6 @@ void perpendiculars(const Eigen::Vector3d& axis, Eigen::Vector3d& e1, Eigen::Vec
       std::abs(axis.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
   e1 = axis.cross(helper).normalized();
   e2 = axis.cross(e1);
-}
-
-/// Minimum-norm solution of J x = b for a full-row-rank J.
-Eigen::VectorXd minimum_norm(const Eigen::MatrixXd& J, const Eigen::VectorXd& b) {
-  return J.transpose() * (J * J.transpose()).ldlt().solve(b);
 }
 
 /// Fills rows of Φ and J, one equation at a time.

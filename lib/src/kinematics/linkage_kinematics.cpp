@@ -52,7 +52,7 @@ AxleKinematics::AxleKinematics(const SteeringLinkage& k, double stroke_m, const 
       alpha0_(k.straight_ahead_crank_angle_rad),
       stops_(stroke_m) {
   const double half = stops_.half_stroke_m();
-  const std::string at = where.empty() ? "" : where + ": ";
+  const std::string at = message_prefix(where);
   const double q0 = crank_.h - crank_.a * std::sin(alpha0_);
   if (!(std::abs(q0) < crank_.l))
     throw_data(fmt::format("{}steering linkage cannot reach the cylinder axis straight ahead", at));

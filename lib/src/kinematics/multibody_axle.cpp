@@ -9,22 +9,12 @@
 
 #include "dutycycle/core/error.hpp"
 #include "dutycycle/core/units.hpp"
+#include "dutycycle/kinematics/rigid_body_algebra.hpp"
 
 namespace dutycycle {
 namespace {
 
 enum Body { knuckle_R = 0, knuckle_L = 1, tie_rod_R = 2, tie_rod_L = 3, rod = 4 };
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-/// Minimum-norm solution of J x = b for a full-row-rank J (28 × 30).
-Eigen::VectorXd minimum_norm(const Eigen::MatrixXd& J, const Eigen::VectorXd& b) {
-  return J.transpose() * (J * J.transpose()).ldlt().solve(b);
-}
 
 }  // namespace
 

@@ -14,7 +14,7 @@ ThroughRodAxle::ThroughRodAxle(const SteeringLinkage& linkage, const HydraulicCy
         "{}a through-rod axle's cylinder pushes both tie rods and needs a rod through both ends, "
         "but the bench's steering cylinder ({}) is differential (its /steering_cylinder/through_rod "
         "is false; share/doc/model.md section 13)",
-        where.empty() ? "" : where + ": ", cylinder.model));
+        message_prefix(where), cylinder.model));
   chambers_ = {cylinder_chambers(cylinder, "")};
 }
 

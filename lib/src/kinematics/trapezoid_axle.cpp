@@ -26,7 +26,7 @@ int sign_of(double x) { return x > 0 ? 1 : -1; }
 }  // namespace
 
 TrapezoidAxle::TrapezoidAxle(const SteeringTrapezoid& k, const std::string& where)
-    : closure_(k), lock_(k.inner_lock_angle_rad), where_(where.empty() ? "" : where + ": ") {}
+    : closure_(k), lock_(k.inner_lock_angle_rad), where_(message_prefix(where)) {}
 
 void TrapezoidAxle::add_cylinder(Side side, const KnuckleCylinderGeometry& g, const std::string& key) {
   const KnucklePoint& arm = closure_.arm(side);

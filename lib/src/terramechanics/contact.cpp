@@ -18,8 +18,6 @@ namespace {
 
 constexpr double half_pi = std::numbers::pi / 2.0;
 
-std::string prefix(const std::string& where) { return where.empty() ? "" : where + ": "; }
-
 /// I_n(θs) and its logarithmic slope d ln I/d ln θs, from the same nodes. In x = φ/θs the
 /// integrand of I is x^n times a smooth function of (θs, x), so its derivative in θs at fixed x
 /// is smooth too:  dI/dθs = (1/θs)∫₀^θs (cos θ − cos θs)^n·D dφ with
@@ -177,7 +175,7 @@ ContactSolution solve_contact(const Soil& soil, const Tyre& tyre, const ContactR
                               const std::string& where) {
   const double b = tyre.width_m, r = tyre.radius_m, W = request.wheel_load_N;
   if (!(std::isfinite(W) && W > 0))
-    throw_data(fmt::format("{}wheel load {} N: expected a positive, finite load", prefix(where), W));
+    throw_data(fmt::format("{}wheel load {} N: expected a positive, finite load", message_prefix(where), W));
 
   ContactSolution s;
   s.wheel_load_N = W;
@@ -190,7 +188,7 @@ ContactSolution solve_contact(const Soil& soil, const Tyre& tyre, const ContactR
       throw_data(
           fmt::format("{}a forced sinkage of {} m on the rigid surface \"{}\": a rigid "
                       "surface does not sink",
-                      prefix(where), *request.forced_sinkage_m, soil.id));
+                      message_prefix(where), *request.forced_sinkage_m, soil.id));
     // model.md §5: uniform pressure over the minimal imprint, C = W/(b·L).
     s.theta_s_rad = theta_min;
     s.exponent_n = 0.0;
@@ -213,7 +211,7 @@ ContactSolution solve_contact(const Soil& soil, const Tyre& tyre, const ContactR
         throw_data(
             fmt::format("{}forced sinkage {} m: expected 0 < zs <= r = {} m (deeper than "
                         "the axle the wheel is not carried by its tyre)",
-                        prefix(where), zs, r));
+                        message_prefix(where), zs, r));
       s.forced_sinkage = true;
       s.theta_s_rad = std::max(std::acos(1.0 - zs / r), theta_min);  // a shallow one: the imprint
       s.minimal_imprint = s.theta_s_rad == theta_min;
@@ -224,7 +222,7 @@ ContactSolution solve_contact(const Soil& soil, const Tyre& tyre, const ContactR
         throw_data(
             fmt::format("{}wheel load {} N exceeds the {:.1f} N that \"{}\" carries at a contact angle of "
                         "90 degrees: the wheel would sink past its axle (expected W <= {:.1f} N)",
-                        prefix(where), W, capacity, soil.id, capacity));
+                        message_prefix(where), W, capacity, soil.id, capacity));
       };
       const BalanceRoot root =
           solve_load_balance(rule, W / (load_per_C * bekker_C), theta_min, over_capacity);

@@ -11,8 +11,6 @@
 namespace dutycycle {
 namespace {
 
-std::string prefix(const std::string& where) { return where.empty() ? "" : where + ": "; }
-
 /// k in Bekker's σ = k·z^n (Eq. 3.7): k_c/b + k_φ.
 double bekker_modulus(const Soil& soil, double b) { return soil.k_c / b + soil.k_phi; }
 
@@ -50,10 +48,10 @@ FlatPatch solve_flat_patch(const Soil& soil, const Tyre& tyre, double W, double 
                            const std::string& where) {
   const double b = tyre.width_m, r = tyre.radius_m;
   if (!(std::isfinite(W) && W > 0))
-    throw_data(fmt::format("{}wheel load {} N: expected a positive, finite load", prefix(where), W));
+    throw_data(fmt::format("{}wheel load {} N: expected a positive, finite load", message_prefix(where), W));
   if (!(std::isfinite(p_g) && p_g > 0))
-    throw_data(
-        fmt::format("{}ground pressure {} Pa: expected a positive, finite pressure", prefix(where), p_g));
+    throw_data(fmt::format("{}ground pressure {} Pa: expected a positive, finite pressure",
+                           message_prefix(where), p_g));
   FlatPatch p;
   p.wheel_load_N = W;
   p.ground_pressure_Pa = p_g;
@@ -65,7 +63,7 @@ FlatPatch solve_flat_patch(const Soil& soil, const Tyre& tyre, double W, double 
         fmt::format("{}the ground pressure p_g = {} Pa spreads the wheel load {} N over a flat patch "
                     "L_f = W/(b p_g) = {:.6f} m, not shorter than the tyre's diameter 2r = {} m: the tyre "
                     "would sit on its rim (expected p_g > W/(2 b r) = {:.1f} Pa)",
-                    prefix(where), p_g, W, p.length_m, 2.0 * r, W / (2.0 * b * r)));
+                    message_prefix(where), p_g, W, p.length_m, 2.0 * r, W / (2.0 * b * r)));
   p.chord_half_angle_rad = std::asin(p.length_m / (2.0 * r));
   if (soil.rigid) return p;  // a rigid surface does not sink: z_0 = 0
 
@@ -76,7 +74,7 @@ FlatPatch solve_flat_patch(const Soil& soil, const Tyre& tyre, double W, double 
       throw_data(
           fmt::format("{}the ground pressure p_g = {} Pa is not below the pressure k = {} Pa that the soil "
                       "\"{}\" (n = 0) carries at any depth: the tyre would sink without bound",
-                      prefix(where), p_g, k, soil.id));
+                      message_prefix(where), p_g, k, soil.id));
     return p;
   }
   p.sinkage_m = std::pow(p_g / k, 1.0 / soil.n);
@@ -84,7 +82,7 @@ FlatPatch solve_flat_patch(const Soil& soil, const Tyre& tyre, double W, double 
     throw_data(fmt::format(
         "{}the ground pressure p_g = {} Pa sinks the flat patch to z_0 = (p_g/k)^(1/n) = {:.6f} m "
         "in \"{}\", not above the axle (r = {} m)",
-        prefix(where), p_g, p.sinkage_m, soil.id, r));
+        message_prefix(where), p_g, p.sinkage_m, soil.id, r));
   return p;
 }
 
@@ -96,8 +94,8 @@ TyreContact solve_tyre_contact(const Soil& soil, const Tyre& tyre, const Contact
   c.model = TyreModel::flexible;
   c.ground_pressure_Pa = *ground_pressure;
   if (!(std::isfinite(*ground_pressure) && *ground_pressure > 0))
-    throw_data(fmt::format("{}ground pressure {} Pa: expected a positive, finite pressure", prefix(where),
-                           *ground_pressure));
+    throw_data(fmt::format("{}ground pressure {} Pa: expected a positive, finite pressure",
+                           message_prefix(where), *ground_pressure));
   if (tyre_flattens(c.rigid, *ground_pressure))
     c.flat = solve_flat_patch(soil, tyre, request.wheel_load_N, *ground_pressure, where);
   return c;

@@ -12,7 +12,7 @@
 namespace dutycycle {
 
 RollingArc solve_rolling_arc(const Soil& soil, const Tyre& tyre, double W, const std::string& where) {
-  const std::string prefix = where.empty() ? "" : where + ": ";
+  const std::string prefix = message_prefix(where);
   if (soil.rigid)
     throw_data(fmt::format("{}the rigid surface \"{}\" has no rolling arc: a tyre on it leaves no rut",
                            prefix, soil.id));

@@ -16,8 +16,6 @@
 namespace dutycycle {
 namespace {
 
-std::string prefix(const std::string& where) { return where.empty() ? "" : where + ": "; }
-
 /// Blend nodes where τ is not linear in σ (the min() of Eq. 3.12 kinks inside the patch).
 constexpr int kinked_blend_nodes = 9;
 constexpr int max_cells = 4096;
@@ -95,7 +93,7 @@ std::optional<double> crossing(const F& sigma, double sigma_star, double lo, dou
 
 void check_positive(double value, const std::string& what, const std::string& where) {
   if (!(std::isfinite(value) && value > 0))
-    throw_data(fmt::format("{}{} {}: expected a positive, finite value", prefix(where), what, value));
+    throw_data(fmt::format("{}{} {}: expected a positive, finite value", message_prefix(where), what, value));
 }
 
 /// sin α/α and (1 − cos α)/α without cancellation at α → 0.
@@ -272,14 +270,14 @@ TransientModel make_transient_model(const Soil& soil, const Tractor& tractor, co
   if (grid.cells_x < 2 || grid.cells_x > max_cells || grid.cells_x % 2 != 0)
     throw_data(
         fmt::format("{}transient grid of {} cells along the heading: expected an even number in [2, {}]",
-                    prefix(where), grid.cells_x, max_cells));
+                    message_prefix(where), grid.cells_x, max_cells));
   if (grid.cells_y < 1 || grid.cells_y > max_cells)
-    throw_data(fmt::format("{}transient grid of {} cells across the tyre: expected [1, {}]", prefix(where),
-                           grid.cells_y, max_cells));
+    throw_data(fmt::format("{}transient grid of {} cells across the tyre: expected [1, {}]",
+                           message_prefix(where), grid.cells_y, max_cells));
   if (options.kingpin_ground_offset_m &&
       !(std::isfinite(*options.kingpin_ground_offset_m) && *options.kingpin_ground_offset_m >= 0))
-    throw_data(fmt::format("{}kingpin ground offset {} m: expected a finite value >= 0", prefix(where),
-                           *options.kingpin_ground_offset_m));
+    throw_data(fmt::format("{}kingpin ground offset {} m: expected a finite value >= 0",
+                           message_prefix(where), *options.kingpin_ground_offset_m));
 
   TransientModel m;
   m.side = side;

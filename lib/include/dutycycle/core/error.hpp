@@ -41,6 +41,10 @@ class ParameterError : public Error {
   std::string parameter_;
 };
 
+/// "where: " in front of a message, or nothing when `where` is empty (the context a caller names,
+/// e.g. the input line a filter row came from).
+inline std::string message_prefix(const std::string& where) { return where.empty() ? "" : where + ": "; }
+
 [[noreturn]] void throw_usage(const std::string& message);
 [[noreturn]] void throw_data(const std::string& message);
 [[noreturn]] void throw_parameter(const std::string& parameter, const std::string& message);

@@ -8,8 +8,9 @@
 
 /// On x86-64 Linux with GCC or Clang, a function with node loops is also compiled for AVX2 and
 /// the wider version chosen at load time (an ifunc): the default build stays portable, and the
-/// per-node arithmetic is the same IEEE operations either way (no FMA contraction: ISO C++), so
-/// the results are the same bits on every machine.
+/// per-node arithmetic is the same IEEE operations either way (AVX2 brings no FMA, and the build
+/// turns contraction off: -ffp-contract=off in CMakeLists.txt), so the results are the same bits
+/// on every machine.
 #if defined(__x86_64__) && defined(__linux__) && (defined(__GNUC__) || defined(__clang__))
 #define DUTYCYCLE_NODE_LOOPS __attribute__((target_clones("avx2", "default")))
 #else
