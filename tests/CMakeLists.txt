@@ -10,7 +10,20 @@ target_link_libraries(dutycycle_tests PRIVATE dutycycle dutycycle_apps Catch2::C
 target_include_directories(dutycycle_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(dutycycle_tests PRIVATE
   DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(dutycycle_tests)
+if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
+  # Instrumented, the test drivers get AddressSanitizer only: UBSan's checks are for the product
+  # (the library, the tools, the C library, all still built with them), and instrumenting
+  # Catch2's and the reference models' template code with them cost a quarter of that build.
+  target_compile_options(dutycycle_tests PRIVATE -fno-sanitize=undefined)
+  # One process per test file (Catch2's -# tags each case with its file's name), not per case:
+  # an instrumented start and its leak check at exit cost about 0.1 s, 150 times over.
+  foreach(source IN LISTS DUTYCYCLE_TEST_SOURCES)
+    get_filename_component(unit "${source}" NAME_WE)
+    add_test(NAME unit.${unit} COMMAND dutycycle_tests "-#" "[#${unit}]")
+  endforeach()
+else()
+  catch_discover_tests(dutycycle_tests)
+endif()
 
 # Tests through the real executables, and the independent schema validator.
 find_program(DUTYCYCLE_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -152,6 +165,12 @@ add_test(NAME cli.pipes_and_locale
 #   bad-input matrix, the stream, co-simulation and table tests and the fuzzers run in that
 #   build too; instrumented, each tool start costs about 0.1 s (leak check at exit), and these
 #   suites start the tools thousands of times.
+# The two longest tests start first (ctest runs the costliest first; a fresh build has no
+# timings yet): the co-simulation load case is paced by the clock (10 s at 1 kHz, a core mostly
+# idle), and the table Makefile's test is the longest of the suite; started last, each kept a
+# core waiting at the end of the run.
+set_tests_properties(rt.server_load PROPERTIES COST 1000)
+set_tests_properties(tables.makefile PROPERTIES COST 900)
 set_tests_properties(structure.layers structure.format reference.selftest PROPERTIES LABELS source-only)
 set_tests_properties(tables.makefile PROPERTIES LABELS makefile)
 set_tests_properties(cli.physics_columns cli.flexible_tyre_pipeline cli.transient_matrix
