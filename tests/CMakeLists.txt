@@ -16,10 +16,14 @@ if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
   # Catch2's and the reference models' template code with them cost a quarter of that build.
   target_compile_options(dutycycle_tests PRIVATE -fno-sanitize=undefined)
   # One process per test file (Catch2's -# tags each case with its file's name), not per case:
-  # an instrumented start and its leak check at exit cost about 0.1 s, 150 times over.
+  # an instrumented start and its leak check at exit cost about 0.1 s, 150 times over. The cases
+  # tagged [sweep] are left out there: each repeats one code path thousands of times over (a
+  # steering cycle per speed, per soil, per wheel; a kink swept across the contact), which the
+  # other cases of their file run too (instrumented, these six took about 35 s of that run's
+  # 230 s of processor time).
   foreach(source IN LISTS DUTYCYCLE_TEST_SOURCES)
     get_filename_component(unit "${source}" NAME_WE)
-    add_test(NAME unit.${unit} COMMAND dutycycle_tests "-#" "[#${unit}]")
+    add_test(NAME unit.${unit} COMMAND dutycycle_tests "-#" "[#${unit}]~[sweep]")
   endforeach()
 else()
   catch_discover_tests(dutycycle_tests)

@@ -1,7 +1,7 @@
 // axle-kin's filter mode: bare values or a CSV with the column, through the closed form.
 #include "fuzz_support.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+DUTYCYCLE_FUZZ_TARGET(axle_kin_filter) {
   const std::string column = size > 0 && data[0] % 3 == 0   ? "wheel_angle_deg"
                              : size > 0 && data[0] % 3 == 1 ? "gamma_R_deg"
                                                             : "u_m";

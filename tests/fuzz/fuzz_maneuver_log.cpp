@@ -1,7 +1,7 @@
 // dutycycle-gen's file manoeuvre: a bench log of t_s,wheel_angle_deg, resampled.
 #include "fuzz_support.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+DUTYCYCLE_FUZZ_TARGET(maneuver_log) {
   // 10 Hz keeps the resampled series short for any time span the bounded log can reach.
   fuzz::run_tool_on(
       dutycycle::apps::dutycycle_gen,

@@ -9,6 +9,7 @@
 #include "dutycycle/rt/datagram.hpp"
 #include "dutycycle/rt/rt_status.hpp"
 #include "dutycycle/rt/rt_step.hpp"
+#include "fuzz_support.hpp"
 
 namespace {
 dutycycle::RtStep& step() {
@@ -23,7 +24,7 @@ dutycycle::RtStep& step() {
 }
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+DUTYCYCLE_FUZZ_TARGET(rt_datagram) {
   using namespace dutycycle;
   RequestDatagram request;
   const RequestCheck check = decode_request({data, size}, request);

@@ -1,7 +1,7 @@
 // soil-sinkage's filter mode: its CSV reader, parameter columns and the solver on every row.
 #include "fuzz_support.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+DUTYCYCLE_FUZZ_TARGET(soil_sinkage_filter) {
   if (size > 4096) return 0;  // each row is a full solve: keep an iteration short
   fuzz::run_tool_on(dutycycle::apps::soil_sinkage,
                     {"--soil", fuzz::data_dir() + "/soils/moist-heavy-clay.json", "--tractor",

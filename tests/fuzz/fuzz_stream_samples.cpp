@@ -1,7 +1,7 @@
 // dutycycle-gen --stream: the co-simulation reader, one row per line.
 #include "fuzz_support.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+DUTYCYCLE_FUZZ_TARGET(stream_samples) {
   fuzz::run_tool_on(dutycycle::apps::dutycycle_gen,
                     {"--soil", fuzz::data_dir() + "/soils/asphalt.json", "--tractor",
                      fuzz::data_dir() + "/tractors/t4-75-4rm.json", "--bench",

@@ -9,7 +9,7 @@
 #include "dutycycle/tables/table_formats.hpp"
 #include "fuzz_support.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+DUTYCYCLE_FUZZ_TARGET(table_check) {
   if (size == 0) return 0;
   static const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("dutycycle-fuzz-check-" + std::to_string(::getpid()));

@@ -4,7 +4,7 @@
 #include "dutycycle/model/valve_calibration.hpp"
 #include "fuzz_support.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+DUTYCYCLE_FUZZ_TARGET(valve_calibration) {
   try {
     dutycycle::JsonDocument document;
     document.source = "fuzz.json";

@@ -48,6 +48,10 @@ def child_env():
     instrumented executable carries its own)."""
     env = dict(os.environ, LC_ALL="C")
     env.pop("LD_PRELOAD", None)
+    # The leak check is off only in this Python process (its interpreter's allocations are not
+    # ours): the tools get the caller's sanitizer options back, leak check included.
+    if "DUTYCYCLE_CALLER_ASAN_OPTIONS" in env:
+        env["ASAN_OPTIONS"] = env.pop("DUTYCYCLE_CALLER_ASAN_OPTIONS")
     return env
 
 
@@ -57,7 +61,8 @@ def preload_sanitizer_runtime(runtime):
     if not runtime or os.environ.get("LD_PRELOAD") == runtime:
         return
     env = dict(os.environ, LD_PRELOAD=runtime,
-               ASAN_OPTIONS="detect_leaks=0:" + os.environ.get("ASAN_OPTIONS", ""))
+               ASAN_OPTIONS="detect_leaks=0:" + os.environ.get("ASAN_OPTIONS", ""),
+               DUTYCYCLE_CALLER_ASAN_OPTIONS=os.environ.get("ASAN_OPTIONS", ""))
     os.execve(sys.executable, [sys.executable] + sys.argv, env)
 
 

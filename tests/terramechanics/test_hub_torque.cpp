@@ -335,7 +335,8 @@ TEST_CASE("compute_torque_terms: random soils (n from 0.1 to 1.3), with and with
   CHECK(kinks <= 32);
 }
 
-TEST_CASE("compute_torque_terms: the kink swept from the contact edge to its centre", "[torque][reference]") {
+TEST_CASE("compute_torque_terms: the kink swept from the contact edge to its centre",
+          "[torque][reference][sweep]") {
   // σ* = c/(μ − tan φ) set to σ(θ*) for a kink at θ* = f·θs, from the centre (f → 0) to the edge
   // (f → 1); θs/2 is where the library switches between its two forms of E(φ*) (model.md §8).
   // (Closer to the edge than f = 0.999 the reference itself loses digits: its adaptive rule cannot

@@ -381,7 +381,7 @@ std::array<TransientOutputs, 2> drive(TransientAxle& a, double V, double gR0, do
 
 }  // namespace
 
-TEST_CASE("transient: the two wheels mirror", "[transient][symmetry]") {
+TEST_CASE("transient: the two wheels mirror", "[transient][symmetry][sweep]") {
   const char* soil_id = GENERATE("asphalt", "moist-heavy-clay");
   const double V = GENERATE(0.0, 2.0);
   CAPTURE(soil_id, V);
@@ -409,7 +409,8 @@ TEST_CASE("transient: the two wheels mirror", "[transient][symmetry]") {
   CHECK(std::abs(a[0].shear_Nm - a[1].shear_Nm) > 1.0);
 }
 
-TEST_CASE("transient: rolling, a steady turn's torque hardly depends on the speed", "[transient][rolling]") {
+TEST_CASE("transient: rolling, a steady turn's torque hardly depends on the speed",
+          "[transient][rolling][sweep]") {
   // Its twist per metre rolled is the path's curvature: at a constant hub angle, the field over
   // the patch is the same at any V once the soil under it has been replaced.
   const char* soil_id = GENERATE("asphalt", "standard-sandy-loam", "moist-heavy-clay");
@@ -436,7 +437,7 @@ TEST_CASE("transient: rolling, a steady turn's torque hardly depends on the spee
 }
 
 TEST_CASE("transient: rolling, at a given wheel rate the torque falls as the speed grows",
-          "[transient][rolling]") {
+          "[transient][rolling][sweep]") {
   // Fewer degrees of steering per metre of fresh soil: after rolling in 1 m, steer both hubs at
   // 20°/s to 20°; the shear moment at 20° falls strictly with V, and at V → 0 approaches the
   // rolled-in pivot.
@@ -498,7 +499,7 @@ EnergyBalance pivot_cycle(Wheel& w, double amplitude, double rate, double dt) {
 }  // namespace
 
 TEST_CASE("transient: over a pivot cycle the hub's work is the work of the stress on the slip",
-          "[transient][energy]") {
+          "[transient][energy][sweep]") {
   const char* soil_id = GENERATE("asphalt", "fertile-loam", "moist-heavy-clay");
   const WheelFreedom wheel = GENERATE(WheelFreedom::locked, WheelFreedom::rolling);
   CAPTURE(soil_id, to_string(wheel));
@@ -522,7 +523,8 @@ TEST_CASE("transient: over a pivot cycle the hub's work is the work of the stres
   CHECK(e.stored_J < e.hub_work_J);
 }
 
-TEST_CASE("transient: a wheel that rolled in and stopped pivots on its leading arc", "[transient][rolling]") {
+TEST_CASE("transient: a wheel that rolled in and stopped pivots on its leading arc",
+          "[transient][rolling][sweep]") {
   const char* soil_id = GENERATE("fertile-loam", "moist-heavy-clay");
   CAPTURE(soil_id);
   // Roll 1 m straight (more than L_s), stop: the patch has moved to the leading arc, λ = 1.
