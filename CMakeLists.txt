@@ -61,6 +61,11 @@ if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
   # -O1: fast enough to run the whole test suite, still precise reports; any UB aborts.
   add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # clang 14 instruments every function for stack-use-after-return, a check its runtime leaves
+    # off (detect_stack_use_after_return=false): the code only cost a fifth of the build's time.
+    add_compile_options(-fsanitize-address-use-after-return=never)
+  endif()
 endif()
 if(DUTYCYCLE_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
