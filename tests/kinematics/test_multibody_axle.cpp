@@ -15,8 +15,6 @@ using namespace dutycycle;
 using namespace dutycycle::test;
 using Catch::Matchers::WithinRel;
 
-namespace {}
-
 TEST_CASE("multibody equals the closed form when delta = 0", "[multibody][kinematics]") {
   const Tractor tractor = load_tractor(data_dir + "/tractors/" +
                                        GENERATE(std::string("t4-75-4rm.json"), std::string("t6-180.json")));
@@ -64,6 +62,30 @@ TEST_CASE("multibody with the kingpin inclination: a departure of order 1 - cos(
     // Virtual work holds in the multibody model itself: F = Σ M dγ/du with its own dγ/du.
     // 1e-10: the Lagrange multiplier from one linear solve against the same Jacobian's rates.
     CHECK_THAT(m.force_N, WithinRel(1000 * m.dgamma_R_du + 1000 * m.dgamma_L_du, 1e-10));
+  }
+}
+
+TEST_CASE("multibody with the kingpin inclination: its rates and force are those of its own positions",
+          "[multibody][kinematics][derivatives]") {
+  // The velocity solve and the driver's multiplier use the constraint Jacobian, the positions
+  // only its residual. Central differences of the solved hub angles must give the same rates,
+  // and virtual work with them the same force: an error in the Jacobian's out-of-plane terms,
+  // which vanish at δ = 0, shows here. h = 1e-5 m: truncation h²·γ‴/6 ≈ 1e-8 rad/m and
+  // round-off from the 1e-14 m joint residual ≈ 1e-9 rad/m, against rates of 4–8 rad/m, so
+  // 1e-6 relative holds with a wide margin.
+  const Tractor tractor = load_tractor(data_dir + "/tractors/" +
+                                       GENERATE(std::string("t4-75-4rm.json"), std::string("t6-180.json")));
+  const MultibodyAxle mb(tractor.linkage, tractor.kingpin_angle_rad, 0.19);
+  MultibodyAxle::Data data = mb.make_data();
+  const double h = 1e-5, M_R = 900.0, M_L = 400.0;
+  const auto gamma_R = [&](double x) { return mb.solve(data, x, M_R, M_L).gamma_R_rad; };
+  const auto gamma_L = [&](double x) { return mb.solve(data, x, M_R, M_L).gamma_L_rad; };
+  for (double u : {-0.09, -0.05, 0.0, 0.02, 0.09}) {
+    const double fd_R = central_difference(gamma_R, u, h), fd_L = central_difference(gamma_L, u, h);
+    const MultibodyAxle::Solution m = mb.solve(data, u, M_R, M_L);
+    CHECK_THAT(m.dgamma_R_du, WithinRel(fd_R, 1e-6));
+    CHECK_THAT(m.dgamma_L_du, WithinRel(fd_L, 1e-6));
+    CHECK_THAT(m.force_N, WithinRel(M_R * fd_R + M_L * fd_L, 1e-6));
   }
 }
 

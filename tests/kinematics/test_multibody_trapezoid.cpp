@@ -121,6 +121,28 @@ TEST_CASE("trapezoid multibody with the kingpin inclination: a departure of orde
   }
 }
 
+TEST_CASE(
+    "trapezoid multibody with the kingpin inclination: its rates and force are those of its own positions",
+    "[multibody][trapezoid][derivatives]") {
+  // As for the paper's axle (test_multibody_axle.cpp): the rates from the velocity solve and the
+  // force from the driver's multiplier against central differences of the solved hub angles
+  // (h = 1e-5 m; truncation and round-off near 1e-8 rad/m against rates of order 1–10 rad/m).
+  const std::string name = GENERATE(std::string("single-right"), std::string("twin"));
+  INFO(name);
+  const Layout a = layout(name, 7.5 * std::numbers::pi / 180);
+  MultibodyTrapezoid::Workspace ws = a.multibody->workspace();
+  const double h = 1e-5, M_R = 1200.0, M_L = 500.0;
+  const auto gamma_R = [&](double x) { return a.multibody->solve(ws, x, M_R, M_L).gamma_R_rad; };
+  const auto gamma_L = [&](double x) { return a.multibody->solve(ws, x, M_R, M_L).gamma_L_rad; };
+  for (double u : {-0.08, -0.04, 0.0, 0.03, 0.08}) {
+    const double fd_R = central_difference(gamma_R, u, h), fd_L = central_difference(gamma_L, u, h);
+    const MultibodyTrapezoid::Solution m = a.multibody->solve(ws, u, M_R, M_L);
+    CHECK_THAT(m.dgamma_R_du, WithinRel(fd_R, 1e-6));
+    CHECK_THAT(m.dgamma_L_du, WithinRel(fd_L, 1e-6));
+    CHECK_THAT(m.force_N, WithinRel(M_R * fd_R + M_L * fd_L, 1e-6));
+  }
+}
+
 TEST_CASE("trapezoid multibody: one const model, independent workspaces", "[multibody][trapezoid]") {
   const Layout a = layout("twin", 0.0);
   MultibodyTrapezoid::Workspace first = a.multibody->workspace(), second = a.multibody->workspace();
