@@ -169,12 +169,17 @@ add_test(NAME cli.pipes_and_locale
 #   bad-input matrix, the stream, co-simulation and table tests and the fuzzers run in that
 #   build too; instrumented, each tool start costs about 0.1 s (leak check at exit), and these
 #   suites start the tools thousands of times.
-# The two longest tests start first (ctest runs the costliest first; a fresh build has no
-# timings yet): the co-simulation load case is paced by the clock (10 s at 1 kHz, a core mostly
-# idle), and the table Makefile's test is the longest of the suite; started last, each kept a
-# core waiting at the end of the run.
-set_tests_properties(rt.server_load PROPERTIES COST 1000)
-set_tests_properties(tables.makefile PROPERTIES COST 900)
+# The longest tests start first (ctest runs the costliest first; a fresh build has no timings
+# yet, and a long test started last keeps a core waiting at the end of the run): the
+# co-simulation load case is paced by the clock (10 s at 1 kHz, a core mostly idle), the table
+# Makefile's test is the longest of the suite, and the tool suites below are the longest of the
+# sanitizer build's run (35 s down to 12 s there), in that order.
+set(cost 1000)
+foreach(test rt.server_load tables.makefile lut.export_and_tdms_readback cli.soil_sinkage cli.dutycycle_gen
+             cli.pipes_and_locale cli.transient_chain cli.axle_kin)
+  set_tests_properties(${test} PROPERTIES COST ${cost})
+  math(EXPR cost "${cost} - 100")
+endforeach()
 set_tests_properties(structure.layers structure.format reference.selftest PROPERTIES LABELS source-only)
 set_tests_properties(tables.makefile PROPERTIES LABELS makefile)
 set_tests_properties(cli.physics_columns cli.flexible_tyre_pipeline cli.transient_matrix
