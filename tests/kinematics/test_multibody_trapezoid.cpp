@@ -13,10 +13,12 @@
 #include "dutycycle/kinematics/multibody_trapezoid.hpp"
 #include "dutycycle/kinematics/trapezoid_axle.hpp"
 #include "kinematics/trapezoid_geometries.hpp"
+#include "support/test_support.hpp"
 
 using namespace dutycycle;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
+using dutycycle::test::central_difference;
 
 namespace {
 
