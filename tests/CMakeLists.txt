@@ -13,7 +13,8 @@ target_compile_definitions(dutycycle_tests PRIVATE
 if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
   # Instrumented, the test drivers get AddressSanitizer only: UBSan's checks are for the product
   # (the library, the tools, the C library, all still built with them), and instrumenting
-  # Catch2's and the reference models' template code with them cost a quarter of that build.
+  # Catch2's and the reference models' template code with them took a third of the tests'
+  # compile time (133 → 91 s of processor time).
   target_compile_options(dutycycle_tests PRIVATE -fno-sanitize=undefined)
   # One process per test file (Catch2's -# tags each case with its file's name), not per case:
   # an instrumented start and its leak check at exit cost about 0.1 s, 150 times over. The cases
@@ -167,8 +168,8 @@ add_test(NAME cli.pipes_and_locale
 #   every manoeuvre, the Monte Carlo bands). They feed the tools well-formed inputs along the
 #   code paths that the unit tests (every tool also in-process), the CLI case files, the
 #   bad-input matrix, the stream, co-simulation and table tests and the fuzzers run in that
-#   build too; instrumented, each tool start costs about 0.1 s (leak check at exit), and these
-#   suites start the tools thousands of times.
+#   build too; instrumented, each tool start costs 0.07–0.1 s (about 40 % of it the leak check at
+#   exit), and these suites start the tools thousands of times.
 # The longest tests start first (ctest runs the costliest first; a fresh build has no timings
 # yet, and a long test started last keeps a core waiting at the end of the run): the
 # co-simulation load case is paced by the clock (10 s at 1 kHz, a core mostly idle), the table
