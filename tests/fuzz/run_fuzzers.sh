@@ -11,7 +11,11 @@ trap 'rm -rf "$work"' EXIT
 findings="$build/fuzz-findings"
 mkdir -p "$findings"
 seeds="$work/seeds"
-mkdir -p "$seeds"/{catalog_json,soil_sinkage_filter,axle_kin_filter,maneuver_log,stream_samples,duty_cycle_table,valve_calibration,table_check,rt_datagram}
+# The targets are the links the build made, fuzz_<target> (tests/fuzz/CMakeLists.txt lists them).
+targets=()
+for link in "$bin"/fuzz_*; do [ -e "$link" ] && targets+=("${link##*/fuzz_}"); done
+if [ ${#targets[@]} -eq 0 ]; then echo "no fuzz targets in $bin (configure with -DDUTYCYCLE_FUZZ=ON)"; exit 1; fi
+for target in "${targets[@]}"; do mkdir -p "$seeds/$target"; done
 cp "$src"/soils/*.json "$src"/tractors/*.json "$src"/share/bench/*.json "$seeds/catalog_json/"
 printf 'wheel_load_N,n,k_c\n5000,1.01,60\n9000,0.7,5270\n' > "$seeds/soil_sinkage_filter/rows.csv"
 printf 'wheel_load_N,sinkage_m,cohesion_Pa,friction_angle_deg\r\n27755,0.2,20690,6\r\n' > "$seeds/soil_sinkage_filter/crlf.csv"
@@ -71,7 +75,6 @@ fuzz_target() {
       grep -E "ERROR|SUMMARY|runtime error" "$work/$target.log" | head -5; } > "$work/$target.result"
   fi
 }
-targets=(catalog_json soil_sinkage_filter axle_kin_filter maneuver_log stream_samples duty_cycle_table valve_calibration table_check rt_datagram)
 jobs=${FUZZ_JOBS:-$(nproc)}
 running=0
 for target in "${targets[@]}"; do
