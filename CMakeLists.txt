@@ -81,6 +81,8 @@ endif()
 
 add_subdirectory(lib)
 add_subdirectory(apps)
+include(GNUInstallDirs)
+add_subdirectory(fmu)
 
 if(DUTYCYCLE_BUILD_TESTS)
   enable_testing()

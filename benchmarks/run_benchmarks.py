@@ -254,6 +254,16 @@ def co_simulation(build, apps, env, options):
         us = b["cpu_time"] / 1000.0  # ns
         row("dc_rt_step per sample, " + b["label"], "<= 5 us", "%.3f us" % us, "met" if us <= 5 else "MISSED",
             "T6.180, moist heavy clay")
+    # The FMI unit's DoStep (fmu::Unit::do_step, what fmi2DoStep/fmi3DoStep call); the transient
+    # preset solves each wheel's shear field, so it is held to the 1 kHz scan's budget.
+    out = subprocess.run([os.path.join(build, "benchmarks", "dutycycle_benchmarks"), "--benchmark_format=json",
+                          "--benchmark_filter=BM_FmuDoStep", "--benchmark_min_time=0.5"], capture_output=True,
+                         text=True, check=True, env=env).stdout
+    for b in json.loads(out)["benchmarks"]:
+        us = b["cpu_time"] / 1000.0  # ns
+        target = 100 if "transient" in b["label"] else 5
+        row("FMU DoStep per sample, " + b["label"], "<= %d us" % target, "%.3f us" % us,
+            "met" if us <= target else "MISSED", "T4.75.4RM, fertile loam")
     with tempfile.TemporaryDirectory() as tmp:
         stats_path = os.path.join(tmp, "stats.json")
         server = subprocess.Popen([os.path.join(apps, "dutycycle-rt"), "--listen", "127.0.0.1:0", "--stats", stats_path,

@@ -72,6 +72,7 @@ add_library(dutycycle STATIC
   src/chain/transient_duty_cycle.cpp
   src/tables/lookup_table.cpp
   src/tables/table_formats.cpp
+  src/tables/veristand_profile.cpp
   src/usecases/axle_kin_run.cpp
   src/usecases/contact_case.cpp
   src/usecases/contact_report.cpp
@@ -83,6 +84,8 @@ add_library(dutycycle STATIC
   src/rt/datagram.cpp
   src/rt/latency_histogram.cpp
   src/rt/rt_options.cpp
+  src/rt/rt_state_bytes.cpp
+  src/rt/fmu_unit.cpp
   src/rt/rt_step.cpp
   "${DUTYCYCLE_EMBEDDED_SCHEMAS}")
 target_include_directories(dutycycle PUBLIC include "${CMAKE_CURRENT_BINARY_DIR}/generated")

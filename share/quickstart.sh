@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 packages=(cmake g++ ninja-build libcli11-dev nlohmann-json3-dev libeigen3-dev libfmt-dev catch2
           libboost-math-dev libvalijson-dev nettle-dev pkgconf python3 python3-jsonschema locales
           make help2man gnuplot-nox librsvg2-bin libbenchmark-dev clang-14 libclang-rt-14-dev clang-format-14 parallel
-          python3-scipy python3-numpy python3-mpmath)
+          python3-scipy python3-numpy python3-mpmath
+          libzip-dev libexpat1-dev) # the last two: the FMU importer test unzips the units and reads their XML
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -65,6 +65,9 @@ add_test(NAME cli.flexible_tyre_pipeline
 add_test(NAME lut.export_and_tdms_readback
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/tables/test_lut_export.py"
                  --bin-dir "$<TARGET_FILE_DIR:lut-export>" --source-dir "${PROJECT_SOURCE_DIR}")
+add_test(NAME lut.veristand_profile
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/tables/test_veristand_profile.py"
+                 --bin-dir "$<TARGET_FILE_DIR:lut-export>" --source-dir "${PROJECT_SOURCE_DIR}")
 # The sanitizer builds compile the C program with their compiler and flags (one runtime).
 set(install_c_flags "")
 set(install_linker "${CMAKE_C_COMPILER}")
@@ -185,3 +188,23 @@ set_tests_properties(structure.layers structure.format reference.selftest PROPER
 set_tests_properties(tables.makefile PROPERTIES LABELS makefile)
 set_tests_properties(cli.physics_columns cli.flexible_tyre_pipeline cli.transient_matrix
                      schemas.independent_validation montecarlo.bands PROPERTIES LABELS pipeline)
+
+# The FMI co-simulation units through our own importer (tests/fmu): unzip (libzip), read the
+# model description (expat), load the binary, run the standard's call sequence against
+# dutycycle-gen --stream. A C program, as an importer is.
+if(TARGET fmu)
+  find_package(EXPAT REQUIRED)                          # libexpat1-dev
+  pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip) # libzip-dev
+  add_executable(fmu_importer_test fmu/fmu_importer_test.c)
+  target_link_libraries(fmu_importer_test PRIVATE EXPAT::EXPAT PkgConfig::LIBZIP ${CMAKE_DL_LIBS} m)
+  if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
+    set_target_properties(fmu_importer_test PROPERTIES LINKER_LANGUAGE CXX)
+  endif()
+  add_dependencies(fmu_importer_test fmu dutycycle-gen)
+  foreach(fmi 2 3)
+    add_test(NAME fmu.importer_fmi${fmi}
+             COMMAND fmu_importer_test "${CMAKE_BINARY_DIR}/fmu/dutycycle-fmi${fmi}.fmu" ${fmi}
+                     "$<TARGET_FILE:dutycycle-gen>")
+    set_tests_properties(fmu.importer_fmi${fmi} PROPERTIES LABELS fmu)
+  endforeach()
+endif()

@@ -3,10 +3,14 @@
 #include <cmath>
 #include <optional>
 #include <ostream>
+#include <sstream>
 
 #include <fmt/format.h>
 
 #include "dutycycle/core/error.hpp"
+#include "dutycycle/io/output_file.hpp"
+#include "dutycycle/io/text_input.hpp"
+#include "dutycycle/tables/veristand_profile.hpp"
 #include "dutycycle/usecases/table_export.hpp"
 #include "dutycycle_apps/cli_support.hpp"
 #include "dutycycle_apps/tools.hpp"
@@ -25,6 +29,9 @@ constexpr const char* description =
     "Passive-limited points (the model asks the generator to assist) are set to 0 and flagged;\n"
     "set-points above the bench's limit are clamped and flagged; both are summarised on stderr.\n"
     "tsv (default) and csv tables get a provenance sidecar <file>.json next to them with -o.\n"
+    "--format veristand-profile writes NI VeriStand's Profile Interpolation table (Profile Name,\n"
+    "Position, Load[, Lower Limit, Upper Limit]): one profile per valve, the set-point (default) or\n"
+    "the force as the load, the Monte Carlo p5/p95 band as the limits with --limits.\n"
     "--check FILE validates a table before it goes onto the DAQ.\n\n"
     "Exit status: 0 ok, 64 usage, 65 bad data (or a table that fails --check), 66 unreadable\n"
     "input, 73 cannot create output, 74 write error, 70 internal error.";
@@ -35,6 +42,8 @@ struct Options {
   std::optional<double> points;
   std::optional<double> tolerance_N;
   std::string format = "tsv";
+  std::string load = "set-point";  ///< veristand-profile: what its Load column holds
+  std::string limits;              ///< veristand-profile: share/montecarlo's bands, as the limits
   std::string output;
   std::string check;
 };
@@ -64,9 +73,17 @@ void add_options(CLI::App& app, Options& o) {
       "--valve-calibration", r.valve_calibration,
       "Measured valve calibration (schemas/valve-calibration.schema.json): adds the valve commands");
   app.add_option("--format", o.format,
-                 "tsv (LabVIEW's delimited spreadsheet), csv, json, or tdms (NI TDMS 2.0)")
-      ->check(CLI::IsMember({"tsv", "csv", "json", "tdms"}))
+                 "tsv (LabVIEW's delimited spreadsheet), csv, json, tdms (NI TDMS 2.0), or veristand-profile "
+                 "(NI VeriStand's Profile Interpolation custom device: one profile per valve)")
+      ->check(CLI::IsMember({"tsv", "csv", "json", "tdms", "veristand-profile"}))
       ->capture_default_str();
+  app.add_option("--load", o.load,
+                 "veristand-profile: the Load column, set-point (the active valve's, bar) or force (N)")
+      ->check(CLI::IsMember({"set-point", "force"}))
+      ->capture_default_str();
+  app.add_option("--limits", o.limits,
+                 "veristand-profile: share/montecarlo's bands.csv; its p5/p95 force band as the Lower/Upper "
+                 "Limit columns (with --load force, --index u)");
   app.add_option("-o,--output", o.output, "Write to FILE atomically (and its sidecar FILE.json for tsv/csv)");
   app.add_option("--check", o.check, "Validate a table file (with its sidecar) and exit");
   add_number_option(app, "--constant-pressure", r.constant_pressure_bar,
@@ -88,8 +105,25 @@ void check_options(const CLI::App& app, Options& o) {
   if (r.constant_pressure_bar && !(*r.constant_pressure_bar >= 0))
     throw_usage(
         fmt::format("--constant-pressure {}: expected a set-point >= 0 bar", *r.constant_pressure_bar));
+  if (o.format != "veristand-profile" && (app.count("--load") || app.count("--limits")))
+    throw_usage("--load and --limits are for --format veristand-profile");
+  if (!o.limits.empty() && o.load != "force")
+    throw_usage("--limits: the bands are forces; give --load force for a profile with limits");
+  if (!o.limits.empty() && r.index != "u")
+    throw_usage("--limits: the bands are along the rod (u_mm); give --index u");
   if (o.points) r.points = static_cast<int>(*o.points);
   if (o.tolerance_N) r.tolerance_N = *o.tolerance_N;
+}
+
+/// A single-file format's bytes: to the path atomically, or to the sink.
+void write_output(const std::string& bytes, const std::string& path, TextSink& sink) {
+  if (path.empty()) {
+    sink.write(bytes);
+    return;
+  }
+  AtomicOutputFile file(path);
+  file.write(bytes);
+  file.commit();
 }
 
 }  // namespace lut_export_cli
@@ -101,18 +135,31 @@ int lut_export(const std::vector<std::string>& args, std::istream& in, std::ostr
   add_options(app, o);
   if (!parse_command_line(app, args, out)) return 0;
   if (!o.check.empty()) {
-    out << check_table_file(o.check) << '\n';
+    const std::string bytes = read_file_bytes(o.check);
+    out << (is_veristand_profile(bytes) ? check_veristand_profile(o.check, bytes) : check_table_file(o.check))
+        << '\n';
     return 0;
   }
   check_options(app, o);
-  const TableFormat format = table_format_from_name(o.format);
+  const bool profile = o.format == "veristand-profile";
+  const TableFormat format = profile ? TableFormat::csv : table_format_from_name(o.format);
+  std::optional<ForceBands> bands;
+  if (!o.limits.empty()) {
+    std::istringstream text(read_file_bytes(o.limits));
+    bands = read_force_bands(text, o.limits);
+  }
   std::optional<InputSource> input;
   if (!o.request.constant_pressure_bar) input.emplace(o.input, in);
   const TableExport table =
       make_table_export(o.request, input ? input->stream() : in, input ? input->name() : "");
   for (const std::string& note : table.notes) err << "lut-export: note: " << note << '\n';
   OutputSink sink("", out);
-  write_table_export(table, format, o.output, sink);
+  if (profile)
+    write_output(
+        veristand_profile_bytes(table.table, profile_load_from_name(o.load), bands ? &*bands : nullptr),
+        o.output, sink);
+  else
+    write_table_export(table, format, o.output, sink);
   sink.commit();
   err << "lut-export: " << table_export_summary(table) << '\n';
   return 0;

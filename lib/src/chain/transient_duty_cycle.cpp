@@ -22,6 +22,26 @@ void TransientDutyCycle::reset() {
   started_ = false;
 }
 
+void TransientDutyCycle::save(State& s) const {
+  s.right = right_;
+  s.left = left_;
+  s.started = started_;
+  s.previous_t_s = previous_t_s_;
+  s.previous_u_m = previous_u_m_;
+  s.previous_gamma_R = previous_gamma_R_;
+  s.previous_gamma_L = previous_gamma_L_;
+}
+
+void TransientDutyCycle::restore(const State& s) {
+  right_ = s.right;
+  left_ = s.left;
+  started_ = s.started;
+  previous_t_s_ = s.previous_t_s;
+  previous_u_m_ = s.previous_u_m;
+  previous_gamma_R_ = s.previous_gamma_R;
+  previous_gamma_L_ = s.previous_gamma_L;
+}
+
 TransientDutyCycleSample TransientDutyCycle::at(double t, double wheel_angle, double wheel_rate, double V) {
   return at_rod(t, wheel_angle, chain_.rod_demand(wheel_angle, wheel_rate), V);
 }

@@ -54,9 +54,16 @@ std::string resolve_catalog(const std::string& argument, const std::string& kind
   std::error_code ec;
   if (fs::exists(argument, ec) || argument.find('/') != std::string::npos || argument.ends_with(".json"))
     return argument;  // a path: reading it reports what is wrong with it
+  return resolve_catalog_id(argument, kind, data_directory());
+}
+
+std::string resolve_catalog_id(const std::string& argument, const std::string& kind,
+                               const std::string& data_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
   // The bench lives in share/bench in the source tree and in bench/ when installed.
-  fs::path directory = fs::path(data_directory()) / (kind == "bench" ? "share/bench" : kind);
-  if (kind == "bench" && !fs::is_directory(directory, ec)) directory = fs::path(data_directory()) / "bench";
+  fs::path directory = fs::path(data_dir) / (kind == "bench" ? "share/bench" : kind);
+  if (kind == "bench" && !fs::is_directory(directory, ec)) directory = fs::path(data_dir) / "bench";
   const fs::path candidate = directory / (argument + ".json");
   if (fs::is_regular_file(candidate, ec)) return candidate.string();
   std::vector<std::string> ids;

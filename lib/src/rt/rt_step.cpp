@@ -45,6 +45,32 @@ void RtStep::reset() {
   last_integrated_ = false;
 }
 
+void RtStep::save(RtStepState& s) const {
+  s.stream = stream_.state();
+  if (transient_) transient_->save(s.transient);
+  s.last = last_;
+  s.last_integrated = last_integrated_;
+  s.last_t_s = last_t_s_;
+}
+
+bool RtStep::fits(const RtStepState& s) const {
+  if (!transient_) return s.transient.right.jx.empty() && s.transient.left.jx.empty();
+  const auto cells = [](const TransientModel& m) { return std::size_t(m.nx) * std::size_t(m.ny); };
+  const TransientWheels& wheels = *run_->transient_wheels();
+  return s.transient.right.jx.size() == cells(wheels.right) &&
+         s.transient.left.jx.size() == cells(wheels.left) &&
+         s.transient.right.col_capacity.size() == std::size_t(wheels.right.nx) &&
+         s.transient.left.col_capacity.size() == std::size_t(wheels.left.nx);
+}
+
+void RtStep::restore(const RtStepState& s) {
+  stream_.restore(s.stream);
+  if (transient_) transient_->restore(s.transient);
+  last_ = s.last;
+  last_integrated_ = s.last_integrated;
+  last_t_s_ = s.last_t_s;
+}
+
 bool RtStep::accepts(const RtInput& in) const {
   return within(in.t_s, RtInputLimits::time_s) && within(in.v_m_per_s, RtInputLimits::speed_m_per_s) &&
          (in.kind == RtInputKind::rod_position_m ? run_->chain().axle().end_stops().reach(in.value)

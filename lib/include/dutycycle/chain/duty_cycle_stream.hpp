@@ -21,6 +21,18 @@ class DutyCycleStream {
   /// Forgets the previous sample: the next one starts at rest.
   void reset() { started_ = false; }
 
+  /// What the next sample depends on (an FMU's state, model.md §12): the previous sample.
+  struct State {
+    bool started = false;
+    double previous_t_s = 0.0, previous_u_m = 0.0;
+  };
+  State state() const { return {started_, previous_t_s_, previous_u_m_}; }
+  void restore(const State& s) {
+    started_ = s.started;
+    previous_t_s_ = s.previous_t_s;
+    previous_u_m_ = s.previous_u_m;
+  }
+
  private:
   const DutyCycleChain& chain_;
   bool started_ = false;

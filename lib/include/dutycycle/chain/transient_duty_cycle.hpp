@@ -44,6 +44,17 @@ class TransientDutyCycle {
   /// Allocates nothing.
   void reset();
 
+  /// What the next sample depends on (an FMU's state, model.md §12): both wheels' fields and
+  /// the previous sample. save() and restore() copy into storage of the same sizes (a State
+  /// saved once from this chain): no allocation after the first.
+  struct State {
+    TransientState right, left;
+    bool started = false;
+    double previous_t_s = 0.0, previous_u_m = 0.0, previous_gamma_R = 0.0, previous_gamma_L = 0.0;
+  };
+  void save(State& s) const;
+  void restore(const State& s);
+
  private:
   TransientDutyCycleSample at_rod(double t_s, double wheel_angle_rad, const RodDemand& rod, double v_m_per_s);
 

@@ -14,4 +14,9 @@ std::string data_directory();
 /// available ids otherwise.
 std::string resolve_catalog(const std::string& argument, const std::string& kind);
 
+/// The catalog file of a bare id in `data_dir` (`<data_dir>/<kind>/<id>.json`; the bench in
+/// share/bench or bench/), e.g. an FMU's resources folder. Throws Error(no_input) listing the
+/// available ids otherwise.
+std::string resolve_catalog_id(const std::string& id, const std::string& kind, const std::string& data_dir);
+
 }  // namespace dutycycle

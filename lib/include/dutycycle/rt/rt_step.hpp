@@ -51,6 +51,16 @@ struct RtInputLimits {
   static constexpr double transient_gap_s = 0.1;
 };
 
+/// Everything the next step depends on (an FMU's state, model.md §12): the previous sample of
+/// the stream or of the transient chain (with both wheels' fields), and the last outputs.
+struct RtStepState {
+  DutyCycleStream::State stream;
+  TransientDutyCycle::State transient;  ///< empty fields for the static presets
+  RtOutput last;
+  bool last_integrated = false;
+  double last_t_s = 0.0;
+};
+
 class RtStep {
  public:
   /// Reads and checks the catalogs and the contact as dutycycle-gen --stream does (Error with
@@ -66,6 +76,14 @@ class RtStep {
   RtOutput step(const RtInput& input);
   /// Forgets the previous sample: the next one starts at rest (u̇ = 0, both set-points 0).
   void reset();
+
+  /// Copies the state into `s`; once `s` holds a state of this step (same preset, same grid),
+  /// again without allocating.
+  void save(RtStepState& s) const;
+  /// Whether `s` is a state of a step like this one (the same preset and grids).
+  bool fits(const RtStepState& s) const;
+  /// Continues from `s` (precondition: fits(s)); allocates nothing.
+  void restore(const RtStepState& s);
 
   /// The outputs of the last integrated sample (all 0 before the first).
   const RtOutput& last() const { return last_; }

@@ -1,0 +1,142 @@
+// The FMI unit's pieces below the C ABI (share/doc/cosim.md, "FMI units"): the resource URI,
+// the state's bytes (round trip, refusal of another preset's or a damaged state), the
+// parameter-to-option path and its errors. The unit as an importer sees it is tested by
+// tests/fmu/fmu_importer_test.c.
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "dutycycle/core/error.hpp"
+#include "dutycycle/rt/fmu_unit.hpp"
+#include "dutycycle/rt/rt_options.hpp"
+#include "dutycycle/rt/rt_state_bytes.hpp"
+#include "dutycycle/rt/rt_step.hpp"
+#include "support/test_support.hpp"
+
+using namespace dutycycle;
+using namespace dutycycle::test;
+
+namespace {
+
+struct Recorder final : fmu::Log {
+  void message(fmu::Status, const char*, const char* text) override { last = text; }
+  std::string last;
+};
+
+std::uint32_t vr_of(const char* name) {
+  const auto vars = fmu::variables();
+  for (std::size_t i = 0; i < vars.size(); ++i)
+    if (std::string(vars[i].name) == name) return static_cast<std::uint32_t>(i);
+  FAIL("no variable " << name);
+  return 0;
+}
+
+std::unique_ptr<RtStep> transient_step() {
+  return std::make_unique<RtStep>(rt_request(
+      (data_dir + "/soils/fertile-loam.json").c_str(), (data_dir + "/tractors/t4-75-4rm.json").c_str(),
+      (data_dir + "/share/bench/paper-platform.json").c_str(), R"({"model":"transient"})"));
+}
+
+}  // namespace
+
+TEST_CASE("fmu: the resource location URI of FMI 2.0 as a folder", "[fmu]") {
+  CHECK(fmu::path_of_file_uri("file:///a/b%20c/resources/") == "/a/b c/resources/");
+  CHECK(fmu::path_of_file_uri("file:/a/b") == "/a/b");
+  CHECK(fmu::path_of_file_uri("file://localhost/a") == "/a");
+  CHECK(fmu::path_of_file_uri("file://host/a").empty());  // a remote host: not a local folder
+  CHECK(fmu::path_of_file_uri("http://x/a").empty());
+  CHECK(fmu::path_of_file_uri("file:relative").empty());
+  CHECK(fmu::path_of_file_uri(nullptr).empty());
+}
+
+TEST_CASE("fmu: a transient state's bytes restore the same state, and the same steps follow", "[fmu]") {
+  auto a = transient_step();
+  for (int k = 0; k < 300; ++k) a->step({k * 1e-3, 3.0 * k, RtInputKind::wheel_angle_deg, 2.0});
+  RtStepState saved;
+  a->save(saved);
+  const std::vector<unsigned char> bytes = rt_state_bytes(saved);
+  // A second step of the same options, advanced differently, takes the bytes and then follows
+  // the first one bit for bit.
+  auto b = transient_step();
+  b->step({0.0, -100.0, RtInputKind::wheel_angle_deg, 1.0});
+  RtStepState into;
+  b->save(into);
+  rt_state_from_bytes(bytes.data(), bytes.size(), into);
+  REQUIRE(b->fits(into));
+  b->restore(into);
+  for (int k = 300; k < 400; ++k) {
+    const RtInput in{k * 1e-3, 900.0 - 2.0 * k, RtInputKind::wheel_angle_deg, 2.0};
+    const RtOutput x = a->step(in), y = b->step(in);
+    REQUIRE(std::memcmp(&x.force_N, &y.force_N, sizeof(double)) == 0);
+    REQUIRE(std::memcmp(&x.u_m, &y.u_m, sizeof(double)) == 0);
+  }
+  // The bytes follow the state (the comparison above could fail): a later state differs.
+  RtStepState later;
+  a->save(later);
+  CHECK(rt_state_bytes(later) != bytes);
+}
+
+TEST_CASE("fmu: a damaged state or another preset's is refused, the target unchanged", "[fmu]") {
+  auto a = transient_step();
+  a->step({0.0, 10.0, RtInputKind::wheel_angle_deg, 2.0});
+  RtStepState state;
+  a->save(state);
+  std::vector<unsigned char> bytes = rt_state_bytes(state);
+  RtStepState target = state;
+  CHECK_THROWS_AS(rt_state_from_bytes(bytes.data(), bytes.size() - 1, target), Error);
+  std::vector<unsigned char> longer = bytes;
+  longer.push_back(0);
+  CHECK_THROWS_AS(rt_state_from_bytes(longer.data(), longer.size(), target), Error);
+  std::vector<unsigned char> magic = bytes;
+  magic[0] ^= 1;
+  CHECK_THROWS_AS(rt_state_from_bytes(magic.data(), magic.size(), target), Error);
+  // A paper step's state has no shear field: refused by a transient step's target.
+  RtStep paper(rt_request((data_dir + "/soils/fertile-loam.json").c_str(), nullptr, nullptr, nullptr));
+  RtStepState paper_state;
+  paper.save(paper_state);
+  const std::vector<unsigned char> paper_bytes = rt_state_bytes(paper_state);
+  CHECK_THROWS_AS(rt_state_from_bytes(paper_bytes.data(), paper_bytes.size(), target), Error);
+  CHECK_FALSE(paper.fits(state));
+  CHECK(rt_state_bytes(target) == bytes);  // unchanged by the refusals
+}
+
+TEST_CASE("fmu: parameters reach the library as its options, a bad one fails initialisation with its name",
+          "[fmu]") {
+  Recorder log;
+  {
+    fmu::Unit unit(data_dir, log);
+    CHECK(unit.set_real(vr_of("wheel_load_N"), -5.0) == fmu::Status::ok);
+    CHECK(unit.enter_initialization(0.0) == fmu::Status::ok);
+    CHECK(unit.exit_initialization() == fmu::Status::error);
+    CHECK(log.last.find("wheel_load_N") != std::string::npos);
+    CHECK_FALSE(unit.initialized());
+    CHECK(unit.do_step(0.0, 1e-3) == fmu::Status::error);
+  }
+  {
+    // A given wheel load changes the force: the parameter reached the library's options.
+    fmu::Unit light(data_dir, log), heavy(data_dir, log);
+    for (fmu::Unit* u : {&light, &heavy}) {
+      u->set_real(vr_of("wheel_load_N"), u == &light ? 5000.0 : 15000.0);
+      u->set_real(vr_of("input"), 0.0);
+      u->enter_initialization(0.0);
+      REQUIRE(u->exit_initialization() == fmu::Status::ok);
+      u->set_real(vr_of("input"), 50.0);
+      REQUIRE(u->do_step(0.0, 1e-3) == fmu::Status::ok);
+    }
+    double f_light = 0, f_heavy = 0;
+    light.get_real(vr_of("force_N"), f_light);
+    heavy.get_real(vr_of("force_N"), f_heavy);
+    CHECK(f_heavy > f_light);  // a heavier wheel sinks deeper and resists more (model.md §8)
+  }
+  {
+    fmu::Unit unit(data_dir, log);
+    CHECK(unit.set_string(vr_of("tractor"), "../tractors/t4-75-4rm") == fmu::Status::ok);
+    unit.enter_initialization(0.0);
+    CHECK(unit.exit_initialization() == fmu::Status::error);
+    CHECK(log.last.find("absolute path") != std::string::npos);
+    // A fixed parameter cannot change after initialisation; an output cannot be set.
+    CHECK(unit.set_real(vr_of("force_N"), 1.0) == fmu::Status::error);
+  }
+}
