@@ -44,7 +44,7 @@ static void check(bool ok, const char* what, ...) {
   fputc('\n', stderr);
 }
 
-static void die(const char* what) {
+__attribute__((noreturn)) static void die(const char* what) {
   fprintf(stderr, "fmu_importer_test: %s\n", what);
   exit(2);
 }
@@ -653,7 +653,7 @@ static int deserialize(Api* a, void* c, const unsigned char* bytes, size_t size,
 #define SAMPLES 4001 /* 4 s at 1 kHz and the first sample */
 #define H 0.001
 typedef struct {
-  double force, p_A, p_B, u;
+  double force, p_A, p_B, u, gamma_R, gamma_L;
   int32_t status;
 } Out;
 
@@ -669,8 +669,9 @@ static double angle_at(double t) { return -800.0 * cos(2.0 * 3.14159265358979323
 static double times[SAMPLES];
 
 static Out outputs(Api* a, void* c) {
-  Out o = {get_real(a, c, "force_N"), get_real(a, c, "p_A_bar"), get_real(a, c, "p_B_bar"),
-           get_real(a, c, "u_m"), get_int(a, c, "status")};
+  Out o = {get_real(a, c, "force_N"), get_real(a, c, "p_A_bar"),     get_real(a, c, "p_B_bar"),
+           get_real(a, c, "u_m"),     get_real(a, c, "gamma_R_deg"), get_real(a, c, "gamma_L_deg"),
+           get_int(a, c, "status")};
   return o;
 }
 
@@ -707,7 +708,8 @@ static bool same_bits(const Out* x, const Out* y, int n) {
   for (int k = 0; k < n; ++k)
     if (memcmp(&x[k].force, &y[k].force, sizeof(double)) || memcmp(&x[k].p_A, &y[k].p_A, sizeof(double)) ||
         memcmp(&x[k].p_B, &y[k].p_B, sizeof(double)) || memcmp(&x[k].u, &y[k].u, sizeof(double)) ||
-        x[k].status != y[k].status)
+        memcmp(&x[k].gamma_R, &y[k].gamma_R, sizeof(double)) ||
+        memcmp(&x[k].gamma_L, &y[k].gamma_L, sizeof(double)) || x[k].status != y[k].status)
       return false;
   return true;
 }
@@ -740,7 +742,8 @@ static void against_stream(const char* folder, const char* gen, const Preset* p,
   f = fopen(result, "r");
   if (!f) die("no output from dutycycle-gen");
   static char line[8192];
-  int col_force = -1, col_p = -1, col_valve = -1, col_u = -1, row = 0, equal = 0, first = -1;
+  int col_force = -1, col_p = -1, col_valve = -1, col_u = -1, col_gR = -1, col_gL = -1, row = 0, equal = 0,
+      first = -1;
   char first_text[512] = "";
   while (fgets(line, sizeof line, f)) {
     if (line[0] == '#') continue;
@@ -754,26 +757,32 @@ static void against_stream(const char* folder, const char* gen, const Preset* p,
         if (strcmp(fields[i], "delta_p_bar") == 0) col_p = i;
         if (strcmp(fields[i], "valve") == 0) col_valve = i;
         if (strcmp(fields[i], "u_m") == 0) col_u = i;
+        if (strcmp(fields[i], "gamma_R_deg") == 0) col_gR = i;
+        if (strcmp(fields[i], "gamma_L_deg") == 0) col_gL = i;
       }
-      if (col_force < 0 || col_p < 0 || col_valve < 0 || col_u < 0)
+      if (col_force < 0 || col_p < 0 || col_valve < 0 || col_u < 0 || col_gR < 0 || col_gL < 0)
         die("dutycycle-gen's header lacks a column");
       continue;
     }
     if (row >= SAMPLES) break;
     const Out* o = &out[row];
-    char force[64], p_text[64], u[64];
+    char force[64], p_text[64], u[64], gR[64], gL[64];
     fixed(force, sizeof force, o->force, 6); /* the tool prints 1e-6 N, 1e-6 bar, 1e-9 m */
     const bool valve_B = fields[col_valve][0] == 'B';
     fixed(p_text, sizeof p_text, valve_B ? o->p_B : o->p_A, 6);
     fixed(u, sizeof u, o->u, 9);
+    fixed(gR, sizeof gR, o->gamma_R, 6); /* and 1e-6 deg */
+    fixed(gL, sizeof gL, o->gamma_L, 6);
     const bool ok = strcmp(force, fields[col_force]) == 0 && strcmp(p_text, fields[col_p]) == 0 &&
-                    strcmp(u, fields[col_u]) == 0 && ((o->status & 0x20) != 0) == valve_B &&
+                    strcmp(u, fields[col_u]) == 0 && strcmp(gR, fields[col_gR]) == 0 &&
+                    strcmp(gL, fields[col_gL]) == 0 && ((o->status & 0x20) != 0) == valve_B &&
                     (valve_B ? o->p_A == 0.0 : o->p_B == 0.0);
     equal += ok;
     if (!ok && first < 0) {
       first = row;
-      snprintf(first_text, sizeof first_text, "unit %s N %s bar %s m, tool %s N %s bar %s m valve %s", force,
-               p_text, u, fields[col_force], fields[col_p], fields[col_u], fields[col_valve]);
+      snprintf(first_text, sizeof first_text,
+               "unit %s N %s bar %s m %s/%s deg, tool %s N %s bar %s m %s/%s deg", force, p_text, u, gR, gL,
+               fields[col_force], fields[col_p], fields[col_u], fields[col_gR], fields[col_gL]);
     }
     ++row;
   }
