@@ -327,6 +327,19 @@ static void check_description(const Description* d) {
       if (calculated) check(initial, "%s: a calculated output missing from the initial unknowns", v->name);
     }
   }
+  /* FMI 3.0 §2.4.7.4: exactly one independent variable; FMI 2.0 §2.2.7: at most one. */
+  int independents = 0;
+  for (int i = 0; i < d->n; ++i) independents += strcmp(d->vars[i].causality, "independent") == 0;
+  check(d->fmi == 3 ? independents == 1 : independents <= 1, "%d independent variables", independents);
+  /* The initial unknowns are the calculated outputs and nothing else (there are no states). */
+  for (int k = 0; k < d->n_initial; ++k) {
+    bool calculated_output = false;
+    for (int i = 0; i < d->n; ++i)
+      calculated_output |= (d->fmi == 3 ? (int)d->vars[i].vr : d->vars[i].index) == d->initial_unknowns[k] &&
+                           strcmp(d->vars[i].causality, "output") == 0 &&
+                           (!d->vars[i].has_initial || strcmp(d->vars[i].initial, "exact") != 0);
+    check(calculated_output, "InitialUnknowns lists %d, not a calculated output", d->initial_unknowns[k]);
+  }
   for (int k = 0; k < d->n_outputs; ++k) {
     bool is_output = false;
     for (int i = 0; i < d->n; ++i)
