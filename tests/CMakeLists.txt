@@ -199,6 +199,10 @@ if(TARGET fmu)
   target_link_libraries(fmu_importer_test PRIVATE EXPAT::EXPAT PkgConfig::LIBZIP ${CMAKE_DL_LIBS} m)
   if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
     set_target_properties(fmu_importer_test PROPERTIES LINKER_LANGUAGE CXX)
+  else()
+    # The allocation count replaces malloc (glibc's __libc_malloc underneath): not under a
+    # sanitizer, whose runtime owns malloc.
+    target_compile_definitions(fmu_importer_test PRIVATE DUTYCYCLE_COUNT_MALLOC)
   endif()
   add_dependencies(fmu_importer_test fmu dutycycle-gen)
   foreach(fmi 2 3)

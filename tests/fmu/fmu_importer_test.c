@@ -32,6 +32,36 @@
 
 static int failures = 0, checks = 0;
 
+/* DoStep allocates nothing: every malloc of the process (the unit's operator new included,
+ * whether its C++ runtime is shared or linked into it) goes through these while `counting`.
+ * Not in the sanitizer builds, whose runtime owns malloc. */
+#ifdef DUTYCYCLE_COUNT_MALLOC
+extern void* __libc_malloc(size_t);
+extern void* __libc_calloc(size_t, size_t);
+extern void* __libc_realloc(void*, size_t);
+extern void __libc_free(void*);
+static volatile int counting = 0;
+static volatile unsigned long allocations = 0;
+void* malloc(size_t n) {
+  if (counting) ++allocations;
+  return __libc_malloc(n);
+}
+void* calloc(size_t n, size_t size) {
+  if (counting) ++allocations;
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, size_t n) {
+  if (counting) ++allocations;
+  return __libc_realloc(p, n);
+}
+void free(void* p) { __libc_free(p); }
+#define COUNT_ALLOCATIONS(on) (counting = (on), allocations = (on) ? 0 : allocations)
+#define ALLOCATIONS() allocations
+#else
+#define COUNT_ALLOCATIONS(on) ((void)0)
+#define ALLOCATIONS() 0ul
+#endif
+
 static void check(bool ok, const char* what, ...) {
   va_list ap;
   ++checks;
@@ -712,7 +742,11 @@ static void cycle(Api* a, const Preset* p, Out* out) {
   void* c = start(a, p->model, p, angle_at(times[0]));
   if (!c) return;
   out[0] = outputs(a, c);
+  COUNT_ALLOCATIONS(1);
   for (int k = 1; k < SAMPLES; ++k) step_to(a, c, k, angle_at(times[k]), &out[k]);
+  COUNT_ALLOCATIONS(0);
+  check(ALLOCATIONS() == 0, "%s: %lu allocations in %d steps (set input, DoStep, get outputs)", p->model,
+        ALLOCATIONS(), SAMPLES - 1);
   check(a->terminate(c) == 0, "terminate");
   a->free_instance(c);
 }
@@ -844,6 +878,13 @@ static void replay(Api* a, const Preset* p, const Out* alone) {
   for (int k = 1; k <= mid; ++k) step_to(a, c, k, angle_at(times[k]), &again[k]);
   void* state = NULL;
   check(a->get_state(c, &state) == 0 && state, "%s: get the state (%s)", p->model, last_log);
+  void* first_state = state;
+  COUNT_ALLOCATIONS(1);
+  check(a->get_state(c, &state) == 0 && state == first_state, "%s: get the state again, into the same",
+        p->model);
+  COUNT_ALLOCATIONS(0);
+  check(ALLOCATIONS() == 0, "%s: getting into an existing state allocates nothing (%lu)", p->model,
+        ALLOCATIONS());
   size_t size = 0;
   check(a->state_size(c, state, &size) == 0 && size > 0, "%s: the serialised state's size", p->model);
   unsigned char* bytes = malloc(size);
@@ -865,7 +906,10 @@ static void replay(Api* a, const Preset* p, const Out* alone) {
             "%s: a truncated state is refused with a message", p->model);
       break;
     }
+    COUNT_ALLOCATIONS(1);
     check(a->set_state(c, state) == 0, "%s: set the state (%s)", p->model, last_log);
+    COUNT_ALLOCATIONS(0);
+    check(ALLOCATIONS() == 0, "%s: setting a state allocates nothing (%lu)", p->model, ALLOCATIONS());
     for (int k = mid + 1; k < SAMPLES; ++k) step_to(a, c, k, angle_at(times[k]), &again[k]);
     check(same_bits(again + mid + 1, alone + mid + 1, SAMPLES - mid - 1),
           "%s: pass %d: the rest of the cycle replays bit for bit", p->model, pass);
