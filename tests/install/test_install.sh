@@ -37,6 +37,10 @@ check "axle-kin finds the installed bench" "$prefix/bin/axle-kin" --points 3
 # The catalogs it used are the installed ones: an unknown id lists the installed directory.
 "$prefix/bin/soil-sinkage" --soil no-such-soil > /dev/null 2> "$work/unknown-id.txt"
 check "ids resolve in <prefix>/share/dutycycle" grep -qF "in $prefix/share/dutycycle/soils" "$work/unknown-id.txt"
+for fmi in 2 3; do
+  check "the FMI $fmi.0 unit installed, the build's bytes" cmp "$build_dir/fmu/dutycycle-fmi$fmi.fmu" \
+    "$prefix/share/dutycycle/fmu/dutycycle-fmi$fmi.fmu"
+done
 check "the C library and its header installed" test -s "$prefix/include/dutycycle_rt.h" -a -e "$prefix/lib/libdutycycle_rt.so"
 check "replay.py and the co-simulation guide installed" test -x "$prefix/share/dutycycle/cosim/replay.py" \
   -a -s "$prefix/share/doc/dutycycle/cosim.md"
