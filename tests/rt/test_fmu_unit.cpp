@@ -4,6 +4,8 @@
 // tests/fmu/fmu_importer_test.c.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -139,4 +141,33 @@ TEST_CASE("fmu: parameters reach the library as its options, a bad one fails ini
     // A fixed parameter cannot change after initialisation; an output cannot be set.
     CHECK(unit.set_real(vr_of("force_N"), 1.0) == fmu::Status::error);
   }
+}
+
+TEST_CASE("fmu: input_kind 1 takes the rod position; the wheel angle's rod positions give its forces again",
+          "[fmu]") {
+  Recorder log;
+  fmu::Unit by_angle(data_dir, log), by_rod(data_dir, log);
+  REQUIRE(by_rod.set_integer(vr_of("input_kind"), 1) == fmu::Status::ok);
+  for (fmu::Unit* u : {&by_angle, &by_rod}) {
+    u->enter_initialization(0.0);
+    REQUIRE(u->exit_initialization() == fmu::Status::ok);
+  }
+  double worst = 0.0;
+  for (int k = 1; k <= 400; ++k) {
+    // 0.5 turn of the steering wheel per second: well within the stroke, always moving.
+    by_angle.set_real(vr_of("input"), 180.0 * k * 1e-3);
+    REQUIRE(by_angle.do_step((k - 1) * 1e-3, 1e-3) == fmu::Status::ok);
+    double u = 0, f_angle = 0, f_rod = 0, u_rod = 0;
+    by_angle.get_real(vr_of("u_m"), u);
+    by_angle.get_real(vr_of("force_N"), f_angle);
+    by_rod.set_real(vr_of("input"), u);
+    REQUIRE(by_rod.do_step((k - 1) * 1e-3, 1e-3) == fmu::Status::ok);
+    by_rod.get_real(vr_of("force_N"), f_rod);
+    by_rod.get_real(vr_of("u_m"), u_rod);
+    REQUIRE(u_rod == u);  // the rod input is the rod position, unchanged
+    // The same u and the same backward-difference rate: the same chain (dc_rt_step's
+    // step_at_rod); only the steering unit's inverse is not involved, so to rounding.
+    if (k > 1) worst = std::max(worst, std::abs(f_rod - f_angle) / std::max(1.0, std::abs(f_angle)));
+  }
+  CHECK(worst <= 1e-9);
 }
