@@ -997,6 +997,26 @@ int main(int argc, char** argv) {
     if (i != 1) side_by_side(&a, &presets[i], out); /* the static presets share their code path */
     replay(&a, &presets[i], out);
   }
+  /* Variable communication steps (canHandleVariableCommunicationStepSize): 0.5 ms and 1.5 ms in
+   * turn, the transient preset (whose fields advance by the step), against --stream fed the same
+   * times. */
+  for (int k = 1; k < SAMPLES; ++k) times[k] = times[k - 1] + (k % 2 ? 0.5e-3 : 1.5e-3);
+  memset(out, 0, sizeof out);
+  cycle(&a, &presets[2], out);
+  against_stream(folder, argv[3], &presets[2], out);
+  /* A step size that is not positive, or a communication point that is not the unit's time, is
+   * refused with a message. */
+  {
+    void* c = start(&a, "steps", &presets[0], 0.0);
+    if (c) {
+      last_log[0] = 0;
+      check(do_step(&a, c, 0.0, 0.0) >= 3 && last_log[0], "DoStep with h = 0 is refused");
+      check(do_step(&a, c, 0.0, -1e-3) >= 3, "DoStep with h < 0 is refused");
+      check(do_step(&a, c, 5.0, 1e-3) >= 3, "DoStep from another time than the unit's is refused");
+      check(do_step(&a, c, 0.0, 1e-3) == 0, "and a good step still works after them");
+      a.free_instance(c);
+    }
+  }
   bad_parameters(&a);
   dlclose(a.library);
   char command[4200];
