@@ -5,6 +5,7 @@
 // return fmi2Error with a message.
 #include <cstdarg>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <new>
@@ -65,14 +66,11 @@ fmi2Status status(Status s) { return static_cast<fmi2Status>(s); }
 
 Instance* instance(fmi2Component c) { return static_cast<Instance*>(c); }
 
-/// fmi2Get*/fmi2Set* over arrays: the first failure ends the call.
+/// fmi2Get*/fmi2Set* over arrays (fmi2ValueReference is the unit's 32-bit value reference).
 template <class F>
 fmi2Status each(fmi2Component c, const fmi2ValueReference vr[], std::size_t nvr, F&& f) {
-  if (!c) return fmi2Error;
-  if (nvr > 0 && !vr) return status(instance(c)->unit.fail("NULL value-reference array"));
-  for (std::size_t i = 0; i < nvr; ++i)
-    if (Status s = f(instance(c)->unit, vr[i], i); s != Status::ok) return status(s);
-  return fmi2OK;
+  static_assert(sizeof(fmi2ValueReference) == sizeof(std::uint32_t));
+  return c ? status(dutycycle::fmu::each_reference(instance(c)->unit, vr, nvr, f)) : fmi2Error;
 }
 
 fmi2Status unsupported(fmi2Component c, const char* what) {

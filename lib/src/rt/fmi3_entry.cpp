@@ -79,16 +79,14 @@ fmi3Status status(Status s) { return static_cast<fmi3Status>(s); }
 
 Instance* instance(fmi3Instance c) { return static_cast<Instance*>(c); }
 
+/// fmi3Get*/fmi3Set* over arrays: the unit's variables are scalars, one value per reference.
 template <class F>
 fmi3Status each(fmi3Instance c, const fmi3ValueReference vr[], std::size_t nvr, std::size_t nvalues, F&& f) {
   if (!c) return fmi3Error;
-  if (nvr > 0 && !vr) return status(instance(c)->unit.fail("NULL value-reference array"));
   if (nvalues != nvr)
     return status(
         instance(c)->unit.fail("the unit's variables are scalars: nValues must be nValueReferences"));
-  for (std::size_t i = 0; i < nvr; ++i)
-    if (Status s = f(instance(c)->unit, vr[i], i); s != Status::ok) return status(s);
-  return fmi3OK;
+  return status(dutycycle::fmu::each_reference(instance(c)->unit, vr, nvr, f));
 }
 
 fmi3Status unsupported(fmi3Instance c, const char* what) {

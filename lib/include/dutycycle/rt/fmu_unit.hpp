@@ -127,6 +127,16 @@ class Unit {
   std::unique_ptr<RtStep> step_;
 };
 
+/// A Get/Set call of either FMI version over an array of value references: `f(unit, vr, i)`
+/// for each in turn; the first failure ends it.
+template <class F>
+Status each_reference(Unit& unit, const std::uint32_t* vr, std::size_t nvr, F&& f) {
+  if (nvr > 0 && !vr) return unit.fail("NULL value-reference array");
+  for (std::size_t i = 0; i < nvr; ++i)
+    if (Status s = f(unit, vr[i], i); s != Status::ok) return s;
+  return Status::ok;
+}
+
 /// The FMU-state functions of both FMI versions over an opaque state pointer (an owned
 /// Snapshot): getting into a non-null state overwrites it without allocating; deserialising
 /// replaces *state. NULL arguments are errors through the unit's log.
