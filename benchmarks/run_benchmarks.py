@@ -33,6 +33,7 @@ import os
 import random
 import resource
 import select
+import shutil
 import signal
 import subprocess
 import sys
@@ -245,6 +246,32 @@ def main():
     return 0
 
 
+def fmu_instructions(build, env):
+    # Instructions per DoStep (callgrind counts them, unlike a clock, the same on a loaded
+    # machine): only inside fmu::Unit::do_step, divided by its number of calls.
+    if not shutil.which("valgrind"):
+        row("FMU DoStep instructions per sample", "", "not measured (no valgrind)", "")
+        return
+    for arg, label in (("0", "paper"), ("1", "extended rolling"), ("2", "transient 2 m/s")):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "callgrind.out")
+            subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out,
+                            "--toggle-collect=dutycycle::fmu::Unit::do_step(double, double)",
+                            os.path.join(build, "benchmarks", "dutycycle_benchmarks"),
+                            "--benchmark_filter=BM_FmuDoStep/%s$" % arg, "--benchmark_min_time=0.3"],
+                           capture_output=True, check=True, env=env)
+            lines = open(out).read().splitlines()
+            total = next(int(l.split()[1]) for l in lines if l.startswith("summary:"))
+            # callgrind names a function once, "(id) name", and by "(id)" after that.
+            ids = {l.split()[0].split("=")[1] for l in lines if "Unit::do_step" in l and "=(" in l}
+            calls = sum(int(lines[i + 1].split()[0][len("calls="):]) for i, l in enumerate(lines)
+                        if l.startswith("cfn=") and l.split()[0][4:] in ids and lines[i + 1].startswith("calls="))
+        row("FMU DoStep instructions per sample, " + label, "", "%.0f" % (total / calls), "",
+            # The transient step's cost follows the state (the sweep's first steps, away from
+            # the locks, are its dearest): the figure is that of the steps measured.
+            "callgrind, the sweep's first %d steps" % calls)
+
+
 def co_simulation(build, apps, env, options):
     # 6. The co-simulation step per sample, and the server's round trip at 1 kHz.
     out = subprocess.run([os.path.join(build, "benchmarks", "dutycycle_benchmarks"), "--benchmark_format=json",
@@ -264,6 +291,7 @@ def co_simulation(build, apps, env, options):
         target = 100 if "transient" in b["label"] else 5
         row("FMU DoStep per sample, " + b["label"], "<= %d us" % target, "%.3f us" % us,
             "met" if us <= target else "MISSED", "T4.75.4RM, fertile loam")
+    fmu_instructions(build, env)
     with tempfile.TemporaryDirectory() as tmp:
         stats_path = os.path.join(tmp, "stats.json")
         server = subprocess.Popen([os.path.join(apps, "dutycycle-rt"), "--listen", "127.0.0.1:0", "--stats", stats_path,
