@@ -47,6 +47,7 @@ struct Options {
   std::string contact;
   ContactCliOptions contact_options;
   std::string from_lock = "left";
+  std::string to_lock = "right";
   std::string input = "-";
   std::string output;
 };
@@ -64,12 +65,15 @@ void add_options(CLI::App& app, Options& o) {
       ->capture_default_str();
   add_contact_options(app, o.contact_options, true);
   app.add_option("--maneuver", m.kind,
-                 "lock-to-lock, sine, ramp-hold, headland (to the right lock at --wheel-rate-deg-per-s, hold "
-                 "--hold-s, back), or file (a t_s,wheel_angle_deg[,v_m_per_s] log)")
+                 "lock-to-lock, sine, ramp-hold, headland (to the --to-lock stop at --wheel-rate-deg-per-s, "
+                 "hold --hold-s, back), or file (a t_s,wheel_angle_deg[,v_m_per_s] log)")
       ->check(CLI::IsMember({"lock-to-lock", "sine", "ramp-hold", "headland", "file"}))
       ->capture_default_str();
   app.add_flag("--return", m.return_trip, "lock-to-lock: come back to the first end stop");
   app.add_option("--from-lock", o.from_lock, "lock-to-lock: start at the left (-u) or right (+u) end stop")
+      ->check(CLI::IsMember({"left", "right"}))
+      ->capture_default_str();
+  app.add_option("--to-lock", o.to_lock, "headland: turn to the right (+u) or left (-u) end stop")
       ->check(CLI::IsMember({"left", "right"}))
       ->capture_default_str();
   add_number_option(app, "--wheel-rate-deg-per-s", m.wheel_rate_deg_per_s,
@@ -140,6 +144,10 @@ void check_options(const CLI::App& app, const Options& o) {
     throw_usage(
         "--model, --wheel, --wheel-load(-fraction), --sinkage, --tyre and --inflation-bar define the "
         "contact; with --contact they were already applied by soil-sinkage");
+  // Which manoeuvre takes which option: --to-lock is the headland turn's.
+  if (app.count("--to-lock") && (r.maneuver.kind != "headland" || r.stream))
+    throw_usage(fmt::format("--to-lock applies to --maneuver headland only (not {})",
+                            r.stream ? "--stream" : r.maneuver.kind));
   if (r.stream && o.contact == "-")
     throw_usage("--stream reads the wheel samples on stdin; give --contact a file");
   if (r.maneuver.kind == "file" && o.input == "-" && o.contact == "-")
@@ -166,6 +174,7 @@ DutyCycleRequest request_of(Options& o, std::istream& in) {
   if (o.contact_options.model == "transient")
     r.transient = TransientRequest{o.transient_grid.empty() ? TransientGrid{} : parse_grid(o.transient_grid)};
   r.maneuver.from_right = o.from_lock == "right";
+  r.maneuver.to_left = o.to_lock == "left";
   r.log_name = o.input == "-" ? "<stdin>" : o.input;
   if (o.contact == "-")
     r.contact = ContactDocumentText{std::string(std::istreambuf_iterator<char>(in), {}), "<stdin>"};

@@ -131,11 +131,18 @@ TEST_CASE("the trapezoid tractors and the differential bench load as their JSON 
   CHECK(k.cylinder.base.x_m == 0.155);
   CHECK(k.cylinder.rod_end.y_m == -0.145);
   CHECK(*single.wheelbase_m == 2.64);
+  // Its front track (model.md §10) is its own kingpins' spacing (§13), not the through rod's 1.85 m:
+  // the transient preset drives the axle this catalog steers. Exact: 2 × 0.725 is 1.45 to the bit.
+  REQUIRE(single.front_track_m);
+  CHECK(*single.front_track_m == k.trapezoid.kingpin_R.x_m - k.trapezoid.kingpin_L.x_m);
   const Tractor twin = load_tractor(data_dir + "/tractors/t6-180-twin-cylinder.json");
   REQUIRE(twin.linkage_type == LinkageType::twin_cylinder);
   CHECK(twin.twin_cylinder->cylinder_R.base.x_m == 0.155);
   CHECK(twin.twin_cylinder->cylinder_L.base.x_m == -0.155);
   CHECK(twin.twin_cylinder->cylinder_L.cylinder.bore_m == 0.050);
+  REQUIRE(twin.front_track_m);
+  CHECK(*twin.front_track_m ==
+        twin.twin_cylinder->trapezoid.kingpin_R.x_m - twin.twin_cylinder->trapezoid.kingpin_L.x_m);
 
   const Bench bench = load_bench(data_dir + "/share/bench/differential-platform.json");
   CHECK_FALSE(bench.load_cylinder.through_rod);

@@ -123,9 +123,9 @@ std::unique_ptr<Maneuver> ramp_hold(double target, double rate, double hold_s, d
 }
 
 std::unique_ptr<Maneuver> headland(double lock, double rate, double hold_s, double sample_rate_hz) {
-  require_resolved(lock / rate, sample_rate_hz, "headland ramp");
-  const double ramp_s = whole_periods(lock / rate, sample_rate_hz);
-  rate = lock / ramp_s;
+  require_resolved(std::abs(lock) / rate, sample_rate_hz, "headland ramp");
+  const double ramp_s = whole_periods(std::abs(lock) / rate, sample_rate_hz);
+  rate = lock / ramp_s;  // signed: negative toward the left lock, so every sample is the mirror's
   return std::make_unique<AnalyticManeuver>(
       2.0 * ramp_s + hold_s, sample_rate_hz, [=](double t, double& a, double& w) {
         const auto at = [&](double edge) { return std::abs(t - edge) * sample_rate_hz < 1e-6; };
@@ -233,7 +233,7 @@ std::unique_ptr<Maneuver> make_maneuver(const ManeuverSpec& spec, const WheelLoc
   else if (spec.kind == "ramp-hold")
     m = ramp_hold(units::deg_to_rad(spec.target_deg), rate, spec.hold_s, sample_rate_hz);
   else if (spec.kind == "headland")
-    m = headland(locks.right_rad, rate, spec.hold_s, sample_rate_hz);
+    m = headland(spec.to_left ? locks.left_rad : locks.right_rad, rate, spec.hold_s, sample_rate_hz);
   else
     throw_parameter(
         "maneuver",

@@ -149,8 +149,11 @@ oj DutyCycleRun::maneuver_parameters() const {
     parameters.update({{"target_deg", m.target_deg},
                        {"wheel_rate_deg_per_s", m.wheel_rate_deg_per_s},
                        {"hold_s", m.hold_s}});
-  if (m.kind == "headland")
+  if (m.kind == "headland") {
     parameters.update({{"wheel_rate_deg_per_s", m.wheel_rate_deg_per_s}, {"hold_s", m.hold_s}});
+    // The right lock, the default, is named by nothing: its duty cycles stay as they were.
+    if (m.to_left) parameters["to_lock"] = "left";
+  }
   if (m.kind == "file") parameters["input"] = request_.log_name;
   if (request_.transient && m.kind != "file") parameters["speed_m_per_s"] = m.speed_m_per_s.value_or(0.0);
   return parameters;

@@ -44,9 +44,10 @@ std::unique_ptr<Maneuver> sine(double amplitude_rad, double frequency_hz, double
 /// sample), then hold for hold_s.
 std::unique_ptr<Maneuver> ramp_hold(double target_rad, double rate_rad_per_s, double hold_s,
                                     double sample_rate_hz);
-/// Drive through a headland turn: from straight ahead to the lock (the +u end stop, steering
-/// right) at a constant rate, hold for hold_s, and back to straight ahead at the same rate (each
-/// ramp adjusted like lock_to_lock's so that it ends on a sample).
+/// Drive through a headland turn: from straight ahead to a lock at a constant rate, hold for
+/// hold_s, and back to straight ahead at the same rate (each ramp adjusted like lock_to_lock's so
+/// that it ends on a sample). `lock_angle_rad` is signed: > 0 the right lock (the +u end stop),
+/// < 0 the left one; a left turn to −θ is the right turn to θ negated, sample by sample.
 std::unique_ptr<Maneuver> headland(double lock_angle_rad, double rate_rad_per_s, double hold_s,
                                    double sample_rate_hz);
 /// A logged CSV with columns t_s, wheel_angle_deg (strictly increasing time) and optionally
@@ -61,6 +62,7 @@ struct ManeuverSpec {
   std::string kind = "lock-to-lock";    ///< lock-to-lock, sine, ramp-hold, headland or file
   bool return_trip = false;             ///< lock-to-lock: back to the first stop
   bool from_right = false;              ///< lock-to-lock: start at the +u stop
+  bool to_left = false;                 ///< headland: turn to the left (−u) stop, not the right
   double wheel_rate_deg_per_s = 180.0;  ///< lock-to-lock, ramp-hold
   double amplitude_deg = 360.0;         ///< sine
   double frequency_hz = 0.25;           ///< sine
