@@ -405,4 +405,31 @@ TEST_CASE("headland --to-lock: right by default, byte for byte; left to the -u s
   CHECK(bad.out.empty());
 }
 
+TEST_CASE("transient: a wheel that stops keeps its shear (no jump at the first standing sample)",
+          "[chain][transient][standing]") {
+  // model.md §10, standing still: at rest the boundary cells keep their fresh layers' profiles.
+  // Measured after a 90° ramp at 1 kHz: within 5.4e-5 (the free wheel's ω settling), 0 on asphalt;
+  // the cells' midpoint rule, which the field fell back to before, jumped 1.2–1.5 % here.
+  for (const char* surface : surfaces) {
+    CAPTURE(surface);
+    const Result r =
+        call(apps::dutycycle_gen, {"--soil", catalog("soils", surface), "--model", "transient", "--maneuver",
+                                   "ramp-hold", "--target-deg", "90", "--hold-s", "0.005"});
+    REQUIRE(r.code == 0);
+    const Csv csv = csv_of(r.out);
+    std::size_t k = 1;  // the ramp's end: the first row whose analytic rate is 0 (its secant still moves)
+    while (k < csv.rows && csv.at("gamma_dot_R_deg_per_s", k) != 0.0) ++k;
+    REQUIRE(k + 3 < csv.rows);
+    for (const char* c : {"M_sh_R_Nm", "M_sh_L_Nm"}) {
+      CAPTURE(c);
+      const double moving = csv.at(c, k);
+      CHECK(moving > 10.0);
+      for (std::size_t held = k + 1; held < csv.rows; ++held) {  // the whole hold, from its first sample
+        CAPTURE(held);
+        CHECK(std::abs(csv.at(c, held) - moving) <= 1e-4 * moving);
+      }
+    }
+  }
+}
+
 }  // namespace preset_matrix_test

@@ -24,7 +24,7 @@ terms; the pivot integral below for the shear):
   K_s large  At the schema's largest K_s (1 m) the law is linear in j to O(j/K_s): the pivot
              integral's first-order term.
   V -> 0     A rolling pivot at V tends to the standing one as V -> 0, linearly, while the hub
-             moves (standing still, the boundary cells' quadrature switches: model.md section 10).
+             moves (a creeping wheel still takes in soil when the hub stops: model.md section 10).
   speed      The plateau of a headland turn falls as the speed grows (fresh soil per degree).
   lut-export The table of a rolling lock-to-lock is its two sweeps, branch by branch.
   --matrix   Instead: every manoeuvre at a forward and a reversing speed, both tractors, every

@@ -675,6 +675,10 @@ TransientOutputs substep(const TransientModel& m, TransientState& st, const Whee
   const double vky = -sg * motion.kingpin_velocity_x_m_per_s + cg * motion.kingpin_velocity_y_m_per_s;
   // v_C = v_K + ψ̇ ẑ × (C − K), C − K = (0, −Ky); ẑ × (a, b) = (−b, a).
   const double vcx = vkx + yaw_rate * Ky, vcy = vky;
+  // Nothing moves over the ground (V = 0, the hub still): no soil enters, the field stands, and its
+  // fresh layers keep the profiles they had, so that a wheel that stops keeps its torque (model.md
+  // §10, standing still) instead of falling back to the cells' midpoint rule.
+  const bool at_rest = yaw_rate == 0.0 && vkx == 0.0 && vky == 0.0;
 
   columns_at(m, st, st.patch_blend);
   const Trace back(yaw_rate, vcx, vcy, dt), half(yaw_rate, vcx, vcy, dt / 2.0);
@@ -717,6 +721,7 @@ TransientOutputs substep(const TransientModel& m, TransientState& st, const Whee
       st.jy_next[c] = -s1 * jox + c1 * joy + (-sh * sx + ch * sy) * sdt;
       st.bx[c] = ch * rolling;
       st.by[c] = -sh * rolling;
+      if (at_rest) continue;
       // Cells along a face where soil enters: the share of the cell its fresh layer fills.
       double layer = 0.0, toward = 0.0;
       int inner = c;
