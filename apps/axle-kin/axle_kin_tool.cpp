@@ -66,6 +66,10 @@ void add_options(CLI::App& app, Options& o) {
   app.add_flag("--plan-view", o.plan_view,
                "Write a trapezoid axle's parts as segments (pose,element,x1_m,y1_m,x2_m,y2_m) at the left "
                "lock, straight ahead and the right lock");
+  app.add_flag("--per-hub", r.per_hub,
+               "Append each hub's share of force_N (force_R_N, force_L_N: M dgamma/du of that hub) and the "
+               "hub angles' second derivatives (d2gamma_R_du2_rad_per_m2, d2gamma_L_du2_rad_per_m2); closed "
+               "form only");
   add_number_option(app, "--hub-torque-Nm", r.hub_torque_Nm,
                     "Torque M on each hub, N*m, for the force_N column");
   add_number_option(app, "--kingpin-angle-deg", r.kingpin_angle_deg,
@@ -79,6 +83,10 @@ void check_options(const Options& o) {
   if (o.compare && !o.from.empty()) throw_usage("--compare sweeps the stroke; it does not take --from");
   if (o.plan_view && (o.compare || !o.from.empty()))
     throw_usage("--plan-view writes the linkage's poses; it takes neither --compare nor --from");
+  if (o.request.per_hub && (o.solver == "multibody" || o.compare || o.plan_view))
+    throw_usage(
+        "--per-hub adds the closed form's columns (the multibody model solves first derivatives only); it "
+        "takes neither --solver multibody, --compare nor --plan-view");
   const std::optional<double>& delta = o.request.kingpin_angle_deg;
   if (delta && !(*delta >= 0 && *delta < 30))
     throw_usage(fmt::format("--kingpin-angle-deg {}: expected 0 <= delta < 30", *delta));

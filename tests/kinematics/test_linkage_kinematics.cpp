@@ -101,16 +101,22 @@ TEST_CASE("virtual work: F du = sum M dgamma across the stroke", "[kinematics][s
   // Midpoint rule over δu = 1e-6 m: relative error ~ (δu)²·γ'''/(24 γ') ≈ 1e-11, round-off
   // of the angle differences ε·γ/δγ ≈ 1e-10.
   CHECK_THAT(F * du, WithinRel(work_hubs, 1e-8));
-  // Per side in the form of Eq. 3.6 with the corrected sign cos(α + β).
+  // Each hub's share (axle-kin --per-hub) is Eq. 3.6 per side with the corrected sign cos(α + β),
+  // −M·sin β/(a·cos(α + β)), written here from the crank and tie-rod angles; and F is their sum.
   // 1e-13: two routes through trigonometry of the same angles, a few dozen roundings.
-  CHECK_THAT(
-      side_force_N(kin.crank(), mid.alpha_R_rad, M_R) + side_force_N(kin.crank(), mid.alpha_L_rad, M_L),
-      WithinRel(F, 1e-13));
+  const double a = kin.crank().a;
+  const auto eq_3_6 = [&](double M, double alpha, double beta) {
+    return -M * std::sin(beta) / (a * std::cos(alpha + beta));
+  };
+  const HubForceShares shares = hub_force_shares(mid, M_R, M_L);
+  CHECK_THAT(shares.right_N, WithinRel(eq_3_6(M_R, mid.alpha_R_rad, mid.beta_R_rad), 1e-13));
+  CHECK_THAT(shares.left_N, WithinRel(eq_3_6(M_L, mid.alpha_L_rad, mid.beta_L_rad), 1e-13));
+  CHECK(shares.right_N + shares.left_N == F);  // the same products, the same sum
   // The printed cos(β − α) agrees only at α = 90° (straight ahead here): elsewhere it fails
   // virtual work by 2·cos α·cos β in the denominator.
   const double beta = mid.beta_R_rad, alpha = mid.alpha_R_rad;
-  const double printed = M_R * std::sin(beta) / (kin.crank().a * std::cos(beta - alpha));
-  if (std::abs(u) > 0.01) CHECK(std::abs(printed - side_force_N(kin.crank(), alpha, M_R)) > 1.0);
+  const double printed = M_R * std::sin(beta) / (a * std::cos(beta - alpha));
+  if (std::abs(u) > 0.01) CHECK(std::abs(printed - shares.right_N) > 1.0);
 }
 
 TEST_CASE("the default linkage and bench: ~61 degrees per hub, 3.78 turns", "[kinematics][paper]") {

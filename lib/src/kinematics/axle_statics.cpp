@@ -6,13 +6,13 @@
 
 namespace dutycycle {
 
-double actuator_force_N(const HubKinematics& st, double M_R, double M_L) {
-  return M_R * st.dgamma_R_du + M_L * st.dgamma_L_du;
+HubForceShares hub_force_shares(const HubKinematics& st, double M_R, double M_L) {
+  return {M_R * st.dgamma_R_du, M_L * st.dgamma_L_du};
 }
 
-double side_force_N(const SliderCrank& crank, double alpha, double M) {
-  const double beta = crank.tie_rod_angle(alpha);
-  return -M * std::sin(beta) / (crank.a * std::cos(alpha + beta));
+double actuator_force_N(const HubKinematics& st, double M_R, double M_L) {
+  const HubForceShares f = hub_force_shares(st, M_R, M_L);
+  return f.right_N + f.left_N;
 }
 
 Eigen::Matrix3d kingpin_frame_rotation(double gamma, double delta) {

@@ -11,6 +11,7 @@
 #include "dutycycle/io/catalog_path.hpp"
 #include "dutycycle/io/catalogs.hpp"
 #include "dutycycle/io/csv_reader.hpp"
+#include "dutycycle/kinematics/axle_statics.hpp"
 #include "dutycycle/kinematics/plan_view.hpp"
 #include "dutycycle/kinematics/steering_axles.hpp"
 
@@ -38,6 +39,30 @@ AxleRow AxleKinRun::sample(bool multibody, double u, double M_R, double M_L) {
   return multibody ? table_->multibody(u, M_R, M_L) : table_->closed_form(u, M_R, M_L);
 }
 
+std::string AxleKinRun::table_header() const {
+  std::string h = table_->csv_header();
+  if (request_.per_hub) {
+    h.pop_back();  // the newline
+    h += ",force_R_N,force_L_N,d2gamma_R_du2_rad_per_m2,d2gamma_L_du2_rad_per_m2\n";
+  }
+  return h;
+}
+
+std::string AxleKinRun::table_row(double u, double M_R, double M_L) {
+  std::string line = table_->csv_row(sample(request_.multibody, u, M_R, M_L));
+  if (!request_.per_hub) return line;
+  if (request_.multibody)  // the tool refuses the combination; the library says why too
+    throw_usage(
+        "the per-hub columns come from the closed form (the multibody model solves first derivatives)");
+  // The closed form's own state at u (model.md §3-4, §13): force_N is the sum of these shares.
+  const AxleState st = axle_->at(u);
+  const HubForceShares f = hub_force_shares(st, M_R, M_L);
+  line.pop_back();
+  // 1 µN as force_N; 1e-9 rad/m² as the first derivatives' 1e-9 rad/m.
+  return line + fmt::format(",{},{},{},{}\n", format_fixed(f.right_N, 6), format_fixed(f.left_N, 6),
+                            format_fixed(st.d2gamma_R_du2, 9), format_fixed(st.d2gamma_L_du2, 9));
+}
+
 double AxleKinRun::sweep_u(int k, int points) const {
   const double lo = axle_->u_min(), hi = axle_->u_max();
   return k == points - 1 ? hi : lo + (hi - lo) * k / (points - 1);
@@ -45,9 +70,8 @@ double AxleKinRun::sweep_u(int k, int points) const {
 
 void AxleKinRun::write_sweep(int points, TextSink& out) {
   const double M = request_.hub_torque_Nm;
-  out.write(table_->csv_header());
-  for (int k = 0; k < points; ++k)
-    out.write(table_->csv_row(sample(request_.multibody, sweep_u(k, points), M, M)));
+  out.write(table_header());
+  for (int k = 0; k < points; ++k) out.write(table_row(sweep_u(k, points), M, M));
 }
 
 void AxleKinRun::write_comparison(int points, TextSink& out) {
@@ -120,7 +144,7 @@ void AxleKinRun::write_filter(std::istream& in, const std::string& source, const
         fmt::format("{}:{}: no column \"{}\" in the header ({}); give one value per line or a CSV with "
                     "that column",
                     source, reader.line_number(), column, fmt::join(header, ",")));
-  out.write(table_->csv_header());  // only once the input's header was accepted
+  out.write(table_header());  // only once the input's header was accepted
   // A CSV with M_R_Nm and M_L_Nm (dutycycle-gen's output) gives each row its own hub torques.
   const int M_R_column = bare ? -1 : reader.column("M_R_Nm"),
             M_L_column = bare ? -1 : reader.column("M_L_Nm");
@@ -129,9 +153,7 @@ void AxleKinRun::write_filter(std::istream& in, const std::string& source, const
     const double u = u_from(column, value, reader.where());
     const double M = request_.hub_torque_Nm;
     const auto torque = [&](int c) { return reader.number(*row, static_cast<std::size_t>(c)); };
-    out.write(table_->csv_row(row_torques
-                                  ? sample(request_.multibody, u, torque(M_R_column), torque(M_L_column))
-                                  : sample(request_.multibody, u, M, M)));
+    out.write(row_torques ? table_row(u, torque(M_R_column), torque(M_L_column)) : table_row(u, M, M));
     out.flush();
   };
   if (bare) emit(first_value, nullptr);

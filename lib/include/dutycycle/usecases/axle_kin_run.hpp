@@ -19,6 +19,10 @@ struct AxleKinRequest {
   bool multibody = false;                   ///< the multibody model instead of the closed form
   std::optional<double> kingpin_angle_deg;  ///< overrides the catalog's δ (0 compares in the plane)
   double hub_torque_Nm = 1000.0;            ///< M on each hub for force_N, unless rows carry their own
+  /// Appends each hub's share of force_N and the hub angles' second derivatives (closed form
+  /// only): force_R_N, force_L_N, d2gamma_R_du2_rad_per_m2, d2gamma_L_du2_rad_per_m2. Opt-in, so
+  /// that the default rows stay as they were.
+  bool per_hub = false;
 };
 
 class AxleKinRun {
@@ -41,6 +45,9 @@ class AxleKinRun {
 
  private:
   AxleRow sample(bool multibody, double u, double M_R, double M_L);
+  /// The table's header, and a row, with the per-hub columns when asked for.
+  std::string table_header() const;
+  std::string table_row(double u, double M_R, double M_L);
   double u_from(const std::string& column, double value, const std::string& where);
   /// The k-th of `points` positions evenly across [u_min, u_max]; the last is the stop exactly.
   double sweep_u(int k, int points) const;
