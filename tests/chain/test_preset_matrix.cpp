@@ -432,4 +432,33 @@ TEST_CASE("transient: a wheel that stops keeps its shear (no jump at the first s
   }
 }
 
+TEST_CASE("a tractor catalog without a key the transient preset reads is refused for that preset only",
+          "[chain][matrix][catalog]") {
+  // Each shipped tractor with its front track (or wheelbase) taken out: the static presets run,
+  // the transient one exits 65 naming the key (model.md §10), before any output.
+  const fs::path dir = scratch_dir("dutycycle-test-preset-keys");
+  for (const Axle& axle : axles)
+    for (const char* key : {"front_track_m", "wheelbase_m"}) {
+      CAPTURE(axle.tractor, key);
+      nlohmann::ordered_json t = nlohmann::ordered_json::parse(slurp(catalog("tractors", axle.tractor)));
+      REQUIRE(t.contains(key));
+      t.erase(key);
+      if (std::string(key) == "front_track_m")  // its flags go with it (the schema's dependency)
+        for (const char* flag : {"vehicle_geometry_representative", "vehicle_geometry_source"}) t.erase(flag);
+      const std::string path = (dir / fmt::format("{}-without-{}.json", axle.tractor, key)).string();
+      std::ofstream(path) << t.dump(2);
+      const std::vector<std::string> base = {"--soil",  catalog("soils", "fertile-loam"),  "--tractor", path,
+                                             "--bench", catalog("share/bench", axle.bench)};
+      const Result extended =
+          call(apps::dutycycle_gen, base + std::vector<std::string>{"--model", "extended"} + short_turn);
+      CHECK(extended.code == 0);
+      const Result transient =
+          call(apps::dutycycle_gen, base + std::vector<std::string>{"--model", "transient"} + short_turn);
+      CHECK(transient.code == 65);
+      CHECK_THAT(transient.err,
+                 Catch::Contains(fmt::format("/{}: missing; the transient preset needs", key)));
+      CHECK(transient.out.empty());
+    }
+}
+
 }  // namespace preset_matrix_test

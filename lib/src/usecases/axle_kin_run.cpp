@@ -33,7 +33,12 @@ AxleKinRun::AxleKinRun(const AxleKinRequest& r)
       bench_(bench_from_catalog(read_json_document(resolve_catalog(r.bench, "bench")))),
       axle_(make_steering_axle(tractor_, bench_, tractor_source_)),
       unit_(bench_, *axle_),
-      table_(make_axle_table(tractor_, bench_, *axle_, unit_)) {}
+      table_(make_axle_table(tractor_, bench_, *axle_, unit_)) {
+  if (r.per_hub && r.multibody)
+    throw_parameter("per_hub",
+                    "the per-hub columns come from the closed form (the multibody model solves first "
+                    "derivatives only)");
+}
 
 AxleRow AxleKinRun::sample(bool multibody, double u, double M_R, double M_L) {
   return multibody ? table_->multibody(u, M_R, M_L) : table_->closed_form(u, M_R, M_L);
@@ -51,9 +56,6 @@ std::string AxleKinRun::table_header() const {
 std::string AxleKinRun::table_row(double u, double M_R, double M_L) {
   std::string line = table_->csv_row(sample(request_.multibody, u, M_R, M_L));
   if (!request_.per_hub) return line;
-  if (request_.multibody)  // the tool refuses the combination; the library says why too
-    throw_usage(
-        "the per-hub columns come from the closed form (the multibody model solves first derivatives)");
   // The closed form's own state at u (model.md §3-4, §13): force_N is the sum of these shares.
   const AxleState st = axle_->at(u);
   const HubForceShares f = hub_force_shares(st, M_R, M_L);
