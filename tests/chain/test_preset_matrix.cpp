@@ -6,6 +6,7 @@
 // the chain (model.md §5–§7, §10–§13).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
