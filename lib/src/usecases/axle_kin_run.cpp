@@ -11,6 +11,7 @@
 #include "dutycycle/io/catalog_path.hpp"
 #include "dutycycle/io/catalogs.hpp"
 #include "dutycycle/io/csv_reader.hpp"
+#include "dutycycle/kinematics/axle_statics.hpp"
 #include "dutycycle/kinematics/plan_view.hpp"
 #include "dutycycle/kinematics/steering_axles.hpp"
 
@@ -32,10 +33,36 @@ AxleKinRun::AxleKinRun(const AxleKinRequest& r)
       bench_(bench_from_catalog(read_json_document(resolve_catalog(r.bench, "bench")))),
       axle_(make_steering_axle(tractor_, bench_, tractor_source_)),
       unit_(bench_, *axle_),
-      table_(make_axle_table(tractor_, bench_, *axle_, unit_)) {}
+      table_(make_axle_table(tractor_, bench_, *axle_, unit_)) {
+  if (r.per_hub && r.multibody)
+    throw_parameter("per_hub",
+                    "the per-hub columns come from the closed form (the multibody model solves first "
+                    "derivatives only)");
+}
 
 AxleRow AxleKinRun::sample(bool multibody, double u, double M_R, double M_L) {
   return multibody ? table_->multibody(u, M_R, M_L) : table_->closed_form(u, M_R, M_L);
+}
+
+std::string AxleKinRun::table_header() const {
+  std::string h = table_->csv_header();
+  if (request_.per_hub) {
+    h.pop_back();  // the newline
+    h += ",force_R_N,force_L_N,d2gamma_R_du2_rad_per_m2,d2gamma_L_du2_rad_per_m2\n";
+  }
+  return h;
+}
+
+std::string AxleKinRun::table_row(double u, double M_R, double M_L) {
+  std::string line = table_->csv_row(sample(request_.multibody, u, M_R, M_L));
+  if (!request_.per_hub) return line;
+  // The closed form's own state at u (model.md §3-4, §13): force_N is the sum of these shares.
+  const AxleState st = axle_->at(u);
+  const HubForceShares f = hub_force_shares(st, M_R, M_L);
+  line.pop_back();
+  // 1 µN as force_N; 1e-9 rad/m² as the first derivatives' 1e-9 rad/m.
+  return line + fmt::format(",{},{},{},{}\n", format_fixed(f.right_N, 6), format_fixed(f.left_N, 6),
+                            format_fixed(st.d2gamma_R_du2, 9), format_fixed(st.d2gamma_L_du2, 9));
 }
 
 double AxleKinRun::sweep_u(int k, int points) const {
@@ -45,9 +72,8 @@ double AxleKinRun::sweep_u(int k, int points) const {
 
 void AxleKinRun::write_sweep(int points, TextSink& out) {
   const double M = request_.hub_torque_Nm;
-  out.write(table_->csv_header());
-  for (int k = 0; k < points; ++k)
-    out.write(table_->csv_row(sample(request_.multibody, sweep_u(k, points), M, M)));
+  out.write(table_header());
+  for (int k = 0; k < points; ++k) out.write(table_row(sweep_u(k, points), M, M));
 }
 
 void AxleKinRun::write_comparison(int points, TextSink& out) {
@@ -120,7 +146,7 @@ void AxleKinRun::write_filter(std::istream& in, const std::string& source, const
         fmt::format("{}:{}: no column \"{}\" in the header ({}); give one value per line or a CSV with "
                     "that column",
                     source, reader.line_number(), column, fmt::join(header, ",")));
-  out.write(table_->csv_header());  // only once the input's header was accepted
+  out.write(table_header());  // only once the input's header was accepted
   // A CSV with M_R_Nm and M_L_Nm (dutycycle-gen's output) gives each row its own hub torques.
   const int M_R_column = bare ? -1 : reader.column("M_R_Nm"),
             M_L_column = bare ? -1 : reader.column("M_L_Nm");
@@ -129,9 +155,7 @@ void AxleKinRun::write_filter(std::istream& in, const std::string& source, const
     const double u = u_from(column, value, reader.where());
     const double M = request_.hub_torque_Nm;
     const auto torque = [&](int c) { return reader.number(*row, static_cast<std::size_t>(c)); };
-    out.write(table_->csv_row(row_torques
-                                  ? sample(request_.multibody, u, torque(M_R_column), torque(M_L_column))
-                                  : sample(request_.multibody, u, M, M)));
+    out.write(row_torques ? table_row(u, torque(M_R_column), torque(M_L_column)) : table_row(u, M, M));
     out.flush();
   };
   if (bare) emit(first_value, nullptr);
