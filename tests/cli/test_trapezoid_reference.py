@@ -4,7 +4,8 @@ section 13), column by column.
 
 Usage: test_trapezoid_reference.py --bin-dir DIR --source-dir SRC
 
-The reference reads the tractor and bench catalogs' JSON itself (not the library's loader) and
+The reference reads the tractor and bench catalogs' JSON itself (and the asymmetric test fixtures
+tests/kinematics/asymmetric-*.json, which are not catalog entries) (not the library's loader) and
 shares no formula with the closed form: it finds every angle as a root of a distance equation
 with mpmath at 40 digits (the cylinder's pins |D(gamma) - C| = L, the track rod
 |A_R - A_L| = t, the twins' mean travel), the derivatives and the force by central differences
@@ -12,8 +13,9 @@ in 40 digits (virtual work, F = sum M dgamma/du), the steering-wheel angle from 
 volumes, and the pressures from the fed volume's difference quotient. For each trapezoid
 tractor it runs the sweep (9 rows between the stops, u evenly between the reference's own stops)
 and compares every column: u within 6e-10 m, angles within 1e-8 deg, rates within 1e-8 relative,
-lengths within 2e-9 m, force and pressures within 1e-8 relative (the tool prints 9 decimals, 6
-for the force and pressures: its rounding is the larger part of these bounds).
+lengths within 2e-9 m, force and pressures within 1e-8 relative + half a unit of the printed
+last decimal (the tool prints 9 decimals, 6 for the force and pressures: its rounding is the
+larger part of these bounds).
 Prints "ok ..." / "FAIL ..." lines, then "N passed, M failed"; exits 1 on failure.
 """
 import argparse
@@ -86,7 +88,11 @@ class Reference:
         return sum(travel) / len(travel)
 
     def gamma_R(self, u):
-        return mp.findroot(lambda g: self.u_of(g) - u, u / mp.mpf("0.15"))
+        """The right hub angle at u: a root bracketed by the stops (u is monotone in gamma_R; a
+        starting guess from a typical ratio would leave an asymmetric axle's range)."""
+        lo, hi = self.gamma_R_of_L(-self.lock), self.lock
+        g = mp.findroot(lambda g: self.u_of(g) - u, (lo, hi), solver="anderson")
+        return mp.findroot(lambda g: self.u_of(g) - u, g)  # the secant's last digits
 
     def state(self, u):
         gR = self.gamma_R(u)
@@ -130,8 +136,14 @@ def main():
     args = parser.parse_args()
     passed = failed = 0
     bench = json.load(open(os.path.join(args.source_dir, "share/bench/paper-platform.json")))
-    for tractor_id in ("t6-180-trapezoid", "t6-180-twin-cylinder"):
-        path = os.path.join(args.source_dir, "tractors", tractor_id + ".json")
+    # The catalog's trapezoids are mirror-symmetric (a left/right mix-up of their constants gives
+    # the same bits); the test fixtures of tests/kinematics are not: different kingpin positions,
+    # arm lengths, cylinders and pins left and right (trapezoid_geometries.hpp holds the same).
+    paths = [os.path.join(args.source_dir, "tractors", t + ".json") for t in ("t6-180-trapezoid", "t6-180-twin-cylinder")]
+    paths += [os.path.join(args.source_dir, "tests", "kinematics", f + ".json")
+              for f in ("asymmetric-single-cylinder", "asymmetric-twin-cylinder")]
+    for path in paths:
+        tractor_id = os.path.splitext(os.path.basename(path))[0]
         ref = Reference(json.load(open(path)), bench)
         name = "%s: every column of the sweep equals the 40-digit reference" % tractor_id
         run = subprocess.run([os.path.join(args.bin_dir, "axle-kin"), "--tractor", path, "--points", "9",
@@ -157,15 +169,19 @@ def main():
             if abs(values[0] - u) > 6e-10:
                 problems.append("row %d: u = %s, reference %s" % (k, values[0], mp.nstr(u, 15)))
             expected = ref.row(u, 1000)
-            for name, got, want in zip(header[1:], values[1:], expected[1:]):
-                if name.endswith("_deg"):
+            printed = line.split(",")
+            for column, got, want, text in zip(header[1:], values[1:], expected[1:], printed[1:]):
+                # Half a unit of the printed last decimal (6 for the force and pressures: 5e-7 is
+                # 1.4e-8 of a 35 bar pressure, above the 1e-8 relative alone).
+                half_unit = mp.mpf(5) * mp.mpf(10) ** (-1 - len(text.split(".")[1])) if "." in text else 0
+                if column.endswith("_deg"):
                     bad = abs(got - want) > 1e-8
-                elif name.endswith("_length_m"):
+                elif column.endswith("_length_m"):
                     bad = abs(got - want) > 2e-9
                 else:  # rates, force, pressures: relative (a zero pressure must be zero)
-                    bad = abs(got - want) > 1e-8 * max(abs(want), mp.mpf(1e-300)) + (1e-12 if want == 0 else 0)
+                    bad = abs(got - want) > 1e-8 * max(abs(want), mp.mpf(1e-300)) + half_unit + (1e-12 if want == 0 else 0)
                 if bad:
-                    problems.append("u = %s: %s = %s, reference %s" % (values[0], name, got, mp.nstr(want, 15)))
+                    problems.append("u = %s: %s = %s, reference %s" % (values[0], column, got, mp.nstr(want, 15)))
         if problems:
             failed += 1
             print("FAIL %s: %s" % (name, "; ".join(problems[:5])))

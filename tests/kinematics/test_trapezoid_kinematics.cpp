@@ -10,6 +10,7 @@
 #include <string>
 
 #include "dutycycle/core/error.hpp"
+#include "dutycycle/io/catalogs.hpp"
 #include "dutycycle/kinematics/ackermann.hpp"
 #include "dutycycle/kinematics/axle_statics.hpp"
 #include "dutycycle/kinematics/trapezoid_axle.hpp"
@@ -23,11 +24,15 @@ using Catch::Matchers::WithinRel;
 
 namespace {
 
-/// The three layouts behind the common interface.
+/// The three layouts behind the common interface, and the asymmetric trapezoid's two.
 std::unique_ptr<TrapezoidAxle> axle(const std::string& layout) {
   if (layout == "single-right")
     return std::make_unique<SingleCylinderAxle>(test::single_cylinder(Side::right));
   if (layout == "single-left") return std::make_unique<SingleCylinderAxle>(test::single_cylinder(Side::left));
+  if (layout == "asymmetric-single")
+    return std::make_unique<SingleCylinderAxle>(test::asymmetric_single_cylinder());
+  if (layout == "asymmetric-twin")
+    return std::make_unique<TwinCylinderAxle>(test::asymmetric_twin_cylinder());
   return std::make_unique<TwinCylinderAxle>(test::twin_cylinder());
 }
 
@@ -92,7 +97,8 @@ TEST_CASE("track rod: closure derivatives, inverse, mirror symmetry",
 TEST_CASE("trapezoid axles: hub-angle and travel derivatives by finite differences",
           "[kinematics][trapezoid][derivatives]") {
   const std::string layout =
-      GENERATE(std::string("single-right"), std::string("single-left"), std::string("twin"));
+      GENERATE(std::string("single-right"), std::string("single-left"), std::string("twin"),
+               std::string("asymmetric-single"), std::string("asymmetric-twin"));
   const auto a = axle(layout);
   const double h = 1e-6;  // m, against strokes of ~0.2 m
   for (double u : sweep(*a, 2 * h)) {
@@ -150,7 +156,8 @@ TEST_CASE("trapezoid axles: the coordinate u is what the interface says", "[kine
 
 TEST_CASE("trapezoid axles: the inverse from a hub angle", "[kinematics][trapezoid][inverse]") {
   const std::string layout =
-      GENERATE(std::string("single-right"), std::string("single-left"), std::string("twin"));
+      GENERATE(std::string("single-right"), std::string("single-left"), std::string("twin"),
+               std::string("asymmetric-single"), std::string("asymmetric-twin"));
   const auto a = axle(layout);
   for (double u : sweep(*a, 0.0, 7)) {
     INFO(layout << " u = " << u);
@@ -166,7 +173,8 @@ TEST_CASE("trapezoid axles: the inverse from a hub angle", "[kinematics][trapezo
 
 TEST_CASE("trapezoid axles: virtual work along the stroke", "[kinematics][trapezoid][statics]") {
   const std::string layout =
-      GENERATE(std::string("single-right"), std::string("single-left"), std::string("twin"));
+      GENERATE(std::string("single-right"), std::string("single-left"), std::string("twin"),
+               std::string("asymmetric-single"), std::string("asymmetric-twin"));
   const auto a = axle(layout);
   const double M_R = 850.0, M_L = 620.0;  // N·m, unequal on purpose
   const double du = 1e-6;
@@ -219,7 +227,8 @@ TEST_CASE("hydraulics: fed chambers, pressure and the metered volume",
   CHECK_THAT(left.cylinder_force_N[0] * st.cylinders[0].dtravel_du, WithinRel(F, 1e-14));
 
   // The power balance p·dV = F·du with the volume from the travels alone (not from dx/du).
-  const std::string layout = GENERATE(std::string("single-right"), std::string("twin"));
+  const std::string layout = GENERATE(std::string("single-right"), std::string("twin"),
+                                      std::string("asymmetric-single"), std::string("asymmetric-twin"));
   const auto a = axle(layout);
   const double du = 1e-6;
   for (double u : sweep(*a, du)) {
@@ -263,6 +272,80 @@ TEST_CASE("twin cylinder: cross-plumbed, mirror-symmetric", "[kinematics][trapez
   const AxleState centre = twin->at(0.0);
   CHECK_THAT(fed_chambers(*twin, centre, +1).fed_area_m2, WithinRel(A_bore + A_annulus, 1e-14));
   CHECK_THAT(fed_chambers(*twin, centre, -1).fed_area_m2, WithinRel(A_bore + A_annulus, 1e-14));
+}
+
+TEST_CASE("asymmetric trapezoids: the fixtures' JSON is the header's, each side feeds its own chambers",
+          "[kinematics][trapezoid][asymmetric]") {
+  // The 40-digit reference (tests/cli/test_trapezoid_reference.py) reads the JSON, these tests
+  // the header: the same geometry, to the bit (both are the same decimals).
+  const Tractor twin_json = load_tractor(data_dir + "/tests/kinematics/asymmetric-twin-cylinder.json");
+  const Tractor single_json = load_tractor(data_dir + "/tests/kinematics/asymmetric-single-cylinder.json");
+  REQUIRE(twin_json.twin_cylinder);
+  REQUIRE(single_json.single_cylinder);
+  const auto same_point = [](const PlanPoint& a, const PlanPoint& b) {
+    return a.x_m == b.x_m && a.y_m == b.y_m;
+  };
+  const auto same_trapezoid = [&](const SteeringTrapezoid& a, const SteeringTrapezoid& b) {
+    return same_point(a.kingpin_R, b.kingpin_R) && same_point(a.kingpin_L, b.kingpin_L) &&
+           same_point(a.arm_R, b.arm_R) && same_point(a.arm_L, b.arm_L) &&
+           a.track_rod_length_m == b.track_rod_length_m &&
+           std::abs(a.inner_lock_angle_rad - b.inner_lock_angle_rad) <= 1e-15;  // deg → rad
+  };
+  const auto same_cylinder = [&](const KnuckleCylinderGeometry& a, const KnuckleCylinderGeometry& b) {
+    return a.cylinder.bore_m == b.cylinder.bore_m && a.cylinder.rod_m == b.cylinder.rod_m &&
+           a.cylinder.stroke_m == b.cylinder.stroke_m && a.retracted_length_m == b.retracted_length_m &&
+           same_point(a.base, b.base) && same_point(a.rod_end, b.rod_end);
+  };
+  const TwinCylinderLinkage twin = test::asymmetric_twin_cylinder();
+  const SingleCylinderLinkage single = test::asymmetric_single_cylinder();
+  CHECK(same_trapezoid(twin_json.twin_cylinder->trapezoid, twin.trapezoid));
+  CHECK(same_cylinder(twin_json.twin_cylinder->cylinder_R, twin.cylinder_R));
+  CHECK(same_cylinder(twin_json.twin_cylinder->cylinder_L, twin.cylinder_L));
+  CHECK(same_trapezoid(single_json.single_cylinder->trapezoid, single.trapezoid));
+  CHECK(single_json.single_cylinder->cylinder_side == Side::left);
+  CHECK(same_cylinder(single_json.single_cylinder->cylinder, single.cylinder));
+
+  // Cross-plumbed: steering right the right cylinder retracts (its annulus, 50/28) and the left
+  // extends (its bore, 56): the fed area is A_annulus,R·|x_R'| + A_bore,L·|x_L'|, with the areas
+  // from the fixture's diameters here; steering left the other two chambers. A left/right mix-up of
+  // the cylinders' constants changes these (the mirror-symmetric fixture cannot see it).
+  const double quarter_pi = std::numbers::pi / 4;
+  const double annulus_R = quarter_pi * (0.050 * 0.050 - 0.028 * 0.028), bore_R = quarter_pi * 0.050 * 0.050;
+  const double annulus_L = quarter_pi * (0.056 * 0.056 - 0.032 * 0.032), bore_L = quarter_pi * 0.056 * 0.056;
+  const auto a = axle("asymmetric-twin");
+  CHECK(a->cylinder_sign(0) == -1);
+  CHECK(a->cylinder_sign(1) == +1);
+  for (double u : sweep(*a, 0.0)) {
+    const AxleState st = a->at(u);
+    const double rate_R = std::abs(st.cylinders[0].dtravel_du), rate_L = std::abs(st.cylinders[1].dtravel_du);
+    // Sums of two products of O(1e-3) areas and O(1) rates: round-off.
+    CHECK_THAT(fed_chambers(*a, st, +1).fed_area_m2, WithinRel(annulus_R * rate_R + bore_L * rate_L, 1e-14));
+    CHECK_THAT(fed_chambers(*a, st, -1).fed_area_m2, WithinRel(bore_R * rate_R + annulus_L * rate_L, 1e-14));
+    // Each cylinder's length is its own pins' distance, the knuckle turned by its own hub angle
+    // (O + Rz(−γ)(D − O), model.md §13), from the fixture's points here.
+    const auto length = [](const PlanPoint& O, const PlanPoint& D, const PlanPoint& C, double g) {
+      const double dx = D.x_m - O.x_m, dy = D.y_m - O.y_m;
+      const double x = O.x_m + dx * std::cos(g) + dy * std::sin(g),
+                   y = O.y_m - dx * std::sin(g) + dy * std::cos(g);
+      return std::hypot(x - C.x_m, y - C.y_m);
+    };
+    const PlanPoint O_R{0.735, 0.010}, D_R{0.700, -0.130}, C_R{0.150, 0.020};
+    const PlanPoint O_L{-0.715, -0.005}, D_L{-0.670, -0.150}, C_L{-0.170, -0.010};
+    // The travel from straight ahead; m: O(0.5 m) lengths through a few rotations, round-off.
+    CHECK_THAT(st.cylinders[0].travel_m,
+               WithinAbs(length(O_R, D_R, C_R, st.gamma_R_rad) - length(O_R, D_R, C_R, 0.0), 1e-14));
+    CHECK_THAT(st.cylinders[1].travel_m,
+               WithinAbs(length(O_L, D_L, C_L, st.gamma_L_rad) - length(O_L, D_L, C_L, 0.0), 1e-14));
+  }
+  const auto s = axle("asymmetric-single");
+  const AxleState st = s->at(0.02);
+  const double bore = quarter_pi * 0.070 * 0.070, annulus = quarter_pi * (0.070 * 0.070 - 0.040 * 0.040);
+  // On the left knuckle it extends steering right: its bore is fed that way.
+  CHECK(fed_chambers(*s, st, +1).description == "left bore");
+  CHECK_THAT(fed_chambers(*s, st, +1).fed_area_m2,
+             WithinRel(bore * std::abs(st.cylinders[0].dtravel_du), 1e-14));
+  CHECK_THAT(fed_chambers(*s, st, -1).fed_area_m2,
+             WithinRel(annulus * std::abs(st.cylinders[0].dtravel_du), 1e-14));
 }
 
 TEST_CASE("Ackermann error of the trapezoid: a hand calculation at 30 degrees",
