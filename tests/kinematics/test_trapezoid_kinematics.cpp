@@ -373,6 +373,55 @@ TEST_CASE("Ackermann error of the trapezoid: a hand calculation at 30 degrees",
     CHECK(std::abs(ackermann_error(a, Side::right, g * deg, test::wheelbase_m).error_rad) < 2 * deg);
 }
 
+TEST_CASE("Ackermann error of the trapezoid: a direct evaluation across the lock range",
+          "[kinematics][trapezoid][ackermann]") {
+  // The outer angle as the root of the track rod's distance equation |A_R(γ_R) − A_L(γ_L)| = t
+  // (Newton, the arm joints turned about their kingpins, O + Rz(−γ)(A − O)) instead of the
+  // library's circle construction; the ideal from cot γ_o = cot γ_i + t/ℓ (model.md §13).
+  // Both ways, every 4° from 2° to 46° and at the lock, the mirror-symmetric single cylinder
+  // and the asymmetric twin (whose two directions differ).
+  const std::string layout = GENERATE(std::string("single-right"), std::string("asymmetric-twin"));
+  const auto a = axle(layout);
+  const SteeringTrapezoid t = layout == "single-right" ? test::trapezoid() : test::asymmetric_trapezoid();
+  const auto joint = [](const PlanPoint& O, const PlanPoint& A, double g) {
+    const double dx = A.x_m - O.x_m, dy = A.y_m - O.y_m;
+    return PlanPoint{O.x_m + dx * std::cos(g) + dy * std::sin(g),
+                     O.y_m - dx * std::sin(g) + dy * std::cos(g)};
+  };
+  const double rod = std::hypot(t.arm_R.x_m - t.arm_L.x_m, t.arm_R.y_m - t.arm_L.y_m);
+  const auto other = [&](Side inner, double g_inner) {  // the other hub's angle, Newton from g_inner
+    const auto f = [&](double g) {
+      const PlanPoint R = joint(t.kingpin_R, t.arm_R, inner == Side::right ? g_inner : g);
+      const PlanPoint L = joint(t.kingpin_L, t.arm_L, inner == Side::right ? g : g_inner);
+      return std::hypot(R.x_m - L.x_m, R.y_m - L.y_m) - rod;
+    };
+    double g = g_inner;
+    for (int i = 0; i < 100; ++i) {
+      const double h = 1e-7, step = f(g) / ((f(g + h) - f(g - h)) / (2 * h));
+      g -= step;
+      if (std::abs(step) < 1e-16) break;
+    }
+    return g;
+  };
+  const double spacing = a->kingpin_spacing(), ell = test::wheelbase_m;
+  int compared = 0;
+  for (int k = 0; k <= 12; ++k) {
+    const double gi = k < 12 ? (2.0 + 4.0 * k) * deg : t.inner_lock_angle_rad;
+    const double ideal = std::atan(1 / (1 / std::tan(gi) + spacing / ell));
+    for (Side inner : {Side::right, Side::left}) {
+      INFO(layout << " inner " << to_string(inner) << " at " << gi / deg << " deg");
+      const double outer = inner == Side::right ? other(Side::right, gi) : -other(Side::left, -gi);
+      const AckermannError e = ackermann_error(*a, inner, gi, ell);
+      // rad: both roots to round-off, conditioned by the transmission (20° at a 50° lock: 3×).
+      CHECK_THAT(e.outer_rad, WithinAbs(outer, 1e-13));
+      CHECK_THAT(e.ideal_outer_rad, WithinAbs(ideal, 1e-14));
+      CHECK_THAT(e.error_rad, WithinAbs(outer - ideal, 1e-13));
+      ++compared;
+    }
+  }
+  CHECK(compared == 26);
+}
+
 TEST_CASE("bad trapezoid geometries are clear errors naming the key", "[kinematics][trapezoid][errors]") {
   const auto message = [](const std::function<void()>& f) {
     try {
