@@ -45,6 +45,7 @@ import traceback
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "reference"))
+import dutycycle  # noqa: E402
 import kinematics  # noqa: E402
 import terramechanics  # noqa: E402
 from model import Reference  # noqa: E402
@@ -175,6 +176,53 @@ def pivot_integrals(soil, tractor, k, side, dpsi, ks, panels):
     return math.copysign(total, dpsi), mobilised / capacity
 
 
+def ks_zero_misses(case, rows, label):
+    """The rows of a locked pivot at V = 0 with K_s = 1 nm against the extended locked preset
+    (model.md section 10's limit): (misses, comparisons, worst relative shear deviation)."""
+    k, t = case.contact, case.torques
+    g0 = float(rows[0]["gamma_R_deg"])
+    misses, compared, worst = [], 0, 0.0
+    for row in rows:
+        # Past the first degrees: before that the fresh soil entering the faces in thin
+        # layers is not yet a small share (model.md section 10: "once past a few degrees").
+        # At rest (u_dot = 0) the static preset's regularised sign gives no shear, while the
+        # transient field holds its stress: the presets differ there by design.
+        if abs(float(row["gamma_R_deg"]) - g0) < 3.0 or float(row["u_dot_m_per_s"]) == 0.0:
+            continue
+        u, u_dot = float(row["u_m"]), float(row["u_dot_m_per_s"])
+        st = case.axle.state(u)
+        for side in "RL":
+            compared += 1
+            got = float(row["M_sh_%s_Nm" % side])
+            # 0.1 %: the default grid's lever quadrature against the exact shear term
+            # (model.md section 10: 0.02-0.1 %, order 2).
+            worst = max(worst, abs(got - t.shear) / t.shear)
+            if not abs(got - t.shear) <= 1e-3 * t.shear:
+                misses.append("M_sh_%s at t=%s: %s, extended locked %.6f" % (side, row["t_s"], got, t.shear))
+            mob = float(row["mobilised_%s" % side])
+            # 1e-8: every cell that has slipped is saturated (K_s = 1e-9 m against slips of
+            # at least (d - b/2)*3 deg ~ 5 mm), but the fresh layer entering along a face
+            # carries j from 0 over a width ~K_s: a share ~K_s/L of the patch.
+            if not abs(mob - 1.0) <= 1e-8:
+                misses.append("mobilised_%s at t=%s: %s, expected 1" % (side, row["t_s"], row["mobilised_%s" % side]))
+        gd = {side: getattr(st, "dg%s_du" % side) * u_dot / RAD for side in "RL"}
+        M = {}
+        for side in "RL":
+            gamma = getattr(st, "gamma_%s" % side)
+            M[side], scale = terramechanics.hub_torque(t, k, "extended", gamma, gd[side], case.omega_eps)
+            compared += 1
+            got = float(row["M_%s_Nm" % side])
+            # The shear's 0.1 % (above) times cos(delta), + 1e-6 printed.
+            if not abs(got - M[side]) <= 1e-3 * t.shear + 1e-6:
+                misses.append("M_%s at t=%s: %s, static reference %.6f" % (side, row["t_s"], got, M[side]))
+        F = kinematics.actuator_force(st, M["R"], M["L"])
+        compared += 1
+        sF = 1e-3 * t.shear * (abs(st.dgR_du) + abs(st.dgL_du))
+        if not abs(float(row["force_N"]) - F) <= sF + 1e-6:
+            misses.append("force_N at t=%s: %s, static reference %.6f" % (row["t_s"], row["force_N"], F))
+    return ["%s: %s" % (label, m) for m in misses], compared, worst
+
+
 # --- the checks ------------------------------------------------------------------------------
 
 class Checks:
@@ -253,47 +301,7 @@ class Checks:
         """K_s = 1 nm: extended locked's shear and whole row; every cell fully mobilised."""
         rows = self.pivot_rows(soil_with_ks(self.src, soil, 1e-9, self.tmp))
         case = self.ref.duty_case(soil, "t4-75-4rm", preset="extended", wheel="locked")
-        k, t = case.contact, case.torques
-        g0 = float(rows[0]["gamma_R_deg"])
-        misses, compared, worst = [], 0, 0.0
-        for row in rows:
-            # Past the first degrees: before that the fresh soil entering the faces in thin
-            # layers is not yet a small share (model.md section 10: "once past a few degrees").
-            # At rest (u_dot = 0) the static preset's regularised sign gives no shear, while the
-            # transient field holds its stress: the presets differ there by design.
-            if abs(float(row["gamma_R_deg"]) - g0) < 3.0 or float(row["u_dot_m_per_s"]) == 0.0:
-                continue
-            u, u_dot = float(row["u_m"]), float(row["u_dot_m_per_s"])
-            st = case.axle.state(u)
-            for side in "RL":
-                compared += 1
-                got = float(row["M_sh_%s_Nm" % side])
-                # 0.1 %: the default grid's lever quadrature against the exact shear term
-                # (model.md section 10: 0.02-0.1 %, order 2).
-                worst = max(worst, abs(got - t.shear) / t.shear)
-                if not abs(got - t.shear) <= 1e-3 * t.shear:
-                    misses.append("M_sh_%s at t=%s: %s, extended locked %.6f" % (side, row["t_s"], got, t.shear))
-                mob = float(row["mobilised_%s" % side])
-                # 1e-8: every cell that has slipped is saturated (K_s = 1e-9 m against slips of
-                # at least (d - b/2)*3 deg ~ 5 mm), but the fresh layer entering along a face
-                # carries j from 0 over a width ~K_s: a share ~K_s/L of the patch.
-                if not abs(mob - 1.0) <= 1e-8:
-                    misses.append("mobilised_%s at t=%s: %s, expected 1" % (side, row["t_s"], row["mobilised_%s" % side]))
-            gd = {side: getattr(st, "dg%s_du" % side) * u_dot / RAD for side in "RL"}
-            M = {}
-            for side in "RL":
-                gamma = getattr(st, "gamma_%s" % side)
-                M[side], scale = terramechanics.hub_torque(t, k, "extended", gamma, gd[side], case.omega_eps)
-                compared += 1
-                got = float(row["M_%s_Nm" % side])
-                # The shear's 0.1 % (above) times cos(delta), + 1e-6 printed.
-                if not abs(got - M[side]) <= 1e-3 * t.shear + 1e-6:
-                    misses.append("M_%s at t=%s: %s, static reference %.6f" % (side, row["t_s"], got, M[side]))
-            F = kinematics.actuator_force(st, M["R"], M["L"])
-            compared += 1
-            sF = 1e-3 * t.shear * (abs(st.dgR_du) + abs(st.dgL_du))
-            if not abs(float(row["force_N"]) - F) <= sF + 1e-6:
-                misses.append("force_N at t=%s: %s, static reference %.6f" % (row["t_s"], row["force_N"], F))
+        misses, compared, worst = ks_zero_misses(case, rows, soil)
         if compared < 100:
             raise Failure("only %d comparisons" % compared)
         if misses:
@@ -452,17 +460,66 @@ class Checks:
             raise Failure("only %d of %d table points compared" % (compared, 2 * len(points)))
         return "%d points, max grid error %.3g N" % (len(points), sidecar["grid"]["max_error_N"])
 
+    def row_identities(self, case, row):
+        """What holds on every row whatever the speed and the field (model.md sections 3-4, 7,
+        10): the hubs and their rates are the linkage's at the printed u and u_dot, the force is
+        the virtual work of the printed M_R, M_L, the load generator's columns follow from the
+        force, the mobilised fractions are fractions. Returns the misses."""
+        misses = []
+        u, u_dot = float(row["u_m"]), float(row["u_dot_m_per_s"])
+        st = case.axle.state(u)
+        # The printed u's half unit (5e-10 m) through dgamma/du (< 20 rad/m) is 6e-7 deg, + the
+        # 6 printed decimals; the reference's own angles are exact to 1e-12.
+        for side in "RL":
+            gamma, dg = getattr(st, "gamma_%s" % side), getattr(st, "dg%s_du" % side)
+            if not abs(float(row["gamma_%s_deg" % side]) - math.degrees(gamma)) <= 1.5e-6:
+                misses.append("gamma_%s_deg %s, linkage %.7f" % (side, row["gamma_%s_deg" % side], math.degrees(gamma)))
+            rate = math.degrees(dg * u_dot)
+            if not abs(float(row["gamma_dot_%s_deg_per_s" % side]) - rate) <= 1e-6 * abs(rate) + 1e-6:
+                misses.append("gamma_dot_%s %s, linkage %.7f" % (side, row["gamma_dot_%s_deg_per_s" % side], rate))
+            mob = float(row["mobilised_%s" % side])
+            if not 0.0 <= mob <= 1.0:
+                misses.append("mobilised_%s = %s, not a fraction" % (side, row["mobilised_%s" % side]))
+        M_R, M_L = float(row["M_R_Nm"]), float(row["M_L_Nm"])
+        F = kinematics.actuator_force(st, M_R, M_L)
+        # The printed M's half units through dgamma/du, the printed u's through dM/du (the hub
+        # torques' rate along u is below 1e5 N m/m here: 5e-10 m of it is 5e-5 N m) and
+        # d2gamma/du2, and the force's own half unit.
+        h = 1e-6
+        up, down = case.axle.state(u + h), case.axle.state(u - h)
+        d2R, d2L = (up.dgR_du - down.dgR_du) / (2 * h), (up.dgL_du - down.dgL_du) / (2 * h)
+        tol_F = ((0.5e-6 + 5e-5) * (abs(st.dgR_du) + abs(st.dgL_du)) + 0.5e-6
+                 + 5e-10 * (abs(M_R * d2R) + abs(M_L * d2L)))
+        force = float(row["force_N"])
+        if not abs(force - F) <= tol_F:
+            misses.append("force_N %s, virtual work %.6f" % (row["force_N"], F))
+        # At a turning point the tool's u_dot can be a few ulps from zero and print as 0: its
+        # valve then names the sign.
+        sign_rate = u_dot if u_dot != 0 else {"A": 1e-300, "B": -1e-300}.get(row["valve"], 0.0)
+        valve, bar, passive, limited = dutycycle.load_generator(case.bench, sign_rate, force)
+        if (row["valve"], int(row["passive_limited"]), int(row["bench_limited"])) != (valve, passive, limited) or \
+                not abs(float(row["delta_p_bar"]) - bar) <= 1e-6 * bar + 1e-6:
+            misses.append("load generator %s/%s/%s/%s, expected %s/%.6f/%d/%d"
+                          % (row["valve"], row["delta_p_bar"], row["passive_limited"], row["bench_limited"],
+                             valve, bar, passive, limited))
+        return misses
+
     def check_matrix(self):
         """Every manoeuvre at a forward and a reversing speed, both tractors, every surface:
-        exit 0, no stderr, every number finite, every row of the transient columns."""
+        exit 0, no stderr, every number finite, every row of the transient columns, and on every
+        row the identities of row_identities. Then the limits: each tractor and surface once at
+        V = 0 with K_s = 1 nm and a locked wheel, every row of the first monotone leg past its
+        first degrees (as check_ks_to_zero) the extended locked preset's row."""
         log = os.path.join(self.tmp, "log.csv")
         with open(log, "w") as f:
             f.write("t_s,wheel_angle_deg\n0,0\n1,300\n2,-200\n3,0\n")
         maneuvers = ["lock-to-lock", "sine", "ramp-hold", "headland", "file"]
-        runs = 0
+        runs = rows_checked = limit_rows = 0
+        misses = []
         for i, (tractor, soil) in enumerate((t, s) for t in ("t4-75-4rm", "t6-180")
                                             for s in ("asphalt", "fertile-loam", "moist-heavy-clay",
                                                       "standard-sandy-loam")):
+            case = self.ref.duty_case(soil, tractor, preset="extended", wheel="locked")
             for k, v in enumerate(("-2", "3")):
                 m = maneuvers[(2 * i + k) % len(maneuvers)]
                 rows = run(self.bin, ["--tractor", tractor, "--soil", soil, "--model", "transient", "--maneuver", m,
@@ -474,7 +531,36 @@ class Checks:
                     for key, value in r.items():
                         if key != "valve" and not math.isfinite(float(value)):
                             raise Failure("%s %s %s at %s m/s: %s = %s" % (tractor, soil, m, v, key, value))
-        return "%d runs, every manoeuvre" % runs
+                    rows_checked += 1
+                    misses += ["%s %s %s %s m/s t=%s: %s" % (tractor, soil, m, v, r["t_s"], x)
+                               for x in self.row_identities(case, r)]
+            # The limit K_s -> 0 at V = 0, locked: the manoeuvre's first monotone leg.
+            m = maneuvers[i % len(maneuvers)]
+            rows = run(self.bin, ["--tractor", tractor, "--soil", soil_with_ks(self.src, soil, 1e-9, self.tmp),
+                                  "--model", "transient", "--wheel", "locked", "--maneuver", m, "--input", log,
+                                  "--sample-rate-hz", "50"], self.tmp)
+            runs += 1
+            leg, direction = [], 0
+            for r in rows:
+                u_dot = float(r["u_dot_m_per_s"])
+                if direction == 0 and u_dot != 0:
+                    direction = 1 if u_dot > 0 else -1
+                if direction and u_dot * direction < 0:
+                    break
+                # Where a hub turns slower than 8 omega_eps the static preset's regularised
+                # sign tanh(gamma_dot/omega_eps) is more than 1e-6 below 1 (the sine's ends),
+                # while the field's stress keeps its direction: the presets differ by design.
+                if all(abs(float(r["gamma_dot_%s_deg_per_s" % side])) >= 8 * case.omega_eps for side in "RL"):
+                    leg.append(r)
+            found, count, _ = ks_zero_misses(case, leg, "%s %s %s" % (tractor, soil, m))
+            misses += found
+            limit_rows += count
+            if count < 10:
+                misses.append("%s %s %s: only %d rows in the limit's leg" % (tractor, soil, m, count))
+        if misses:
+            raise Failure("%d misses: %s" % (len(misses), "; ".join(misses[:6])))
+        return "%d runs, every manoeuvre; the identities on %d rows, %d comparisons with the K_s -> 0 limit" % (
+            runs, rows_checked, limit_rows)
 
 
 def main():
