@@ -112,6 +112,11 @@ add_test(NAME cli.transient_rolling
 add_test(NAME cli.transient_matrix
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_transient_chain.py"
                  --bin-dir "$<TARGET_FILE_DIR:dutycycle-gen>" --source-dir "${PROJECT_SOURCE_DIR}" --matrix)
+# model.md's quoted figures against evaluations that are not the tools' own (§6's T6.180 torques
+# by the mpmath reference, §11's parking-torque brackets from the catalogs).
+add_test(NAME cli.quoted_figures
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_quoted_figures.py"
+                 --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>" --source-dir "${PROJECT_SOURCE_DIR}")
 add_test(NAME cli.physics_columns
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_physics_columns.py"
                  --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>" --source-dir "${PROJECT_SOURCE_DIR}")

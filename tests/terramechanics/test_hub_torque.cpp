@@ -275,7 +275,9 @@ TEST_CASE("compute_torque_terms: the lever values model.md §6 quotes for T6.180
   // two-component lever 2066 and 2045 N·m. These reproduce as the paper shear on the loam
   // (1152.2; + bulldozing would be 1152.6), paper shear + paper bulldozing on the clay
   // (1586.6 + 20.3), and the extended rolling shear alone (2066.4, 2044.6).
-  // ±0.5 N·m: the quoted values are rounded to 1 N·m.
+  // ±0.5 N·m: the quoted values are rounded to 1 N·m. These pin the library to the quote; the
+  // independent evaluation (the mpmath reference, and soil-sinkage against it to 1e-9) is
+  // tests/cli/test_quoted_figures.py.
   const auto tractor = tractor_named("t6-180");
   const double W = tractor.front_axle_load_N;
   const auto loam = soil_named("fertile-loam");
