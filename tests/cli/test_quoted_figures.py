@@ -28,19 +28,16 @@ import math
 import os
 import subprocess
 import sys
-import traceback
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "reference"))
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "support"))
+from check_runner import Failure, run_checks  # noqa: E402
 from model import Reference  # noqa: E402
 from scipy.integrate import dblquad  # noqa: E402
 
 PRESSURES_BAR = (0.8, 1.2, 1.6, 2.0, 2.4)
-
-
-class Failure(Exception):
-    pass
 
 
 def soil_sinkage(bin_dir, source_dir, args):
@@ -183,21 +180,8 @@ def main():
     parser.add_argument("--source-dir", required=True)
     args = parser.parse_args()
     c = Checks(os.path.abspath(args.bin_dir), os.path.abspath(args.source_dir))
-    passed = failed = 0
-    for name, check in (("section 6: the T6.180's quoted torques, by the mpmath reference", c.check_section6),
-                        ("section 11: the parking-torque brackets, from the catalogs", c.check_brackets)):
-        try:
-            note = check()
-            print("ok", name + (" (%s)" % note if note else ""))
-            passed += 1
-        except Failure as e:
-            print("FAIL %s: %s" % (name, e))
-            failed += 1
-        except Exception:
-            print("FAIL %s: %s" % (name, traceback.format_exc()))
-            failed += 1
-    print("%d passed, %d failed" % (passed, failed))
-    return 1 if failed else 0
+    return run_checks([("section 6: the T6.180's quoted torques, by the mpmath reference", c.check_section6),
+                       ("section 11: the parking-torque brackets, from the catalogs", c.check_brackets)])
 
 
 if __name__ == "__main__":

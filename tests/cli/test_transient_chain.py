@@ -39,22 +39,18 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
-import traceback
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "reference"))
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "support"))
 import dutycycle  # noqa: E402
 import kinematics  # noqa: E402
 import terramechanics  # noqa: E402
+from check_runner import Failure, run_checks  # noqa: E402
 from model import Reference  # noqa: E402
 
 RAD = math.pi / 180.0
-
-
-class Failure(Exception):
-    pass
 
 
 def run(bin_dir, args, cwd):
@@ -569,8 +565,6 @@ def main():
     parser.add_argument("--source-dir", required=True)
     parser.add_argument("--matrix", action="store_true", help="only the tractor x surface x manoeuvre matrix")
     args = parser.parse_args()
-    start = time.time()
-    passed = failed = 0
     with tempfile.TemporaryDirectory() as tmp:
         c = Checks(os.path.abspath(args.bin_dir), os.path.abspath(args.source_dir), tmp)
         checks = [
@@ -586,20 +580,7 @@ def main():
             ("lut-export: a lock-to-lock at 2 m/s, each branch's table is the sweep", c.check_lut_export),
         ]
         matrix = [("every manoeuvre at -2 and 3 m/s, both tractors, every surface", c.check_matrix)]
-        for name, check in (matrix if args.matrix else checks):
-            try:
-                note = check()
-                print("ok", name + (" (%s)" % note if note else ""))
-                passed += 1
-            except Failure as e:
-                print("FAIL %s: %s" % (name, e))
-                failed += 1
-            except Exception:
-                print("FAIL %s: %s" % (name, traceback.format_exc()))
-                failed += 1
-    print("# %.1f s" % (time.time() - start))
-    print("%d passed, %d failed" % (passed, failed))
-    return 1 if failed else 0
+        return run_checks(matrix if args.matrix else checks)
 
 
 if __name__ == "__main__":

@@ -25,34 +25,22 @@ import argparse
 import json
 import math
 import os
-import subprocess
 import sys
 import tempfile
-import time
-import traceback
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "reference"))
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "support"))
 import transient_lagrangian as lagrangian  # noqa: E402
+from check_runner import Failure, run_checks  # noqa: E402
 from model import Reference  # noqa: E402
+from test_transient_chain import run  # noqa: E402  (dutycycle-gen's rows, as the chain test reads them)
 
 RAD = math.pi / 180.0
 TRACTOR = "t4-75-4rm"
 
 
-class Failure(Exception):
-    pass
-
-
-def run(bin_dir, args, cwd):
-    p = subprocess.run([os.path.join(bin_dir, "dutycycle-gen")] + args, cwd=cwd, capture_output=True,
-                       text=True, env={"LC_ALL": "C", "PATH": "/usr/bin:/bin"})
-    if p.returncode != 0 or p.stderr:
-        raise Failure("dutycycle-gen %s: exit %d, %s" % (" ".join(args), p.returncode, p.stderr.strip()))
-    lines = [l for l in p.stdout.splitlines() if not l.startswith("#")]
-    header = lines[0].split(",")
-    return [dict(zip(header, l.split(","))) for l in lines[1:]]
 
 
 def reference_with_error(soil, tractor, k, ks, side, P0, v_cx, checkpoints, step, panels):
@@ -194,29 +182,15 @@ def main():
     parser.add_argument("--bin-dir", required=True)
     parser.add_argument("--source-dir", required=True)
     args = parser.parse_args()
-    start = time.time()
-    passed = failed = 0
     with tempfile.TemporaryDirectory() as tmp:
         c = Checks(os.path.abspath(args.bin_dir), os.path.abspath(args.source_dir), tmp)
-        checks = [
+        return run_checks([
             ("roll out: fertile loam, 1 m/s from rest, hubs held", lambda: c.check_roll_out("fertile-loam")),
-            ("standing pivot: fertile loam, rolling, 1-30 deg", lambda: c.check_standing_pivot("fertile-loam", ["32x16", "128x64"])),
-            ("standing pivot: standard sandy loam, rolling, 1-30 deg", lambda: c.check_standing_pivot("standard-sandy-loam", ["32x16", "128x64"])),
-        ]
-        for name, check in checks:
-            try:
-                note = check()
-                print("ok", name + (" (%s)" % note if note else ""))
-                passed += 1
-            except Failure as e:
-                print("FAIL %s: %s" % (name, e))
-                failed += 1
-            except Exception:
-                print("FAIL %s: %s" % (name, traceback.format_exc()))
-                failed += 1
-    print("# %.1f s" % (time.time() - start))
-    print("%d passed, %d failed" % (passed, failed))
-    return 1 if failed else 0
+            ("standing pivot: fertile loam, rolling, 1-30 deg",
+             lambda: c.check_standing_pivot("fertile-loam", ["32x16", "128x64"])),
+            ("standing pivot: standard sandy loam, rolling, 1-30 deg",
+             lambda: c.check_standing_pivot("standard-sandy-loam", ["32x16", "128x64"])),
+        ])
 
 
 if __name__ == "__main__":

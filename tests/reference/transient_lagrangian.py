@@ -172,8 +172,10 @@ class History:
         self.rot_x, self.rot_y = -s * qy, s * qx
         rho, phi0 = np.hypot(qx, qy), np.arctan2(qy, qx)
         xg, wg = gauss_legendre(order)
-        self.Gx = np.zeros((px.size, steps))
-        self.Gy = np.zeros((px.size, steps))
+        # [step, point]: a step's row is contiguous, so that the sum over the steps is one
+        # matrix-vector product over a contiguous block.
+        self.Gx = np.zeros((steps, px.size))
+        self.Gy = np.zeros((steps, px.size))
         for m in range(steps):
             lo = m * step
             hi = np.minimum((m + 1) * step, self.entry)
@@ -186,15 +188,15 @@ class History:
                 a = mid + half * xk
                 x = P0[0] + rho * np.cos(phi0 + s * a)
                 f = cos_theta_of_x(x) * half * wk
-                self.Gx[:, m] += f * np.cos(a)
-                self.Gy[:, m] -= f * s * np.sin(a)
+                self.Gx[m] += f * np.cos(a)
+                self.Gy[m] -= f * s * np.sin(a)
 
     def field(self, n, nu):
         """j at the end of step n (1-based) for the roll rates nu[0..n-1] of steps 1..n."""
         turned = np.minimum(self.entry, n * self.step)
         back = nu[n - 1::-1]  # step n is the last (m = 0 back)
-        jx = self.rot_x * turned - self.Gx[:, :n] @ back
-        jy = self.rot_y * turned - self.Gy[:, :n] @ back
+        jx = self.rot_x * turned - back @ self.Gx[:n]
+        jy = self.rot_y * turned - back @ self.Gy[:n]
         return jx, jy
 
 
@@ -223,7 +225,7 @@ def rolling_run(soil, tractor, k, ks, side, P0, v_cx, checkpoints, step, panels,
     for n in range(1, steps + 1):
         tau = patch.tau(T, lam) * W
         base_x, base_y = hist.field(n, np.concatenate([nu[:n - 1], [0.0]]))
-        gx, gy = hist.Gx[:, 0], hist.Gy[:, 0]
+        gx, gy = hist.Gx[0], hist.Gy[0]
 
         def stress(v):
             jx, jy = base_x - v * gx, base_y - v * gy
