@@ -13,7 +13,8 @@ each tolerance; the library's part of each tolerance is its grid's, measured (se
   standing pivot  V = 0, a free wheel pivoting about K from rest on its static patch: it rolls
                   back along its arc and its patch blends toward the rear arc (|lambda| from 0 to
                   0.55 over 30 deg). M_sh and the mobilised fraction of both wheels at 1-30 deg,
-                  on the default grid and on 128 x 64 cells (fertile loam, standard sandy loam).
+                  on the default grid and on 128 x 64 cells (fertile loam, standard sandy loam;
+                  and asphalt, where the patch stays static: the free wheel's root alone).
   roll out        A tractor that starts at 1 m/s with the hub angles held: each wheel rolls out
                   of its static patch onto its leading arc (lambda from 0 to 0.8) while the
                   vehicle turns, the soil turning about the turn centre in the wheel frame.
@@ -112,8 +113,10 @@ class Checks:
                 if not abs(fraction - mob) <= grid_share * mob + emob + 5e-10:
                     misses.append("%s %s mobilised at %.3f deg: %.9f, reference %.9f"
                                   % (g, side, angle / RAD, fraction, mob))
-        if not 0.4 < lam_max < 1:
-            raise Failure("the pivot's patch blend reaches %.3f: expected the transient range" % lam_max)
+        # On soil the patch blends toward the rear arc; on a rigid surface it stays static
+        # (model.md section 10), which this case checks the free wheel's root with.
+        if not (0.4 < lam_max < 1 if not s.rigid else lam_max == 0):
+            raise Failure("the pivot's patch blend reaches %.3f" % lam_max)
         if misses:
             raise Failure("%d of %d off: %s" % (len(misses), compared, "; ".join(misses)))
         return "lambda up to %.2f; largest deviation %s" % (
@@ -190,6 +193,8 @@ def main():
              lambda: c.check_standing_pivot("fertile-loam", ["32x16", "128x64"])),
             ("standing pivot: standard sandy loam, rolling, 1-30 deg",
              lambda: c.check_standing_pivot("standard-sandy-loam", ["32x16", "128x64"])),
+            ("standing pivot: asphalt (the patch static), rolling, 1-30 deg",
+             lambda: c.check_standing_pivot("asphalt", ["32x16", "128x64"])),
         ])
 
 
