@@ -150,6 +150,13 @@ foreach(case protocol load bad_input watchdog replay)
            COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/rt/test_cosim_server.py" --case ${case}
                    ${rt_python_args})
 endforeach()
+# The server's peers, queue and stop (issue 23): concurrent clients, a stall, the sequence wrap,
+# every stop signal, the allow list.
+foreach(case peers stall wrap signals allow)
+  add_test(NAME rt.server_${case}
+           COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/rt/test_cosim_peers.py" --case ${case}
+                   ${rt_python_args})
+endforeach()
 # Every tool dies quietly of SIGPIPE under pipefail (exit 141), and writes the same bytes under a
 # comma-decimal locale (de_DE.UTF-8, built with localedef into a temporary LOCPATH where none is
 # installed; the test fails, never skips, if neither works). Replaces run_cli_cases.py's

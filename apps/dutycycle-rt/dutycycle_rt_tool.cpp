@@ -33,8 +33,13 @@ constexpr const char* description =
     "the last integrated one is answered but not integrated; a datagram of the wrong size, magic\n"
     "or version gets no reply; a readable one with a bad field gets the input-error bit and 0 bar.\n"
     "No input for --watchdog-ms: both set-points 0 bar, flagged, until input resumes.\n"
-    "Ends on SIGINT or SIGTERM, after --duration-s or --max-datagrams, with the statistics on\n"
-    "stderr (and --stats FILE as JSON).\n\n"
+    "Each peer (source address and port) has a model state of its own (at most --max-peers,\n"
+    "forgotten after --peer-idle-s without a datagram); only sources in --allow are served\n"
+    "(default: loopback, and only when listening on loopback). A request that waited in the\n"
+    "queue longer than --max-queue-ms gets status 0x80 and 0 bar, not integrated; after such a\n"
+    "stall only each peer's newest request is integrated. Sequence numbers wrap (RFC 1982).\n"
+    "Ends on SIGINT, SIGTERM, SIGHUP, SIGQUIT or SIGUSR1, after --duration-s or\n"
+    "--max-datagrams, with the statistics on stderr (and --stats FILE as JSON).\n\n"
     "Exit status: 0 ok, 64 usage, 65 bad data, 66 unreadable input, 69 cannot listen,\n"
     "73 cannot create the statistics file, 74 write error, 70 internal error.";
 
@@ -44,6 +49,7 @@ struct Options {
   ContactCliOptions contact_options;
   CosimServerOptions server;
   std::string max_datagrams;
+  std::string max_peers;
   std::string stats;
 };
 
@@ -54,6 +60,17 @@ void add_options(CLI::App& app, Options& o) {
       ->capture_default_str();
   add_number_option(app, "--watchdog-ms", o.server.watchdog_ms,
                     "No input for this long sets both set-points to 0 bar until input resumes, ms");
+  add_number_option(app, "--max-queue-ms", o.server.max_queue_ms,
+                    "A request older than this when its turn comes (kernel receive time stamp) gets 0 bar "
+                    "and status 0x80, not integrated, ms (default: the watchdog's period)");
+  add_number_option(app, "--peer-idle-s", o.server.peer_idle_s,
+                    "A peer (address and port) without a datagram for this long is forgotten, s");
+  app.add_option("--max-peers", o.max_peers,
+                 "Peers served at once, each with its own model state (1 to 64; default 4); a datagram "
+                 "from one more is counted and not answered");
+  app.add_option("--allow", o.server.allow,
+                 "ADDR[/PREFIX] that may send (repeatable); default: loopback, only when --listen is a "
+                 "loopback address (another --listen needs --allow)");
   add_number_option(app, "--duration-s", o.server.duration_s, "Stop by itself after this long, s");
   app.add_option("--max-datagrams", o.max_datagrams, "Stop by itself after this many datagrams");
   app.add_option("--stats", o.stats, "Write the statistics as JSON to FILE on exit (atomically)");
@@ -94,14 +111,28 @@ DutyCycleRequest request_of(const CLI::App& app, Options& o) {
       throw_usage(fmt::format("--max-datagrams \"{}\": expected a positive integer", o.max_datagrams));
     o.server.max_datagrams = n;
   }
+  if (!o.max_peers.empty()) {
+    std::uint64_t n = 0;
+    const char* end = o.max_peers.data() + o.max_peers.size();
+    const auto [ptr, ec] = std::from_chars(o.max_peers.data(), end, n);
+    if (ec != std::errc() || ptr != end || n == 0 || n > CosimServerLimits::max_peers)
+      throw_usage(fmt::format("--max-peers \"{}\": expected an integer from 1 to {}", o.max_peers,
+                              CosimServerLimits::max_peers));
+    o.server.max_peers = n;
+  }
   return r;
 }
 
 std::atomic<bool> stop_requested{false};
 extern "C" void request_stop(int) { stop_requested.store(true); }
 
-/// SIGINT and SIGTERM end the run cleanly: blocked except while the server waits for a
-/// datagram (so none is missed between its checks), restored afterwards.
+/// The signals that end the run cleanly, with the statistics and no temporary file left: an
+/// operator's Ctrl-C or Ctrl-Backslash, a service manager's SIGTERM, a closed terminal's SIGHUP, a
+/// script's SIGUSR1. Blocked except while the server waits for a datagram (so none is missed
+/// between its checks), restored afterwards.
+constexpr int stop_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1};
+constexpr std::size_t stop_signal_count = sizeof stop_signals / sizeof stop_signals[0];
+
 class StopSignals {
  public:
   StopSignals() {
@@ -109,27 +140,24 @@ class StopSignals {
     struct sigaction action {};
     action.sa_handler = request_stop;
     sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
     sigset_t block;
     sigemptyset(&block);
-    sigaddset(&block, SIGINT);
-    sigaddset(&block, SIGTERM);
+    for (std::size_t i = 0; i < stop_signal_count; ++i) {
+      sigaction(stop_signals[i], &action, &old_[i]);
+      sigaddset(&block, stop_signals[i]);
+    }
     pthread_sigmask(SIG_BLOCK, &block, &old_mask_);
     wait_mask_ = old_mask_;
-    sigdelset(&wait_mask_, SIGINT);
-    sigdelset(&wait_mask_, SIGTERM);
+    for (const int signal : stop_signals) sigdelset(&wait_mask_, signal);
   }
   ~StopSignals() {
     pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr);
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
+    for (std::size_t i = 0; i < stop_signal_count; ++i) sigaction(stop_signals[i], &old_[i], nullptr);
   }
   const sigset_t* wait_mask() const { return &wait_mask_; }
 
  private:
-  struct sigaction old_int_ {
-  }, old_term_{};
+  struct sigaction old_[stop_signal_count] {};
   sigset_t old_mask_{}, wait_mask_{};
 };
 
@@ -142,22 +170,22 @@ int dutycycle_rt(const std::vector<std::string>& args, std::istream& /*in*/, std
   Options o;
   add_options(app, o);
   if (!parse_command_line(app, args, out)) return 0;
-  RtStep step(request_of(app, o));
+  const DutyCycleRequest request = request_of(app, o);
   // The statistics file is created (as a temporary) before serving: a bad path fails now.
   std::unique_ptr<AtomicOutputFile> stats_file;
   if (!o.stats.empty()) stats_file = std::make_unique<AtomicOutputFile>(o.stats);
-  CosimServer server(step, o.server);
+  // The signals are caught from here on: a stop while the peers' model states are made still
+  // leaves the statistics and no temporary.
+  const StopSignals signals;
+  CosimServer server([&request] { return std::make_unique<RtStep>(request); }, o.server);
   err << fmt::format("dutycycle-rt: listening on {} (watchdog {} ms)\n", server.local_address(),
                      o.server.watchdog_ms)
       << std::flush;
-  {
-    const StopSignals signals;
-    server.run(stop_requested, signals.wait_mask());
-  }
+  server.run(stop_requested, signals.wait_mask());
   err << "dutycycle-rt: " << cosim_stats_summary(server.stats()) << '\n' << std::flush;
   if (stats_file) {
-    stats_file->write(cosim_stats_json(server.stats(), server.local_address(), o.server.watchdog_ms,
-                                       step.run().provenance())
+    stats_file->write(cosim_stats_json(server.stats(), server.local_address(), server.options(),
+                                       server.model().run().provenance())
                           .dump(2) +
                       "\n");
     stats_file->commit();

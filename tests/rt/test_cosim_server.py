@@ -337,11 +337,13 @@ def case_watchdog(o, check):
         time.sleep(4 * watchdog_ms / 1000)
         code, err = server.stop()
         doc = json.load(open(stats))
-        # On a loaded machine this client may itself pause longer than the period while driving:
-        # each such pause is a real trip too, so the exact count is checked only without one.
-        expected = 2 if max(gap1, gap2) < 0.8 * watchdog_ms / 1000 else None
-        check("two silences, two watchdog trips (none before the first input)",
-              code == 0 and (doc["watchdog_trips"] == expected if expected else doc["watchdog_trips"] >= 2),
+        # A trip is one that a reply carried (0x2): the first silence, which input resumed after;
+        # the second ends the session, and is none. On a loaded machine this client may itself
+        # pause longer than the period while driving: each such pause is a real trip too, so the
+        # exact count is checked only without one.
+        expected = 1 if max(gap1, gap2) < 0.8 * watchdog_ms / 1000 else None
+        check("two silences, one watchdog trip: the one input resumed after (none before the first input)",
+              code == 0 and (doc["watchdog_trips"] == expected if expected else doc["watchdog_trips"] >= 1),
               "%r, largest client gap %.0f ms" % (doc["watchdog_trips"], 1000 * max(gap1, gap2)))
 
 

@@ -66,6 +66,13 @@ constexpr bool answered(RequestCheck check) {
          check == RequestCheck::reserved_not_zero || check == RequestCheck::not_finite;
 }
 
+/// Whether sequence number `a` comes after `b` in serial-number arithmetic (RFC 1982, 32 bits):
+/// after 0xFFFFFFFF comes 0, and a number up to 2^31 - 1 ahead is newer. Exactly 2^31 apart is
+/// undefined in the RFC; here it is not newer.
+constexpr bool serial_after(std::uint32_t a, std::uint32_t b) {
+  return a != b && static_cast<std::uint32_t>(a - b) < 0x80000000u;
+}
+
 /// Decodes `bytes`; `request` is filled as far as the header is readable (every field for an
 /// answered check). No allocation, no exception.
 RequestCheck decode_request(std::span<const std::uint8_t> bytes, RequestDatagram& request);

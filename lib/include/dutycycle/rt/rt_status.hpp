@@ -21,5 +21,8 @@ inline constexpr std::uint32_t bench_limited = 0x10;
 inline constexpr std::uint32_t valve_B_active = 0x20;
 /// The input was not a number or out of range (model.md §12): every output is 0 (fail-safe).
 inline constexpr std::uint32_t input_error = 0x40;
+/// Server only: the request waited in the queue longer than --max-queue-ms (a stalled server):
+/// not integrated, every output 0 (fail-safe), whatever it asked.
+inline constexpr std::uint32_t late = 0x80;
 
 }  // namespace dutycycle::rt_status
