@@ -13,6 +13,7 @@
 #include "dutycycle/core/version.hpp"
 #include "dutycycle/io/csv_reader.hpp"
 #include "dutycycle/io/output_file.hpp"
+#include "dutycycle/usecases/model_options.hpp"
 
 namespace dutycycle::apps {
 
@@ -108,19 +109,14 @@ ContactCaseOptions contact_case_options(const ContactCliOptions& o) {
   c.preset =
       o.model == "paper" ? ModelPreset::paper : ModelPreset::extended;  // transient: extended's contact
   if (!o.wheel.empty()) c.wheel = o.wheel == "locked" ? WheelFreedom::locked : WheelFreedom::rolling;
-  if (o.wheel_load_N && !(*o.wheel_load_N > 0))
-    throw_usage(fmt::format("--wheel-load {}: expected a positive load in N", *o.wheel_load_N));
-  if (o.wheel_load_fraction && !(*o.wheel_load_fraction > 0 && *o.wheel_load_fraction <= 1))
-    throw_usage(
-        fmt::format("--wheel-load-fraction {}: expected a fraction in (0, 1]", *o.wheel_load_fraction));
-  if (o.sinkage_m && !(*o.sinkage_m > 0))
-    throw_usage(fmt::format("--sinkage {}: expected a positive sinkage in m", *o.sinkage_m));
+  // The ranges are the options table's (usecases/model_options.hpp), shared with the C library.
+  if (o.wheel_load_N) check_option_number("wheel_load_N", *o.wheel_load_N, OptionDoor::command_line);
+  if (o.wheel_load_fraction)
+    check_option_number("wheel_load_fraction", *o.wheel_load_fraction, OptionDoor::command_line);
+  if (o.sinkage_m) check_option_number("sinkage_m", *o.sinkage_m, OptionDoor::command_line);
   if (o.tyre == "rigid" && o.inflation_bar)
     throw_usage("--inflation-bar implies --tyre flexible; it cannot be combined with --tyre rigid");
-  if (o.inflation_bar &&
-      !(*o.inflation_bar > 0 && *o.inflation_bar <= units::Pa_to_bar(max_inflation_pressure_Pa)))
-    throw_usage(fmt::format("--inflation-bar {}: expected an inflation pressure above 0 and at most {:g} bar",
-                            *o.inflation_bar, units::Pa_to_bar(max_inflation_pressure_Pa)));
+  if (o.inflation_bar) check_option_number("inflation_bar", *o.inflation_bar, OptionDoor::command_line);
   if (!o.tyre.empty()) c.tyre = o.tyre == "rigid" ? TyreModel::rigid : TyreModel::flexible;
   if (o.inflation_bar) c.inflation_pressure_Pa = units::bar_to_Pa(*o.inflation_bar);
   c.wheel_load_N = o.wheel_load_N;

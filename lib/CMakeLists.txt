@@ -77,6 +77,7 @@ add_library(dutycycle STATIC
   src/usecases/contact_report.cpp
   src/usecases/contact_sweep.cpp
   src/usecases/duty_cycle_run.cpp
+  src/usecases/model_options.cpp
   src/usecases/table_export.cpp
   src/rt/cosim_server.cpp
   src/rt/cosim_stats.cpp

@@ -11,6 +11,7 @@
 #include "dutycycle/core/error.hpp"
 #include "dutycycle/io/text_input.hpp"
 #include "dutycycle/usecases/duty_cycle_run.hpp"
+#include "dutycycle/usecases/model_options.hpp"
 #include "dutycycle_apps/cli_support.hpp"
 #include "dutycycle_apps/tools.hpp"
 
@@ -98,24 +99,6 @@ void add_options(CLI::App& app, Options& o) {
 }
 
 /// The combinations and values the options allow (Error(usage) otherwise).
-/// NXxNY, NX even in [2, 4096], NY in [1, 4096].
-TransientGrid parse_grid(const std::string& text) {
-  TransientGrid g;
-  const auto x = text.find('x');
-  const auto number = [&](std::string_view part, int& value) {
-    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
-    return ec == std::errc() && end == part.data() + part.size() && !part.empty();
-  };
-  if (x == std::string::npos || !number(std::string_view(text).substr(0, x), g.cells_x) ||
-      !number(std::string_view(text).substr(x + 1), g.cells_y) || g.cells_x < 2 || g.cells_x > 4096 ||
-      g.cells_x % 2 != 0 || g.cells_y < 1 || g.cells_y > 4096)
-    throw_usage(
-        fmt::format("--transient-grid {}: expected NXxNY with NX even in [2, 4096] and NY in [1, 4096] "
-                    "(e.g. 32x16)",
-                    text));
-  return g;
-}
-
 void check_options(const CLI::App& app, const Options& o) {
   const DutyCycleRequest& r = o.request;
   const bool transient = o.contact_options.model == "transient";
@@ -164,7 +147,7 @@ DutyCycleRequest request_of(Options& o, std::istream& in) {
   r.contact_options = contact_case_options(o.contact_options);
   r.maneuver.speed_m_per_s = o.speed_m_per_s;
   if (o.contact_options.model == "transient")
-    r.transient = TransientRequest{o.transient_grid.empty() ? TransientGrid{} : parse_grid(o.transient_grid)};
+    r.transient = TransientRequest{o.transient_grid.empty() ? TransientGrid{} : transient_grid_of(o.transient_grid, OptionDoor::command_line)};
   r.maneuver.from_right = o.from_lock == "right";
   r.log_name = o.input == "-" ? "<stdin>" : o.input;
   if (o.contact == "-")

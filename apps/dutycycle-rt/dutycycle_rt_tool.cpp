@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <charconv>
+#include <cstdint>
 #include <csignal>
 #include <memory>
 #include <ostream>
@@ -15,6 +16,7 @@
 #include "dutycycle/io/output_file.hpp"
 #include "dutycycle/io/text_input.hpp"
 #include "dutycycle/rt/cosim_server.hpp"
+#include "dutycycle/usecases/model_options.hpp"
 #include "dutycycle_apps/cli_support.hpp"
 #include "dutycycle_apps/tools.hpp"
 
@@ -44,9 +46,8 @@ constexpr const char* description =
     "73 cannot create the statistics file, 74 write error, 70 internal error.";
 
 struct Options {
-  DutyCycleRequest request;
-  std::string contact;
-  ContactCliOptions contact_options;
+  std::string soil, tractor = "t4-75-4rm", bench = "paper-platform";
+  ModelOptionValues model;  ///< the options table's (usecases/model_options.hpp), as given
   CosimServerOptions server;
   std::string max_datagrams;
   std::string max_peers;
@@ -54,7 +55,6 @@ struct Options {
 };
 
 void add_options(CLI::App& app, Options& o) {
-  DutyCycleRequest& r = o.request;
   app.add_option("--listen", o.server.listen,
                  "Address to listen on: an IPv4 literal with port, or [IPv6]:port (port 0: any free one)")
       ->capture_default_str();
@@ -74,53 +74,41 @@ void add_options(CLI::App& app, Options& o) {
   add_number_option(app, "--duration-s", o.server.duration_s, "Stop by itself after this long, s");
   app.add_option("--max-datagrams", o.max_datagrams, "Stop by itself after this many datagrams");
   app.add_option("--stats", o.stats, "Write the statistics as JSON to FILE on exit (atomically)");
-  app.add_option("--contact", o.contact, "soil-sinkage JSON result (a file), instead of --soil");
-  app.add_option("--soil", r.soil,
+  app.add_option("--soil", o.soil,
                  "Soil catalog, to compute the contact directly (file or id; default fertile-loam)");
-  app.add_option("--tractor", r.tractor, "Tractor catalog (linkage, and the contact's tractor)")
+  app.add_option("--tractor", o.tractor, "Tractor catalog (linkage, and the contact's tractor)")
       ->capture_default_str();
-  app.add_option("--bench", r.bench, "Bench catalog (steering unit, cylinders, pressure limit)")
+  app.add_option("--bench", o.bench, "Bench catalog (steering unit, cylinders, pressure limit)")
       ->capture_default_str();
-  add_contact_options(app, o.contact_options, true);
-  add_number_option(app, "--omega-eps-deg-per-s", r.omega_eps_deg_per_s,
-                    "Hub rate that regularises the direction sign tanh(gamma_dot/omega_eps), deg/s");
+  // The model's options: the library's table, the same names and ranges as dc_rt_create's
+  // options JSON (share/doc/cosim.md).
+  for (const ModelOption& option : model_options()) {
+    const std::string flag(option.flag), key(option.key);
+    const std::string help = fmt::format("{} ({}; default: {}; options JSON: \"{}\")", option.meaning,
+                                         option.range, option.default_value, option.key);
+    if (option.type == OptionType::number)
+      add_number_option(app, flag, *o.model.number(key), help);
+    else
+      app.add_option_function<std::string>(
+          flag, [&o, key](const std::string& text) { *o.model.text(key) = text; }, help);
+  }
 }
 
-DutyCycleRequest request_of(const CLI::App& app, Options& o) {
-  DutyCycleRequest r = o.request;
-  r.stream = true;
-  if (!o.contact.empty() && !r.soil.empty()) throw_usage("give either --contact FILE or --soil, not both");
-  if (!o.contact.empty() && (app.count("--model") || app.count("--wheel") || app.count("--wheel-load") ||
-                             app.count("--wheel-load-fraction") || app.count("--sinkage")))
-    throw_usage(
-        "--model, --wheel, --wheel-load(-fraction) and --sinkage define the contact; with "
-        "--contact they were already applied by soil-sinkage");
-  if (!(r.omega_eps_deg_per_s > 0))
-    throw_usage(fmt::format("--omega-eps-deg-per-s {}: expected a positive value", r.omega_eps_deg_per_s));
-  r.contact_options = contact_case_options(o.contact_options);
-  if (o.contact_options.model == "transient") r.transient = TransientRequest{};  // the step's V drives it
-  if (!o.contact.empty())
-    r.contact = ContactDocumentText{read_file_bytes(o.contact), o.contact};
-  else if (r.soil.empty())
-    r.soil = "fertile-loam";
-  if (!o.max_datagrams.empty()) {
-    std::uint64_t n = 0;
-    const char* end = o.max_datagrams.data() + o.max_datagrams.size();
-    const auto [ptr, ec] = std::from_chars(o.max_datagrams.data(), end, n);
-    if (ec != std::errc() || ptr != end || n == 0)
-      throw_usage(fmt::format("--max-datagrams \"{}\": expected a positive integer", o.max_datagrams));
-    o.server.max_datagrams = n;
-  }
-  if (!o.max_peers.empty()) {
-    std::uint64_t n = 0;
-    const char* end = o.max_peers.data() + o.max_peers.size();
-    const auto [ptr, ec] = std::from_chars(o.max_peers.data(), end, n);
-    if (ec != std::errc() || ptr != end || n == 0 || n > CosimServerLimits::max_peers)
-      throw_usage(fmt::format("--max-peers \"{}\": expected an integer from 1 to {}", o.max_peers,
-                              CosimServerLimits::max_peers));
-    o.server.max_peers = n;
-  }
-  return r;
+/// An integer option from 1 to `max`.
+std::uint64_t count_option(const char* flag, const std::string& text, std::uint64_t max) {
+  std::uint64_t n = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, n);
+  if (ec != std::errc() || ptr != end || n == 0 || n > max)
+    throw_usage(fmt::format("{} \"{}\": expected an integer from 1 to {}", flag, bounded_excerpt(text), max));
+  return n;
+}
+
+DutyCycleRequest request_of(Options& o) {
+  if (!o.max_datagrams.empty())
+    o.server.max_datagrams = count_option("--max-datagrams", o.max_datagrams, UINT64_MAX);
+  if (!o.max_peers.empty()) o.server.max_peers = count_option("--max-peers", o.max_peers, CosimServerLimits::max_peers);
+  return stream_request(o.model, o.soil, o.tractor, o.bench, OptionDoor::command_line);
 }
 
 std::atomic<bool> stop_requested{false};
@@ -170,7 +158,7 @@ int dutycycle_rt(const std::vector<std::string>& args, std::istream& /*in*/, std
   Options o;
   add_options(app, o);
   if (!parse_command_line(app, args, out)) return 0;
-  const DutyCycleRequest request = request_of(app, o);
+  const DutyCycleRequest request = request_of(o);
   // The statistics file is created (as a temporary) before serving: a bad path fails now.
   std::unique_ptr<AtomicOutputFile> stats_file;
   if (!o.stats.empty()) stats_file = std::make_unique<AtomicOutputFile>(o.stats);

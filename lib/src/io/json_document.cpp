@@ -104,7 +104,7 @@ class DuplicateKeyCheck {
     }
     return text.empty() ? "/" : text;
   }
-  static constexpr int max_depth = 64;
+  static constexpr int max_depth = json_max_depth;
   std::string source_;
   std::vector<Frame> frames_;
 };

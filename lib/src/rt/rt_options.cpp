@@ -7,48 +7,111 @@
 #include <nlohmann/json.hpp>
 
 #include "dutycycle/core/error.hpp"
-#include "dutycycle/io/text_input.hpp"
+#include "dutycycle/io/json_document.hpp"
+#include "dutycycle/usecases/model_options.hpp"
 
 namespace dutycycle {
 namespace {
 
 using json = nlohmann::json;
 
-/// The object, refusing duplicate keys at the top level (a misspelt repeat is never silently
-/// dropped, as in the catalogs).
-json parse_object(const std::string& text) {
-  std::set<std::string> keys;
-  std::string duplicate;
-  const json::parser_callback_t callback = [&](int depth, json::parse_event_t event, json& parsed) {
-    if (event == json::parse_event_t::key && depth == 1 && !keys.insert(parsed.get<std::string>()).second)
-      duplicate = parsed.get<std::string>();
-    return true;
-  };
-  json options;
-  try {
-    options = json::parse(text, callback);
-  } catch (const json::parse_error& e) {
-    throw_usage(fmt::format("options: not valid JSON ({})", e.what()));
+/// A first pass over the text that checks what the JSON library would otherwise meet
+/// unprepared: the nesting (bounded before any recursive walk: printing, validation or
+/// destruction of a deep value overflows a small thread stack), numbers beyond a double's range
+/// (the library's own error text never reaches the caller), and a key given twice at the top
+/// level (a misspelt repeat is never silently dropped, as in the catalogs). The SAX parser it
+/// drives is iterative.
+class OptionsTextCheck : public nlohmann::json_sax<json> {
+ public:
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t v, const string_t& raw) override {
+    // strtod gives 0 for a magnitude below the smallest subnormal: a value the text did not say.
+    if (v == 0.0 && raw.find_first_of("123456789") < raw.find_first_of("eE"))
+      return fail(fmt::format("{}: below the smallest double (4.9e-324); give 0 or a larger magnitude",
+                              bounded_excerpt(raw)));
+    return value();
   }
-  if (!options.is_object()) throw_usage(fmt::format("options: {}: expected a JSON object", options.dump()));
-  if (!duplicate.empty()) throw_parameter(duplicate, "given twice in the options");
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override { return open(); }
+  bool key(string_t& k) override {
+    if (depth_ == 1) {
+      key_ = k;
+      if (!keys_.insert(k).second) {
+        parameter_ = bounded_excerpt(k);
+        message_ = "given twice in the options";
+        return false;
+      }
+    }
+    return true;
+  }
+  bool end_object() override { return close(); }
+  bool start_array(std::size_t) override { return open(); }
+  bool end_array() override { return close(); }
+  bool parse_error(std::size_t position, const std::string& last_token,
+                   const nlohmann::detail::exception& e) override {
+    if (e.id == 406)  // out_of_range.406: a number beyond a double
+      return fail(fmt::format("{}: beyond the largest double (1.8e308)", bounded_excerpt(last_token)));
+    message_ = fmt::format("options: not valid JSON at byte {} (near \"{}\")", position, bounded_excerpt(last_token));
+    return false;
+  }
+
+  /// The refusal (throws), if the pass stopped.
+  [[noreturn]] void refuse() const {
+    if (!parameter_.empty()) throw_parameter(parameter_, message_);
+    throw_usage(message_);
+  }
+
+ private:
+  bool value() { return true; }
+  bool open() {
+    if (++depth_ > json_max_depth) {
+      message_ = fmt::format("options: nesting deeper than {} levels (the options are one object of scalars)",
+                             json_max_depth);
+      return false;
+    }
+    return true;
+  }
+  bool close() {
+    --depth_;
+    return true;
+  }
+  bool fail(std::string message) {
+    // A value of a top-level key names it; otherwise the options as a whole.
+    if (depth_ == 1 && !key_.empty()) parameter_ = bounded_excerpt(key_);
+    message_ = parameter_.empty() ? "options: " + message : std::move(message);
+    return false;
+  }
+
+  int depth_ = 0;
+  std::string key_, parameter_, message_;
+  std::set<std::string> keys_;
+};
+
+json parse_object(const std::string& text) {
+  OptionsTextCheck check;
+  if (!json::sax_parse(text, &check)) check.refuse();
+  const json options = json::parse(text);  // checked: bounded, finite, no duplicate
+  if (!options.is_object())
+    throw_usage(fmt::format("options: {}: expected a JSON object", options.is_array() ? "an array" : "a scalar"));
   return options;
 }
 
-double number(const json& options, const std::string& key) {
-  const json& value = options.at(key);
-  if (!value.is_number()) throw_parameter(key, fmt::format("{}: expected a number", value.dump()));
-  return value.get<double>();
+/// A value as a message may show it: bounded, whatever its size.
+std::string shown(const json& value) {
+  if (value.is_string()) return "\"" + bounded_excerpt(value.get_ref<const std::string&>()) + "\"";
+  if (value.is_object()) return "an object";
+  if (value.is_array()) return "an array";
+  return bounded_excerpt(value.dump());  // a number, true, false, null
 }
 
-std::string text(const json& options, const std::string& key) {
-  const json& value = options.at(key);
-  if (!value.is_string()) throw_parameter(key, fmt::format("{}: expected a string", value.dump()));
-  return value.get<std::string>();
-}
-
-void require(bool ok, const std::string& key, double value, const char* expected) {
-  if (!ok) throw_parameter(key, fmt::format("{}: expected {}", value, expected));
+std::string known_keys() {
+  std::string keys;
+  for (const ModelOption& o : model_options()) keys += (keys.empty() ? "" : ", ") + std::string(o.key);
+  return keys;
 }
 
 }  // namespace
@@ -56,69 +119,22 @@ void require(bool ok, const std::string& key, double value, const char* expected
 DutyCycleRequest rt_request(const char* soil, const char* tractor, const char* bench,
                             const char* options_json) {
   // LabVIEW passes an unwired string as "", never NULL: both mean the default.
-  const auto given = [](const char* text) { return text && *text ? text : nullptr; };
-  soil = given(soil);
-  tractor = given(tractor);
-  bench = given(bench);
-  options_json = given(options_json);
-  DutyCycleRequest r;
-  r.stream = true;
-  if (tractor) r.tractor = tractor;
-  if (bench) r.bench = bench;
-  const json options = options_json ? parse_object(options_json) : json::object();
-  ContactCaseOptions& c = r.contact_options;
+  const auto given = [](const char* text) { return std::string(text ? text : ""); };
+  const std::string text = given(options_json);
+  const json options = text.empty() ? json::object() : parse_object(text);
+  ModelOptionValues values;
   for (const auto& [key, value] : options.items()) {
-    if (key == "model") {
-      const std::string model = text(options, key);
-      if (model != "paper" && model != "extended" && model != "transient")
-        throw_parameter(key, fmt::format("\"{}\": expected \"paper\", \"extended\" or \"transient\"", model));
-      c.preset =
-          model == "paper" ? ModelPreset::paper : ModelPreset::extended;  // transient: extended's contact
-      if (model == "transient") r.transient = TransientRequest{};
-    } else if (key == "wheel") {
-      const std::string wheel = text(options, key);
-      if (wheel != "rolling" && wheel != "locked")
-        throw_parameter(key, fmt::format("\"{}\": expected \"rolling\" or \"locked\"", wheel));
-      c.wheel = wheel == "locked" ? WheelFreedom::locked : WheelFreedom::rolling;
-    } else if (key == "wheel_load_N") {
-      c.wheel_load_N = number(options, key);
-      require(*c.wheel_load_N > 0, key, *c.wheel_load_N, "a positive load in N");
-    } else if (key == "wheel_load_fraction") {
-      c.wheel_load_fraction = number(options, key);
-      require(*c.wheel_load_fraction > 0 && *c.wheel_load_fraction <= 1, key, *c.wheel_load_fraction,
-              "a fraction in (0, 1]");
-    } else if (key == "sinkage_m") {
-      c.sinkage_m = number(options, key);
-      require(*c.sinkage_m > 0, key, *c.sinkage_m, "a positive sinkage in m");
-    } else if (key == "omega_eps_deg_per_s") {
-      r.omega_eps_deg_per_s = number(options, key);
-      require(r.omega_eps_deg_per_s > 0, key, r.omega_eps_deg_per_s, "a positive rate in deg/s");
-    } else if (key == "sample_rate_hz") {
-      r.sample_rate_hz = number(options, key);
-      require(r.sample_rate_hz > 0 && r.sample_rate_hz <= 1e6, key, r.sample_rate_hz,
-              "a rate in (0, 1e6] Hz");
-    } else if (key == "contact") {
-      const std::string path = text(options, key);
-      r.contact = ContactDocumentText{read_file_bytes(path), path};
+    const ModelOption* o = find_model_option(key);
+    if (!o) throw_parameter(bounded_excerpt(key), fmt::format("unknown option (known: {})", known_keys()));
+    if (o->type == OptionType::number) {
+      if (!value.is_number()) throw_parameter(key, fmt::format("{}: expected a number", shown(value)));
+      *values.number(key) = value.get<double>();
     } else {
-      throw_parameter(key,
-                      "unknown option (known: model, wheel, wheel_load_N, wheel_load_fraction, sinkage_m, "
-                      "omega_eps_deg_per_s, sample_rate_hz, contact)");
+      if (!value.is_string()) throw_parameter(key, fmt::format("{}: expected a string", shown(value)));
+      *values.text(key) = value.get<std::string>();
     }
   }
-  if (c.wheel_load_N && c.wheel_load_fraction)
-    throw_parameter("wheel_load_fraction", "give either wheel_load_N or wheel_load_fraction, not both");
-  if (r.contact) {
-    if (soil) throw_parameter("contact", "the contact is given: the soil must be null (it made the contact)");
-    if (c.preset != ModelPreset::paper || r.transient || c.wheel || c.wheel_load_N || c.wheel_load_fraction ||
-        c.sinkage_m)
-      throw_parameter("contact",
-                      "model, wheel, wheel_load_N, wheel_load_fraction and sinkage_m define the contact; "
-                      "with a contact document they were already applied by soil-sinkage");
-  } else {
-    r.soil = soil ? soil : "fertile-loam";
-  }
-  return r;
+  return stream_request(values, given(soil), given(tractor), given(bench), OptionDoor::options_json);
 }
 
 }  // namespace dutycycle

@@ -2,6 +2,7 @@
 // One place maps failures to exit codes (BSD sysexits, as the README lists them).
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace dutycycle {
@@ -44,6 +45,11 @@ class ParameterError : public Error {
 /// "where: " in front of a message, or nothing when `where` is empty (the context a caller names,
 /// e.g. the input line a filter row came from).
 inline std::string message_prefix(const std::string& where) { return where.empty() ? "" : where + ": "; }
+
+/// Input quoted in a message, bounded: at most `max_bytes` of it (then "..."), every byte that is
+/// not printable ASCII (a NUL included) shown as \xNN. A message never carries an unbounded
+/// value, and a NUL never cuts one short (a C caller reads it as a C string).
+std::string bounded_excerpt(std::string_view text, std::size_t max_bytes = 60);
 
 [[noreturn]] void throw_usage(const std::string& message);
 [[noreturn]] void throw_data(const std::string& message);

@@ -5,6 +5,11 @@
 
 namespace dutycycle {
 
+/// The deepest nesting any document may have (catalogs are a few levels deep, the C library's
+/// options one): bounded while parsing, before any recursive walk (validation, printing,
+/// destruction) could come near a small thread's stack limit on hostile input.
+inline constexpr int json_max_depth = 64;
+
 /// A JSON document as read from disk, with what provenance needs.
 struct JsonDocument {
   std::string source;  ///< the path as given, used in every message

@@ -9,15 +9,12 @@
 namespace dutycycle {
 
 /// `soil`, `tractor`, `bench`: catalog files or ids, null or "" for the defaults (fertile-loam,
-/// t4-75-4rm, paper-platform). `options_json`: null, "" or a JSON object with the keys
-///   "model": "paper" | "extended" | "transient" (model.md §10: the step drives at its speed),
-///   "wheel": "rolling" | "locked" (extended and transient),
-///   "wheel_load_N", "wheel_load_fraction", "sinkage_m", "omega_eps_deg_per_s": numbers,
-///   "sample_rate_hz": the DAQ's nominal scan rate (accepted as dutycycle-gen --stream accepts
-///     --sample-rate-hz; the step takes its rates from the samples' times),
-///   "contact": a soil-sinkage result file to use instead of solving the contact from `soil`.
-/// Throws ParameterError naming the key (unknown keys included) or Error(usage) for text that
-/// is not a JSON object.
+/// t4-75-4rm, paper-platform). `options_json`: null, "" or a JSON object whose keys are the
+/// options of the table (usecases/model_options.hpp), with its ranges: the same options the
+/// tools take on their command line. The text is checked before it is parsed: nesting at most
+/// json_max_depth, every number within a double's range. Throws ParameterError naming the key
+/// (unknown keys included) or Error(usage) for text that is not one JSON object; a message
+/// never quotes more than a bounded excerpt of the input, with its control bytes escaped.
 DutyCycleRequest rt_request(const char* soil, const char* tractor, const char* bench,
                             const char* options_json);
 
