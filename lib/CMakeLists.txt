@@ -69,6 +69,7 @@ add_library(dutycycle STATIC
   src/chain/load_generator.cpp
   src/chain/maneuver.cpp
   src/chain/maneuver_log.cpp
+  src/chain/sample_check.cpp
   src/chain/transient_duty_cycle.cpp
   src/tables/lookup_table.cpp
   src/tables/table_formats.cpp

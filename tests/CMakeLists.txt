@@ -151,8 +151,8 @@ foreach(case protocol load bad_input watchdog replay)
                    ${rt_python_args})
 endforeach()
 # The server's peers, queue and stop (issue 23): concurrent clients, a stall, the sequence wrap,
-# every stop signal, the allow list.
-foreach(case peers stall wrap signals allow)
+# every stop signal, one check of a sample at every door, the allow list.
+foreach(case peers stall wrap signals refusal allow)
   add_test(NAME rt.server_${case}
            COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/rt/test_cosim_peers.py" --case ${case}
                    ${rt_python_args})

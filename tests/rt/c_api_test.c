@@ -4,6 +4,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "dutycycle_rt.h"
@@ -32,6 +33,34 @@ static void* failing_create_in_a_thread(void* message_out) {
   return NULL;
 }
 
+/* {"model": [[[...]]]} with `levels` brackets: a hostile option value. */
+static char* nested_options(int levels) {
+  char* text = malloc((size_t)levels * 2 + 16);
+  int n = 0, i;
+  n += sprintf(text, "{\"model\": ");
+  for (i = 0; i < levels; ++i) text[n++] = '[';
+  for (i = 0; i < levels; ++i) text[n++] = ']';
+  text[n++] = '}';
+  text[n] = 0;
+  return text;
+}
+
+struct nested_case {
+  int levels, code;
+  char message[256];
+};
+
+static void* create_nested(void* arg) {
+  struct nested_case* c = (struct nested_case*)arg;
+  dc_rt* h = NULL;
+  char* text = nested_options(c->levels);
+  c->code = dc_rt_create(SOIL, TRACTOR, BENCH, text, &h);
+  strncpy(c->message, dc_rt_last_error(NULL), sizeof c->message - 1);
+  free(text);
+  dc_rt_destroy(h);
+  return NULL;
+}
+
 int main(void) {
   dc_rt* h = NULL;
   double force = -1, p_A = -1, p_B = -1;
@@ -55,6 +84,34 @@ int main(void) {
   code = dc_rt_create(SOIL, TRACTOR, BENCH, "{\"model\":\"paper\",\"wheel\":\"locked\"}", &h);
   check(code == DC_RT_E_USAGE && strstr(dc_rt_last_error(NULL), "wheel") != NULL,
         "a wheel freedom with the paper preset: DC_RT_E_USAGE naming wheel");
+  {
+    /* Nesting is bounded before anything recurses: 10^5 levels on the main thread, 5 000 on a
+     * 256 KB stack (a LabVIEW RT thread's), where formatting the value in a message overflowed
+     * the stack before. */
+    struct nested_case deep = {100000, 0, ""}, small_stack = {5000, 0, ""};
+    pthread_attr_t attr;
+    create_nested(&deep);
+    check(deep.code == DC_RT_E_USAGE && strstr(deep.message, "nesting deeper than 64 levels") != NULL,
+          "options nested 10^5 levels deep: DC_RT_E_USAGE, the nesting named");
+    pthread_attr_init(&attr);
+    pthread_attr_setstacksize(&attr, 256 * 1024);
+    check(pthread_create(&thread, &attr, create_nested, &small_stack) == 0 && pthread_join(thread, NULL) == 0,
+          "  5 000 levels on a thread with a 256 KB stack: no crash");
+    check(small_stack.code == DC_RT_E_USAGE && strstr(small_stack.message, "nesting deeper") != NULL,
+          "  and DC_RT_E_USAGE there too");
+    pthread_attr_destroy(&attr);
+  }
+  code = dc_rt_create(SOIL, TRACTOR, BENCH, "{\"wheel_load_N\": 1e400}", &h);
+  check(code == DC_RT_E_USAGE && strcmp(dc_rt_last_error(NULL), "wheel_load_N: 1e400: beyond the largest double "
+                                                               "(1.8e308)") == 0,
+        "a number beyond a double: DC_RT_E_USAGE with our message naming the key");
+  code = dc_rt_create(SOIL, TRACTOR, BENCH, "{\"sinkage_m\": 1e-400}", &h);
+  check(code == DC_RT_E_USAGE && strstr(dc_rt_last_error(NULL), "below the smallest double") != NULL,
+        "1e-400: below the smallest double, not zero");
+  code = dc_rt_create(SOIL, TRACTOR, BENCH, "{\"model\": \"pa\\u0000per\"}", &h);
+  check(code == DC_RT_E_USAGE && strstr(dc_rt_last_error(NULL), "pa\\x00per") != NULL &&
+            strstr(dc_rt_last_error(NULL), "expected") != NULL,
+        "a NUL in a value: shown escaped, the message whole");
   code = dc_rt_create(SOIL, TRACTOR, DATA "/soils/asphalt.json", NULL, &h);
   check(code == DC_RT_E_DATA, "a soil given as the bench: DC_RT_E_DATA");
   check(dc_rt_create(SOIL, TRACTOR, BENCH, NULL, NULL) == DC_RT_E_ARGUMENT, "out == NULL: DC_RT_E_ARGUMENT");
@@ -112,6 +169,13 @@ int main(void) {
   code = dc_rt_step(h, t + 1e-3, 0.2, DC_RT_INPUT_ROD_POSITION_M, 0.0, &force, &p_A, &p_B, &status);
   check(code == DC_RT_OK && (status & DC_RT_STATUS_INPUT_ERROR),
         "a rod position beyond the stops: input error");
+  check(strstr(dc_rt_last_error(h), "u_m = 0.2") != NULL && strstr(dc_rt_last_error(h), "expected within [") != NULL,
+        "  and dc_rt_last_error(h) names the field, the value and the range");
+  code = dc_rt_step(h, t + 1e-3, 99999.0, DC_RT_INPUT_WHEEL_ANGLE_DEG, 0.0, &force, &p_A, &p_B, &status);
+  check(code == DC_RT_OK && status == (DC_RT_STATUS_INPUT_ERROR | DC_RT_STATUS_NOT_INTEGRATED) && p_A == 0.0,
+        "a wheel angle of 99999 deg (beyond the locks plus one lock-to-lock travel): input error");
+  check(strstr(dc_rt_last_error(h), "wheel_angle_deg = 99999: expected within [-") != NULL,
+        "  named with its range");
   code = dc_rt_step(h, t + 1e-3, 0.0, 2, 0.0, &force, &p_A, &p_B, &status);
   check(code == DC_RT_E_ARGUMENT && force == 0.0 && (status & DC_RT_STATUS_INPUT_ERROR),
         "input_kind 2: DC_RT_E_ARGUMENT, the fail-safe outputs");

@@ -11,6 +11,8 @@ each bounded in count and time:
   wrap     sequence numbers across 0xFFFFFFFF (RFC 1982): integrated, not stale
   signals  SIGHUP, SIGQUIT, SIGUSR1, SIGINT, SIGTERM: exit 0, the statistics, no temporary,
            and a silence before the stop is no watchdog trip
+  refusal  one check of a sample: the same samples are accepted or refused alike by the
+           library's step, the server and dutycycle-gen --stream, with the same range named
   allow    --listen beyond loopback without --allow is refused at start (exit 64); bad
            --allow, --max-peers, --peer-idle-s, --max-queue-ms values likewise
 
@@ -205,16 +207,18 @@ def case_stall(o, check):
         by_sequence = {r["sequence"]: r for r in decoded}
         check("every request answered once", len(decoded) == n and len(by_sequence) == n, len(decoded))
         # A request sent more than max_queue_ms before the server continued waited at least
-        # that long in its queue (sent at least 5 ms before that, a margin for the signal's delivery).
+        # that long in its queue. Margin 25 ms: with three tests on two cores, the kernel's
+        # receive stamp was seen up to 11 ms after this client's clock read before its send.
         continued = sent_at[cont_at]
-        old = [i + 1 for i in range(n) if sent_at[i] < continued - (max_queue_ms + 5) * 1e-3]
+        old = [i + 1 for i in range(n) if sent_at[i] < continued - (max_queue_ms + 25) * 1e-3]
         stalled = [s for s in old if s > stop_at]
-        check("%d requests waited longer than --max-queue-ms in the stall" % len(stalled), len(stalled) > 250)
+        check("%d requests waited longer than --max-queue-ms in the stall" % len(stalled), len(stalled) > 200)
         check("  each of them flagged 0x80 (late) and 0x1, with 0 bar on both valves and 0 N",
               all(by_sequence[s]["status"] & (LATE | cs.NOT_INTEGRATED) == LATE | cs.NOT_INTEGRATED
                   and by_sequence[s]["p_A"] == 0.0 and by_sequence[s]["p_B"] == 0.0 and by_sequence[s]["force"] == 0.0
                   for s in stalled if s in by_sequence),
-              [by_sequence[s] for s in stalled if s in by_sequence and not by_sequence[s]["status"] & LATE][:2])
+              [(by_sequence[s], "sent %.1f ms before SIGCONT" % (1e3 * (continued - sent_at[s - 1])))
+               for s in stalled if s in by_sequence and not by_sequence[s]["status"] & LATE][:2])
         check("  no set-point above 0 bar for any request of the backlog but the newest one",
               sum(1 for s in range(stop_at + 1, cont_at + 1)
                   if by_sequence[s]["p_A"] > 0 or by_sequence[s]["p_B"] > 0) <= 1)
@@ -280,6 +284,36 @@ def case_signals(o, check):
                   (doc.get("stopped_by"), doc.get("watchdog_trips")))
 
 
+def case_refusal(o, check):
+    lib = cs.Library(o.library)
+    soil, tractor, bench = catalog_paths(o.source_dir)
+    code, h, _ = lib.create(soil, tractor, bench)
+    server = cs.Server(o.bin_dir, catalogs(o.source_dir) + ["--watchdog-ms", "10000"])
+    lock = 679.573615  # the paper platform's lock (dutycycle-gen lock-to-lock's first row)
+    for k, (angle, v, accepted) in enumerate([(0.0, 0.0, True), (2.99 * lock, 0.0, True), (-2.99 * lock, 0.0, True),
+                                              (3.01 * lock, 0.0, False), (99999.0, 0.0, False), (-3.01 * lock, 0.0, False),
+                                              (0.0, 20.5, False)]):
+        # (A speed within the range with a static preset still differs: the step ignores it,
+        # --stream refuses it, since the preset stands the tractor still.)
+        t = 0.001 * (k + 1)
+        _, force, p_A, p_B, status = lib.step(h, t, angle, 0, v)
+        message = lib.last_error(h)
+        r = server.ask(cs.request(k + 1, t, angle, v))
+        stream = subprocess.run([os.path.join(o.bin_dir, "dutycycle-gen"), "--stream"] + catalogs(o.source_dir),
+                                input="t_s,wheel_angle_deg,v_m_per_s\n0,0,0\n%r,%r,%r\n" % (t, angle, v),
+                                capture_output=True, text=True, env=cs.child_env(), timeout=30)
+        refused = [status & cs.INPUT_ERROR != 0, r["status"] & cs.INPUT_ERROR != 0, stream.returncode != 0]
+        check("wheel %.1f deg at %.1f m/s: %s by the library, the server and --stream alike"
+              % (angle, v, "accepted" if accepted else "refused"), refused == [not accepted] * 3,
+              (refused, stream.stderr))
+        if not accepted and "wheel_angle_deg" in message:
+            reason = message.split(": ", 1)[1]
+            check("  the library's message (%s) is --stream's, after the line" % reason,
+                  stream.returncode == 65 and stream.stderr.strip().endswith(reason), stream.stderr)
+    lib.lib.dc_rt_destroy(h)
+    server.stop()
+
+
 def case_allow(o, check):
     def run(args):
         return subprocess.run([os.path.join(o.bin_dir, "dutycycle-rt")] + catalogs(o.source_dir) + args,
@@ -306,7 +340,7 @@ def case_allow(o, check):
 
 def main():
     o = cs.parse_args(__doc__.split("\n\n")[0], lambda p: p.add_argument(
-        "--case", required=True, choices=["peers", "stall", "wrap", "signals", "allow"]))
+        "--case", required=True, choices=["peers", "stall", "wrap", "signals", "refusal", "allow"]))
     check = cs.Checks()
     globals()["case_" + o.case](o, check)
     return check.finish()

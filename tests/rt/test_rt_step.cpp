@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -266,11 +267,15 @@ TEST_CASE("rt step: a stale sample holds the outputs and is not integrated", "[r
 
 TEST_CASE("rt step: bad input gives the fail-safe outputs and leaves the state alone", "[rt]") {
   RtStep step(request()), clean(request());
+  // The paper platform's locks are symmetric: the accepted wheel angles reach one lock-to-lock
+  // travel (2 locks) beyond each, 3 locks from the centre (chain/sample_check.hpp).
+  const double lock = lock_deg(step);
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
   const std::vector<RtInput> bad = {
       {nan, 0.0, RtInputKind::wheel_angle_deg, 0.0},     {0.5, nan, RtInputKind::wheel_angle_deg, 0.0},
       {0.5, 0.0, RtInputKind::wheel_angle_deg, inf},     {0.5, -inf, RtInputKind::wheel_angle_deg, 0.0},
-      {0.5, 36000.5, RtInputKind::wheel_angle_deg, 0.0}, {0.5, 0.0, RtInputKind::wheel_angle_deg, 50.5},
+      {0.5, 3.01 * lock, RtInputKind::wheel_angle_deg, 0.0}, {0.5, 0.0, RtInputKind::wheel_angle_deg, 20.5},
+      {0.5, -3.01 * lock, RtInputKind::wheel_angle_deg, 0.0}, {0.5, 0.0, RtInputKind::wheel_angle_deg, -20.5},
       {1.1e10, 0.0, RtInputKind::wheel_angle_deg, 0.0},  {0.5, 1e300, RtInputKind::rod_position_m, 0.0},
       {0.5, nan, RtInputKind::rod_position_m, 0.0}};
   const std::vector<RtInput> in = sweep(lock_deg(step));
@@ -283,9 +288,18 @@ TEST_CASE("rt step: bad input gives the fail-safe outputs and leaves the state a
     CHECK(out.p_A_bar == 0.0);
     CHECK(out.p_B_bar == 0.0);
   }
-  // In range: 36000 deg is clamped at the lock, 50 m/s accepted (and unused by the preset).
+  // In range: 2.99 locks is clamped at the lock, 20 m/s (the manoeuvres' limit) accepted (and
+  // unused by the preset).
   RtStep edge(request());
-  CHECK(edge.step({0.0, 36000.0, RtInputKind::wheel_angle_deg, 50.0}).status == rt_status::end_stop_clamp);
+  CHECK(edge.step({0.0, 2.99 * lock, RtInputKind::wheel_angle_deg, 20.0}).status == rt_status::end_stop_clamp);
+  const RtOutput other_stop = edge.step({0.001, -2.99 * lock, RtInputKind::wheel_angle_deg, -20.0});
+  CHECK((other_stop.status & (rt_status::end_stop_clamp | rt_status::input_error)) == rt_status::end_stop_clamp);
+  // The refusal names the field, its value and the range.
+  CHECK(edge.step({0.002, 3.01 * lock, RtInputKind::wheel_angle_deg, 0.0}).status ==
+        (rt_status::input_error | rt_status::not_integrated));
+  CHECK(edge.refusal().field == std::string("wheel_angle_deg"));
+  CHECK_THAT(edge.refusal().max, WithinRel(3.0 * lock, 1e-12));
+  CHECK_THAT(edge.refusal().min, WithinRel(-3.0 * lock, 1e-12));
 }
 
 TEST_CASE("rt step: reset starts at rest; the speed passes through; runs are bit-identical", "[rt]") {

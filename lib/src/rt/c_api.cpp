@@ -101,6 +101,13 @@ int dc_rt_step(dc_rt* h, double t_s, double input, int32_t input_kind, double v_
   }
   try {
     const RtOutput o = h->step.step({t_s, input, static_cast<RtInputKind>(input_kind), v_m_per_s});
+    if (o.status & rt_status::input_error) {
+      // Why, for the caller (a LabVIEW programmer sees only 0x41 otherwise): fixed buffer,
+      // snprintf only, so the step still allocates nothing.
+      char why[384];
+      std::snprintf(h->error, sizeof h->error, "dc_rt_step: %s",
+                    format_verdict(h->step.refusal(), why, sizeof why));
+    }
     *force_N = o.force_N;
     *p_A_bar = o.p_A_bar;
     *p_B_bar = o.p_B_bar;

@@ -14,8 +14,6 @@ DutyCycleRequest stream_request(DutyCycleRequest request) {
   return request;
 }
 
-bool within(double value, double limit) { return std::isfinite(value) && std::abs(value) <= limit; }
-
 std::uint32_t status_of(const DutyCycleSample& s) {
   std::uint32_t status = 0;
   if (s.clamped) status |= rt_status::end_stop_clamp;
@@ -34,7 +32,9 @@ RtOutput rt_fail_safe_output(std::uint32_t status) {
 }
 
 RtStep::RtStep(const DutyCycleRequest& request)
-    : run_(std::make_unique<DutyCycleRun>(stream_request(request))), stream_(run_->chain()) {
+    : run_(std::make_unique<DutyCycleRun>(stream_request(request))),
+      stream_(run_->chain()),
+      limits_(run_->chain()) {
   if (run_->transient_wheels()) transient_.emplace(run_->chain(), *run_->transient_wheels());
 }
 
@@ -45,17 +45,19 @@ void RtStep::reset() {
   last_integrated_ = false;
 }
 
-bool RtStep::accepts(const RtInput& in) const {
-  return within(in.t_s, RtInputLimits::time_s) && within(in.v_m_per_s, RtInputLimits::speed_m_per_s) &&
-         (in.kind == RtInputKind::rod_position_m ? run_->chain().axle().end_stops().reach(in.value)
-                                                 : within(in.value, RtInputLimits::wheel_angle_deg));
+SampleVerdict RtStep::check(const RtInput& in) const {
+  return check_sample(limits_, in.t_s, in.value,
+                      in.kind == RtInputKind::rod_position_m ? SampleInput::rod_position_m
+                                                             : SampleInput::wheel_angle_deg,
+                      in.v_m_per_s);
 }
 
 RtOutput RtStep::step(const RtInput& in) {
   const DutyCycleChain& chain = run_->chain();
   const bool rod_input = in.kind == RtInputKind::rod_position_m;
   // model.md §12: a value that is not a number, or out of range, is never integrated.
-  if (!accepts(in)) return rt_fail_safe_output(rt_status::input_error | rt_status::not_integrated);
+  refusal_ = check(in);
+  if (!refusal_.ok()) return rt_fail_safe_output(rt_status::input_error | rt_status::not_integrated);
   if (!(transient_ ? transient_->follows(in.t_s) : stream_.follows(in.t_s))) {
     // stale, duplicate or out of order: the last outputs hold
     RtOutput held = last_;
@@ -64,8 +66,10 @@ RtOutput RtStep::step(const RtInput& in) {
   }
   // The speed: the static presets (paper, extended) do not depend on it (model.md §12); the
   // transient preset (model.md §10) drives at in.v_m_per_s, except a locked wheel, which cannot.
-  if (transient_ && in.v_m_per_s != 0.0 && run_->transient_wheels()->right.wheel == WheelFreedom::locked)
+  if (transient_ && in.v_m_per_s != 0.0 && run_->transient_wheels()->right.wheel == WheelFreedom::locked) {
+    refusal_ = {"v_m_per_s", in.v_m_per_s, 0.0, 0.0, "m/s", "a locked wheel cannot drive: it only steers standing"};
     return rt_fail_safe_output(rt_status::input_error | rt_status::not_integrated);
+  }
   DutyCycleSample s;
   double u = 0.0;
   if (rod_input) {
@@ -88,6 +92,9 @@ RtOutput RtStep::step(const RtInput& in) {
               : transient_->step(in.t_s, units::deg_to_rad(in.value), in.v_m_per_s).sample;
     } catch (const Error&) {
       reset();
+      refusal_ = {"v_m_per_s", in.v_m_per_s, std::nan(""), std::nan(""), "m/s",
+                  "since the last sample the soil would move beyond the transient step's sub-step bound; "
+                  "the wheels restart at rest"};
       return rt_fail_safe_output(rt_status::input_error | rt_status::not_integrated);
     }
   } else if (rod_input) {

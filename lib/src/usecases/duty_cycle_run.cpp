@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "dutycycle/chain/duty_cycle_stream.hpp"
+#include "dutycycle/chain/sample_check.hpp"
 #include "dutycycle/chain/maneuver_log.hpp"
 #include "dutycycle/core/error.hpp"
 #include "dutycycle/core/units.hpp"
@@ -197,12 +198,25 @@ void DutyCycleRun::write_rows(Maneuver& maneuver, TextSink& out) const {
   }
 }
 
+namespace {
+/// A stream's sample is checked as the C library's step checks it (chain/sample_check.hpp): the
+/// same input is refused at every door; here with the line it came from (Error data).
+void check_stream_sample(const SampleLimits& limits, double t_s, double wheel_angle_deg, double v_m_per_s,
+                         const std::string& where) {
+  const SampleVerdict verdict = check_sample(limits, t_s, wheel_angle_deg, SampleInput::wheel_angle_deg, v_m_per_s);
+  if (verdict.ok()) return;
+  char text[384];
+  throw_data(where + ": " + format_verdict(verdict, text, sizeof text));
+}
+}  // namespace
+
 void DutyCycleRun::write_stream(std::istream& in, const std::string& source, TextSink& out) const {
   ManeuverLogReader log(in, source);
   // Each row goes out before the reader waits for the next sample, so a co-simulation that
   // waits for each answer gets it at once; samples already buffered are answered in one write.
   log.on_wait([&out] { out.flush(); });
   ManeuverLogRow row;
+  const SampleLimits limits(chain_);
   if (transient_) {
     // The speed: the stream's v_m_per_s column, or the request's constant (not both).
     const std::optional<double>& speed = request_.maneuver.speed_m_per_s;
@@ -214,6 +228,7 @@ void DutyCycleRun::write_stream(std::istream& in, const std::string& source, Tex
     TransientDutyCycle transient(chain_, *transient_);
     while (log.next(row)) {
       const double V = log.has_speed() ? row.v_m_per_s : speed.value_or(0.0);
+      check_stream_sample(limits, row.t_s, row.wheel_angle_deg, V, log.where());
       check_speed(V, [&] { return log.where(); });
       out.write(
           transient_duty_cycle_csv_row(transient.step(row.t_s, units::deg_to_rad(row.wheel_angle_deg), V)));
@@ -223,6 +238,7 @@ void DutyCycleRun::write_stream(std::istream& in, const std::string& source, Tex
   }
   DutyCycleStream stream(chain_);
   while (log.next(row)) {
+    check_stream_sample(limits, row.t_s, row.wheel_angle_deg, row.v_m_per_s, log.where());
     check_speed(row.v_m_per_s, [&] { return log.where(); });
     out.write(duty_cycle_csv_row(stream.step(row.t_s, units::deg_to_rad(row.wheel_angle_deg))));
   }

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "dutycycle/chain/duty_cycle_stream.hpp"
+#include "dutycycle/chain/sample_check.hpp"
 #include "dutycycle/chain/transient_duty_cycle.hpp"
 #include "dutycycle/usecases/duty_cycle_run.hpp"
 
@@ -37,15 +38,9 @@ struct RtOutput {
   std::uint32_t status = 0;  ///< rt_status bits
 };
 
-/// The ranges beyond which an input is an input error (model.md §12).
+/// The step's own limit; the ranges of a sample are chain/sample_check.hpp's, shared with the
+/// server and dutycycle-gen --stream.
 struct RtInputLimits {
-  /// 100 steering-wheel turns: no steering wheel gets there, so a sensor fault or a unit error.
-  /// Between the lock and this the rod rests on the stop (end_stop_clamp), as in dutycycle-gen.
-  static constexpr double wheel_angle_deg = 36000.0;
-  /// 50 m/s (180 km/h): far beyond any tractor.
-  static constexpr double speed_m_per_s = 50.0;
-  /// |t_s| up to 1e10 s holds a LabVIEW time stamp in seconds since 1904 (3.9e9 s in 2025).
-  static constexpr double time_s = 1e10;
   /// The transient preset (model.md §10): a sample more than this after the last integrated one
   /// restarts both wheels at rest (100 samples at 1 kHz; the server's watchdog trips at 50 ms).
   static constexpr double transient_gap_s = 0.1;
@@ -59,14 +54,18 @@ class RtStep {
   RtStep(const RtStep&) = delete;
   RtStep& operator=(const RtStep&) = delete;
 
-  /// Whether the input is numbers within the ranges of model.md §12 (else: an input error).
-  bool accepts(const RtInput& input) const;
+  /// Whether the input is numbers within the ranges of model.md §12 (else: an input error):
+  /// check_sample's verdict on it.
+  SampleVerdict check(const RtInput& input) const;
+  bool accepts(const RtInput& input) const { return check(input).ok(); }
   /// Advances by one sample. The rod's rate is the backward difference to the last integrated
   /// sample (0 for the first after construction or reset), as in dutycycle-gen --stream.
   RtOutput step(const RtInput& input);
   /// Forgets the previous sample: the next one starts at rest (u̇ = 0, both set-points 0).
   void reset();
 
+  /// Why the last step() flagged an input error (ok() if it did not).
+  const SampleVerdict& refusal() const { return refusal_; }
   /// The outputs of the last integrated sample (all 0 before the first).
   const RtOutput& last() const { return last_; }
   const DutyCycleRun& run() const { return *run_; }
@@ -75,6 +74,8 @@ class RtStep {
   std::unique_ptr<DutyCycleRun> run_;
   DutyCycleStream stream_;
   std::optional<TransientDutyCycle> transient_;  ///< the transient preset's chain (model.md §10)
+  SampleLimits limits_;
+  SampleVerdict refusal_;
   RtOutput last_;
   bool last_integrated_ = false;
   double last_t_s_ = 0.0;
