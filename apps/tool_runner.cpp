@@ -11,20 +11,7 @@ namespace {
 
 /// Messages quote input (a CSV header, a bad field): bytes that are not printable ASCII are
 /// shown as \xNN, so that one message stays one line of text whatever the input held.
-std::string printable(const std::string& message) {
-  std::string out;
-  for (const unsigned char c : message) {
-    if (c >= 0x20 && c < 0x7f) {
-      out += static_cast<char>(c);
-    } else {
-      static constexpr char hex[] = "0123456789abcdef";
-      out += "\\x";
-      out += hex[c >> 4];
-      out += hex[c & 0x0f];
-    }
-  }
-  return out;
-}
+std::string printable(const std::string& message) { return bounded_excerpt(message, message.size()); }
 
 /// The option a tool takes a library parameter from: `sample_rate_hz` is --sample-rate-hz, and
 /// the few whose option drops the unit are listed.

@@ -147,7 +147,9 @@ DutyCycleRequest request_of(Options& o, std::istream& in) {
   r.contact_options = contact_case_options(o.contact_options);
   r.maneuver.speed_m_per_s = o.speed_m_per_s;
   if (o.contact_options.model == "transient")
-    r.transient = TransientRequest{o.transient_grid.empty() ? TransientGrid{} : transient_grid_of(o.transient_grid, OptionDoor::command_line)};
+    r.transient = TransientRequest{o.transient_grid.empty()
+                                       ? TransientGrid{}
+                                       : transient_grid_of(o.transient_grid, OptionDoor::command_line)};
   r.maneuver.from_right = o.from_lock == "right";
   r.log_name = o.input == "-" ? "<stdin>" : o.input;
   if (o.contact == "-")

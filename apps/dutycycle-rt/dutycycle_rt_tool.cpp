@@ -5,8 +5,8 @@
 
 #include <atomic>
 #include <charconv>
-#include <cstdint>
 #include <csignal>
+#include <cstdint>
 #include <memory>
 #include <ostream>
 
@@ -107,7 +107,8 @@ std::uint64_t count_option(const char* flag, const std::string& text, std::uint6
 DutyCycleRequest request_of(Options& o) {
   if (!o.max_datagrams.empty())
     o.server.max_datagrams = count_option("--max-datagrams", o.max_datagrams, UINT64_MAX);
-  if (!o.max_peers.empty()) o.server.max_peers = count_option("--max-peers", o.max_peers, CosimServerLimits::max_peers);
+  if (!o.max_peers.empty())
+    o.server.max_peers = count_option("--max-peers", o.max_peers, CosimServerLimits::max_peers);
   return stream_request(o.model, o.soil, o.tractor, o.bench, OptionDoor::command_line);
 }
 

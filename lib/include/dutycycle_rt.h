@@ -54,33 +54,59 @@ extern "C" {
 #define DC_RT_INPUT_WHEEL_ANGLE_DEG 0 /* the steering-wheel angle, deg, > 0 clockwise (toward +u) */
 #define DC_RT_INPUT_ROD_POSITION_M 1  /* the steering cylinder's rod position u, m, 0 = centred */
 
-/* Status bits of dc_rt_step (the same in the server's reply datagram). */
-#define DC_RT_STATUS_NOT_INTEGRATED                                                                   \
-  0x1u                                    /* stale: t_s not above the last integrated sample's (or an \
-                                             input error); the outputs are the last integrated ones */
-#define DC_RT_STATUS_WATCHDOG 0x2u        /* server only: fail-safe after no input for its watchdog */
-#define DC_RT_STATUS_END_STOP 0x4u        /* the wheel asks for more than the lock: rod on the stop */
-#define DC_RT_STATUS_PASSIVE_LIMITED 0x8u /* the model asks the passive load generator to assist: 0 bar */
-#define DC_RT_STATUS_BENCH_LIMITED 0x10u  /* set-point clamped to the bench's pressure limit */
-#define DC_RT_STATUS_VALVE_B 0x20u        /* valve B active (rod moving toward -u); clear: A, or none */
-#define DC_RT_STATUS_INPUT_ERROR 0x40u    /* NaN, infinity or out of range: every output is 0 (fail-safe) */
+/* Status bits of dc_rt_step (the same in the server's reply datagram):
+ * NOT_INTEGRATED   stale: t_s not above the last integrated sample's (or an input error); the
+ *                  outputs are the last integrated ones
+ * WATCHDOG         server only: the fail-safe after no input for its watchdog period
+ * END_STOP         the wheel asks for more than the lock: the rod rests on the stop
+ * PASSIVE_LIMITED  the model asks the passive load generator to assist: 0 bar
+ * BENCH_LIMITED    the set-point is clamped to the bench's pressure limit
+ * VALVE_B          valve B is active (the rod moves toward -u); clear: A, or none
+ * INPUT_ERROR      NaN, infinity or out of range: every output is 0 (fail-safe)
+ * LATE             server only: the request waited in its queue longer than --max-queue-ms;
+ *                  every output is 0 (fail-safe), not integrated */
+#define DC_RT_STATUS_NOT_INTEGRATED 0x1u
+#define DC_RT_STATUS_WATCHDOG 0x2u
+#define DC_RT_STATUS_END_STOP 0x4u
+#define DC_RT_STATUS_PASSIVE_LIMITED 0x8u
+#define DC_RT_STATUS_BENCH_LIMITED 0x10u
+#define DC_RT_STATUS_VALVE_B 0x20u
+#define DC_RT_STATUS_INPUT_ERROR 0x40u
+#define DC_RT_STATUS_LATE 0x80u
 
 typedef struct dc_rt dc_rt; /* opaque */
 
 /*
- * Builds a handle. soil, tractor, bench: a catalog file path or a shipped catalog's id
- * ("fertile-loam", "t4-75-4rm", "paper-platform"); NULL or "" for those defaults (LabVIEW passes
- * an unwired string as ""). Ids are looked up in
- * $DUTYCYCLE_DATA_DIR, else in <prefix>/share/dutycycle next to the installed library.
- * options_json: NULL, "", or a JSON object with any of
- *   "model": "paper" (default) | "extended" | "transient" (steering while driving: the shear builds
- *   up on a rolling contact, share/doc/model.md section 10; needs the soil)
- *   "wheel": "rolling" (default) | "locked" (extended, transient)
- *   "wheel_load_N": N, or "wheel_load_fraction": share of the front-axle load (default 1.0 paper, 0.5
- * extended) "sinkage_m": a forced static sinkage           "omega_eps_deg_per_s": direction-sign
- * regularisation (0.5) "sample_rate_hz": the DAQ's nominal scan rate (accepted; rates come from t_s)
- *   "contact": a soil-sinkage result file instead of solving the contact (then soil must be NULL)
- * e.g. {"model":"extended","wheel":"rolling","sample_rate_hz":1000}. Unknown keys are errors.
+ * Builds a handle.
+ *
+ * soil, tractor, bench: a catalog file path or a shipped catalog's id ("fertile-loam",
+ * "t4-75-4rm", "paper-platform"); NULL or "" for those defaults (LabVIEW passes an unwired
+ * string as ""). Ids are looked up in $DUTYCYCLE_DATA_DIR, else in <prefix>/share/dutycycle
+ * next to the installed library.
+ *
+ * options_json: NULL, "", or one JSON object of the options below, e.g.
+ * {"model":"extended","wheel":"rolling","sample_rate_hz":1000}. They are the options of the
+ * tools' command line (dutycycle-rt --wheel-load ...), with the same ranges, and the FMU's
+ * parameters; share/doc/cosim.md has the table with each option's flag and meaning. Unknown
+ * keys, a key given twice, nesting deeper than 64 levels and numbers beyond a double's range
+ * are errors (DC_RT_E_USAGE, the message naming the key).
+ *
+ * options table: begin
+ * | key | type | range | default |
+ * |---|---|---|---|
+ * | model | text | paper, extended, transient | paper |
+ * | wheel | text | rolling, locked | rolling |
+ * | wheel_load_N | number | > 0 N | fraction x front-axle load |
+ * | wheel_load_fraction | number | (0, 1] | 1.0 paper, 0.5 extended |
+ * | sinkage_m | number | > 0 m | the load balance |
+ * | tyre | text | rigid, flexible | rigid |
+ * | inflation_bar | number | (0, 10] bar | the tractor catalog's |
+ * | transient_grid | text | NXxNY, NX even in [2, 4096], NY in [1, 4096] | 32x16 |
+ * | omega_eps_deg_per_s | number | > 0 deg/s | 0.5 |
+ * | sample_rate_hz | number | (0, 1e6] Hz | 1000 |
+ * | contact | text | a file | solved from the soil |
+ * options table: end
+ *
  * On success *out is the handle; on failure *out is NULL and dc_rt_last_error(NULL) says why.
  * Not real-time: reads files, solves the contact (microseconds to milliseconds), allocates.
  */
@@ -88,17 +114,25 @@ DC_RT_API int dc_rt_create(const char* soil, const char* tractor, const char* be
                            dc_rt** out);
 
 /*
- * Advances by one sample. t_s: the sample's time in s (must increase; |t_s| <= 1e10).
- * input: per input_kind, the steering-wheel angle in deg (|angle| <= 36000; beyond the lock the
- * rod rests on the stop, DC_RT_STATUS_END_STOP) or the rod position in m (within the end stops).
- * v_m_per_s: the vehicle's speed (|v| <= 50, signed); the paper and extended presets do not use
- * it; the transient preset drives at it (a locked wheel with v != 0 is an input error; a sample
- * more than 0.1 s after the last integrated one restarts both wheels at rest).
+ * Advances by one sample.
+ *
+ * t_s: the sample's time in s; it must increase, |t_s| <= 1e10.
+ * input: per input_kind, the steering-wheel angle in deg or the rod position in m. Beyond a
+ *   lock the rod rests on the end stop (DC_RT_STATUS_END_STOP); a wheel angle more than one
+ *   lock-to-lock travel beyond a lock (a sensor fault or a unit error), or a rod position
+ *   beyond the stops, is an input error.
+ * v_m_per_s: the vehicle's speed, signed, |v| <= 20 (the manoeuvres' limit). The paper and
+ *   extended presets do not use it; the transient preset drives at it (a locked wheel with
+ *   v != 0 is an input error; a sample more than 0.1 s after the last integrated one restarts
+ *   both wheels at rest).
  * Outputs: force_N, the actuator force toward +u (N); p_A_bar, p_B_bar, the set-points of the
- * load generator's valves A and B (bar; the inactive one 0); status, DC_RT_STATUS_* bits.
- * Returns DC_RT_OK whenever the outputs are valid, including the fail-safe outputs of an
- * input error (status DC_RT_STATUS_INPUT_ERROR); DC_RT_E_ARGUMENT for a NULL handle or output
- * pointer or an unknown input_kind (outputs that can be written are set to the fail-safe 0).
+ *   load generator's valves A and B (bar; the inactive one 0); status, DC_RT_STATUS_* bits.
+ *
+ * Returns DC_RT_OK whenever the outputs are valid, including the fail-safe outputs of an input
+ * error (status DC_RT_STATUS_INPUT_ERROR; then dc_rt_last_error(h) names the field, its value
+ * and the accepted range). DC_RT_E_ARGUMENT for a NULL handle or output pointer or an unknown
+ * input_kind (outputs that can be written are set to the fail-safe 0). The same checks apply
+ * to the server's requests and to dutycycle-gen --stream's samples.
  */
 DC_RT_API int dc_rt_step(dc_rt* h, double t_s, double input, int32_t input_kind, double v_m_per_s,
                          double* force_N, double* p_A_bar, double* p_B_bar, uint32_t* status);

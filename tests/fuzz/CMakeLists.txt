@@ -3,7 +3,7 @@
 # fuzz_<target> (made here next to it). Built with -DDUTYCYCLE_FUZZ=ON; tests/fuzz/run_fuzzers.sh
 # seeds them from the shipped files and runs each for a bounded time.
 set(DUTYCYCLE_FUZZ_TARGETS catalog_json soil_sinkage_filter axle_kin_filter maneuver_log stream_samples
-    duty_cycle_table valve_calibration table_check rt_datagram)
+    duty_cycle_table valve_calibration table_check rt_datagram rt_options)
 set(fuzz_sources fuzz_main.cpp)
 foreach(target IN LISTS DUTYCYCLE_FUZZ_TARGETS)
   list(APPEND fuzz_sources fuzz_${target}.cpp)

@@ -50,6 +50,11 @@ for name, fields in {"wheel": (0, 1, 0.001, 120.0, 0.0), "rod": (1, 2, 0.002, -0
     flags, sequence, t, value, v = fields
     open("%s/%s.bin" % (sys.argv[1], name), "wb").write(struct.pack(">IHHIIddd", 0x44435254, 1, flags, sequence, 0, t, value, v))
 PY
+# dc_rt_create's options (the table in share/doc/cosim.md).
+printf '{"model":"extended","wheel":"rolling","sample_rate_hz":1000}' > "$seeds/rt_options/extended.json"
+printf '{"model":"transient","transient_grid":"32x16","tyre":"flexible","inflation_bar":1.6}' \
+  > "$seeds/rt_options/transient.json"
+printf '{"wheel_load_fraction":0.5,"omega_eps_deg_per_s":0.5,"sinkage_m":1e-400}' > "$seeds/rt_options/numbers.json"
 failed=0 passed=0
 # Earlier findings first: each must now run clean (named <target>-<what>.<ext>).
 for input in "$src"/tests/fuzz/regressions/*; do

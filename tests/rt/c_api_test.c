@@ -102,8 +102,9 @@ int main(void) {
     pthread_attr_destroy(&attr);
   }
   code = dc_rt_create(SOIL, TRACTOR, BENCH, "{\"wheel_load_N\": 1e400}", &h);
-  check(code == DC_RT_E_USAGE && strcmp(dc_rt_last_error(NULL), "wheel_load_N: 1e400: beyond the largest double "
-                                                               "(1.8e308)") == 0,
+  check(code == DC_RT_E_USAGE && strcmp(dc_rt_last_error(NULL),
+                                        "wheel_load_N: 1e400: beyond the largest double "
+                                        "(1.8e308)") == 0,
         "a number beyond a double: DC_RT_E_USAGE with our message naming the key");
   code = dc_rt_create(SOIL, TRACTOR, BENCH, "{\"sinkage_m\": 1e-400}", &h);
   check(code == DC_RT_E_USAGE && strstr(dc_rt_last_error(NULL), "below the smallest double") != NULL,
@@ -169,7 +170,8 @@ int main(void) {
   code = dc_rt_step(h, t + 1e-3, 0.2, DC_RT_INPUT_ROD_POSITION_M, 0.0, &force, &p_A, &p_B, &status);
   check(code == DC_RT_OK && (status & DC_RT_STATUS_INPUT_ERROR),
         "a rod position beyond the stops: input error");
-  check(strstr(dc_rt_last_error(h), "u_m = 0.2") != NULL && strstr(dc_rt_last_error(h), "expected within [") != NULL,
+  check(strstr(dc_rt_last_error(h), "u_m = 0.2") != NULL &&
+            strstr(dc_rt_last_error(h), "expected within [") != NULL,
         "  and dc_rt_last_error(h) names the field, the value and the range");
   code = dc_rt_step(h, t + 1e-3, 99999.0, DC_RT_INPUT_WHEEL_ANGLE_DEG, 0.0, &force, &p_A, &p_B, &status);
   check(code == DC_RT_OK && status == (DC_RT_STATUS_INPUT_ERROR | DC_RT_STATUS_NOT_INTEGRATED) && p_A == 0.0,

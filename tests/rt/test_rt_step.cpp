@@ -271,13 +271,17 @@ TEST_CASE("rt step: bad input gives the fail-safe outputs and leaves the state a
   // travel (2 locks) beyond each, 3 locks from the centre (chain/sample_check.hpp).
   const double lock = lock_deg(step);
   const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-  const std::vector<RtInput> bad = {
-      {nan, 0.0, RtInputKind::wheel_angle_deg, 0.0},     {0.5, nan, RtInputKind::wheel_angle_deg, 0.0},
-      {0.5, 0.0, RtInputKind::wheel_angle_deg, inf},     {0.5, -inf, RtInputKind::wheel_angle_deg, 0.0},
-      {0.5, 3.01 * lock, RtInputKind::wheel_angle_deg, 0.0}, {0.5, 0.0, RtInputKind::wheel_angle_deg, 20.5},
-      {0.5, -3.01 * lock, RtInputKind::wheel_angle_deg, 0.0}, {0.5, 0.0, RtInputKind::wheel_angle_deg, -20.5},
-      {1.1e10, 0.0, RtInputKind::wheel_angle_deg, 0.0},  {0.5, 1e300, RtInputKind::rod_position_m, 0.0},
-      {0.5, nan, RtInputKind::rod_position_m, 0.0}};
+  const std::vector<RtInput> bad = {{nan, 0.0, RtInputKind::wheel_angle_deg, 0.0},
+                                    {0.5, nan, RtInputKind::wheel_angle_deg, 0.0},
+                                    {0.5, 0.0, RtInputKind::wheel_angle_deg, inf},
+                                    {0.5, -inf, RtInputKind::wheel_angle_deg, 0.0},
+                                    {0.5, 3.01 * lock, RtInputKind::wheel_angle_deg, 0.0},
+                                    {0.5, 0.0, RtInputKind::wheel_angle_deg, 20.5},
+                                    {0.5, -3.01 * lock, RtInputKind::wheel_angle_deg, 0.0},
+                                    {0.5, 0.0, RtInputKind::wheel_angle_deg, -20.5},
+                                    {1.1e10, 0.0, RtInputKind::wheel_angle_deg, 0.0},
+                                    {0.5, 1e300, RtInputKind::rod_position_m, 0.0},
+                                    {0.5, nan, RtInputKind::rod_position_m, 0.0}};
   const std::vector<RtInput> in = sweep(lock_deg(step));
   for (std::size_t i = 0; i < 300; ++i) {
     CHECK(same_bits(step.step(in[i]), clean.step(in[i])));
@@ -291,9 +295,11 @@ TEST_CASE("rt step: bad input gives the fail-safe outputs and leaves the state a
   // In range: 2.99 locks is clamped at the lock, 20 m/s (the manoeuvres' limit) accepted (and
   // unused by the preset).
   RtStep edge(request());
-  CHECK(edge.step({0.0, 2.99 * lock, RtInputKind::wheel_angle_deg, 20.0}).status == rt_status::end_stop_clamp);
+  CHECK(edge.step({0.0, 2.99 * lock, RtInputKind::wheel_angle_deg, 20.0}).status ==
+        rt_status::end_stop_clamp);
   const RtOutput other_stop = edge.step({0.001, -2.99 * lock, RtInputKind::wheel_angle_deg, -20.0});
-  CHECK((other_stop.status & (rt_status::end_stop_clamp | rt_status::input_error)) == rt_status::end_stop_clamp);
+  CHECK((other_stop.status & (rt_status::end_stop_clamp | rt_status::input_error)) ==
+        rt_status::end_stop_clamp);
   // The refusal names the field, its value and the range.
   CHECK(edge.step({0.002, 3.01 * lock, RtInputKind::wheel_angle_deg, 0.0}).status ==
         (rt_status::input_error | rt_status::not_integrated));

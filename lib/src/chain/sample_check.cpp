@@ -9,9 +9,12 @@
 namespace dutycycle {
 namespace {
 
-bool within(double value, double min, double max) { return std::isfinite(value) && value >= min && value <= max; }
+bool within(double value, double min, double max) {
+  return std::isfinite(value) && value >= min && value <= max;
+}
 
-SampleVerdict refuse(const char* field, double value, double min, double max, const char* unit, const char* note) {
+SampleVerdict refuse(const char* field, double value, double min, double max, const char* unit,
+                     const char* note) {
   return {field, value, min, max, unit, note};
 }
 
@@ -38,7 +41,8 @@ SampleVerdict check_sample(const SampleLimits& limits, double t_s, double value,
   if (input == SampleInput::rod_position_m) {
     // reach(): the stops, up to a rounding hair beyond them (which is the stop)
     if (!std::isfinite(value) || !limits.chain->axle().end_stops().reach(value))
-      return refuse("u_m", value, limits.u_min_m, limits.u_max_m, "m", "the rod's travel between the end stops");
+      return refuse("u_m", value, limits.u_min_m, limits.u_max_m, "m",
+                    "the rod's travel between the end stops");
   } else if (!within(value, limits.wheel_min_deg, limits.wheel_max_deg)) {
     return refuse("wheel_angle_deg", value, limits.wheel_min_deg, limits.wheel_max_deg, "deg",
                   "the steering unit's travel to the end stops, plus one lock-to-lock travel beyond each");
@@ -54,8 +58,8 @@ const char* format_verdict(const SampleVerdict& v, char* buffer, std::size_t siz
   if (std::isnan(v.min))
     std::snprintf(buffer, size, "%s = %.17g: refused (%s)", v.field, v.value, v.note);
   else
-    std::snprintf(buffer, size, "%s = %.17g: expected within [%.10g, %.10g] %s (%s)", v.field, v.value, v.min, v.max,
-                v.unit, v.note);
+    std::snprintf(buffer, size, "%s = %.17g: expected within [%.10g, %.10g] %s (%s)", v.field, v.value, v.min,
+                  v.max, v.unit, v.note);
   return buffer;
 }
 

@@ -94,9 +94,10 @@ CosimServer::AllowedNet parse_allow(const std::string& text) {
   SocketAddress a;
   const std::string host = text.substr(0, slash);
   if (!parse_host(host, false, a))
-    throw_parameter("allow", fmt::format("\"{}\": \"{}\" is not an IPv4 or IPv6 literal (expected ADDR[/PREFIX], "
-                                         "e.g. 192.0.2.20 or 192.0.2.0/24)",
-                                         text, host));
+    throw_parameter("allow",
+                    fmt::format("\"{}\": \"{}\" is not an IPv4 or IPv6 literal (expected ADDR[/PREFIX], "
+                                "e.g. 192.0.2.20 or 192.0.2.0/24)",
+                                text, host));
   CosimServer::AllowedNet net;
   net.family = a.storage.ss_family;
   const int bits = net.family == AF_INET6 ? 128 : 32;
@@ -105,7 +106,8 @@ CosimServer::AllowedNet parse_allow(const std::string& text) {
   if (slash != std::string::npos) {
     double prefix = -1;
     const std::string prefix_text = text.substr(slash + 1);
-    if (!parse_finite_double(prefix_text, prefix) || prefix != std::floor(prefix) || prefix < 0 || prefix > bits)
+    if (!parse_finite_double(prefix_text, prefix) || prefix != std::floor(prefix) || prefix < 0 ||
+        prefix > bits)
       throw_parameter("allow", fmt::format("\"{}\": prefix \"{}\": expected an integer from 0 to {}", text,
                                            prefix_text, bits));
     net.prefix = static_cast<int>(prefix);
@@ -186,7 +188,8 @@ CosimServer::CosimServer(const std::function<std::unique_ptr<RtStep>()>& make_st
   check_period("watchdog_ms", options.watchdog_ms);
   if (!options_.max_queue_ms) options_.max_queue_ms = options.watchdog_ms;
   check_period("max_queue_ms", *options_.max_queue_ms);
-  if (options.duration_s && !(*options.duration_s > 0 && *options.duration_s <= CosimServerLimits::max_duration_s))
+  if (options.duration_s &&
+      !(*options.duration_s > 0 && *options.duration_s <= CosimServerLimits::max_duration_s))
     throw_parameter("duration_s", fmt::format("{}: expected a time in (0, {:g}] s", *options.duration_s,
                                               CosimServerLimits::max_duration_s));
   if (!(options.peer_idle_s > 0 && options.peer_idle_s <= CosimServerLimits::max_peer_idle_s))
@@ -201,9 +204,10 @@ CosimServer::CosimServer(const std::function<std::unique_ptr<RtStep>()>& make_st
     // Anyone on a bench network could otherwise drive 200-bar hydraulics: an address other
     // than loopback serves only the hosts it names.
     if (!is_loopback(address.storage))
-      throw_parameter("allow", fmt::format("--listen {} is not a loopback address: name the hosts that may send "
-                                           "with --allow ADDR[/PREFIX] (e.g. the cRIO's address)",
-                                           options.listen));
+      throw_parameter("allow",
+                      fmt::format("--listen {} is not a loopback address: name the hosts that may send "
+                                  "with --allow ADDR[/PREFIX] (e.g. the cRIO's address)",
+                                  options.listen));
     allow_.push_back(parse_allow("127.0.0.0/8"));
     allow_.push_back(parse_allow("::1"));
   }
@@ -348,7 +352,8 @@ void CosimServer::run(const std::atomic<bool>& stop, const sigset_t* wait_mask) 
         if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
           timespec stamp{};
           std::memcpy(&stamp, CMSG_DATA(c), sizeof stamp);
-          const double stamp_s = static_cast<double>(stamp.tv_sec) + 1e-9 * static_cast<double>(stamp.tv_nsec);
+          const double stamp_s =
+              static_cast<double>(stamp.tv_sec) + 1e-9 * static_cast<double>(stamp.tv_nsec);
           r.queued_s = std::max(realtime_s() - stamp_s, 0.0);
         }
       }
@@ -436,7 +441,8 @@ void CosimServer::serve_batch(std::size_t count) {
     const RtInput input = rt_input_of(r.request);
     const RtStep* step = peer ? peer->step.get() : nullptr;
     if (peer) expire(r.received_s);
-    if (r.check != RequestCheck::ok || !step || !step->accepts(input)) {  // an input error, whatever its sequence
+    if (r.check != RequestCheck::ok || !step ||
+        !step->accepts(input)) {  // an input error, whatever its sequence
       result = rt_fail_safe_output(rt_status::input_error | rt_status::not_integrated);
       if (r.check == RequestCheck::ok) ++stats_.out_of_range;
       if (ps) ++ps->input_errors;
@@ -491,8 +497,8 @@ void CosimServer::serve_batch(std::size_t count) {
     ReplyDatagram reply = reply_of(result, r.request.sequence);
     reply.compute_us = compute_s * 1e6;
     encode_reply(reply, out);
-    if (::sendto(fd_, out, sizeof out, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&r.from), r.from_length) ==
-        static_cast<ssize_t>(sizeof out)) {
+    if (::sendto(fd_, out, sizeof out, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(&r.from),
+                 r.from_length) == static_cast<ssize_t>(sizeof out)) {
       ++stats_.datagrams_out;
       if (ps) ++ps->datagrams_out;
     } else {

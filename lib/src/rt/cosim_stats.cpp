@@ -96,13 +96,15 @@ oj cosim_stats_json(const CosimStats& s, const std::string& listen, const CosimS
 
 std::string cosim_stats_summary(const CosimStats& s) {
   return fmt::format(
-      "{} in, {} out, {} integrated, {} stale, {} late, {} superseded, {} input errors, {} malformed, {} refused, "
+      "{} in, {} out, {} integrated, {} stale, {} late, {} superseded, {} input errors, {} malformed, {} "
+      "refused, "
       "{} watchdog trips, {} peers; "
       "compute p50 {:.1f} p99 {:.1f} p99.9 {:.1f} max {:.1f} us; receive-to-send p50 {:.1f} p99 {:.1f} "
       "p99.9 {:.1f} max {:.1f} us; queue p99 {:.1f} max {:.1f} us",
       s.datagrams_in, s.datagrams_out, s.integrated, s.stale, s.late, s.superseded, s.input_errors(),
-      s.malformed(), s.not_allowed + s.beyond_max_peers, s.watchdog_trips, s.peers_seen, s.compute.quantile_s(0.5) * 1e6, s.compute.quantile_s(0.99) * 1e6,
-      s.compute.quantile_s(0.999) * 1e6, s.compute.max_s() * 1e6, s.receive_to_send.quantile_s(0.5) * 1e6,
+      s.malformed(), s.not_allowed + s.beyond_max_peers, s.watchdog_trips, s.peers_seen,
+      s.compute.quantile_s(0.5) * 1e6, s.compute.quantile_s(0.99) * 1e6, s.compute.quantile_s(0.999) * 1e6,
+      s.compute.max_s() * 1e6, s.receive_to_send.quantile_s(0.5) * 1e6,
       s.receive_to_send.quantile_s(0.99) * 1e6, s.receive_to_send.quantile_s(0.999) * 1e6,
       s.receive_to_send.max_s() * 1e6, s.queue.quantile_s(0.99) * 1e6, s.queue.max_s() * 1e6);
 }

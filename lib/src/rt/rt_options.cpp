@@ -55,7 +55,8 @@ class OptionsTextCheck : public nlohmann::json_sax<json> {
                    const nlohmann::detail::exception& e) override {
     if (e.id == 406)  // out_of_range.406: a number beyond a double
       return fail(fmt::format("{}: beyond the largest double (1.8e308)", bounded_excerpt(last_token)));
-    message_ = fmt::format("options: not valid JSON at byte {} (near \"{}\")", position, bounded_excerpt(last_token));
+    message_ = fmt::format("options: not valid JSON at byte {} (near \"{}\")", position,
+                           bounded_excerpt(last_token));
     return false;
   }
 
@@ -96,7 +97,8 @@ json parse_object(const std::string& text) {
   if (!json::sax_parse(text, &check)) check.refuse();
   const json options = json::parse(text);  // checked: bounded, finite, no duplicate
   if (!options.is_object())
-    throw_usage(fmt::format("options: {}: expected a JSON object", options.is_array() ? "an array" : "a scalar"));
+    throw_usage(
+        fmt::format("options: {}: expected a JSON object", options.is_array() ? "an array" : "a scalar"));
   return options;
 }
 

@@ -46,10 +46,10 @@ void RtStep::reset() {
 }
 
 SampleVerdict RtStep::check(const RtInput& in) const {
-  return check_sample(limits_, in.t_s, in.value,
-                      in.kind == RtInputKind::rod_position_m ? SampleInput::rod_position_m
-                                                             : SampleInput::wheel_angle_deg,
-                      in.v_m_per_s);
+  return check_sample(
+      limits_, in.t_s, in.value,
+      in.kind == RtInputKind::rod_position_m ? SampleInput::rod_position_m : SampleInput::wheel_angle_deg,
+      in.v_m_per_s);
 }
 
 RtOutput RtStep::step(const RtInput& in) {
@@ -67,7 +67,8 @@ RtOutput RtStep::step(const RtInput& in) {
   // The speed: the static presets (paper, extended) do not depend on it (model.md §12); the
   // transient preset (model.md §10) drives at in.v_m_per_s, except a locked wheel, which cannot.
   if (transient_ && in.v_m_per_s != 0.0 && run_->transient_wheels()->right.wheel == WheelFreedom::locked) {
-    refusal_ = {"v_m_per_s", in.v_m_per_s, 0.0, 0.0, "m/s", "a locked wheel cannot drive: it only steers standing"};
+    refusal_ = {"v_m_per_s", in.v_m_per_s, 0.0,
+                0.0,         "m/s",        "a locked wheel cannot drive: it only steers standing"};
     return rt_fail_safe_output(rt_status::input_error | rt_status::not_integrated);
   }
   DutyCycleSample s;
@@ -92,7 +93,11 @@ RtOutput RtStep::step(const RtInput& in) {
               : transient_->step(in.t_s, units::deg_to_rad(in.value), in.v_m_per_s).sample;
     } catch (const Error&) {
       reset();
-      refusal_ = {"v_m_per_s", in.v_m_per_s, std::nan(""), std::nan(""), "m/s",
+      refusal_ = {"v_m_per_s",
+                  in.v_m_per_s,
+                  std::nan(""),
+                  std::nan(""),
+                  "m/s",
                   "since the last sample the soil would move beyond the transient step's sub-step bound; "
                   "the wheels restart at rest"};
       return rt_fail_safe_output(rt_status::input_error | rt_status::not_integrated);

@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include "dutycycle/chain/duty_cycle_stream.hpp"
-#include "dutycycle/chain/sample_check.hpp"
 #include "dutycycle/chain/maneuver_log.hpp"
+#include "dutycycle/chain/sample_check.hpp"
 #include "dutycycle/core/error.hpp"
 #include "dutycycle/core/units.hpp"
 #include "dutycycle/core/version.hpp"
@@ -203,7 +203,8 @@ namespace {
 /// same input is refused at every door; here with the line it came from (Error data).
 void check_stream_sample(const SampleLimits& limits, double t_s, double wheel_angle_deg, double v_m_per_s,
                          const std::string& where) {
-  const SampleVerdict verdict = check_sample(limits, t_s, wheel_angle_deg, SampleInput::wheel_angle_deg, v_m_per_s);
+  const SampleVerdict verdict =
+      check_sample(limits, t_s, wheel_angle_deg, SampleInput::wheel_angle_deg, v_m_per_s);
   if (verdict.ok()) return;
   char text[384];
   throw_data(where + ": " + format_verdict(verdict, text, sizeof text));

@@ -39,10 +39,12 @@ const std::array<ModelOption, 11> table{{
      "the tyre's inflation pressure; implies the flexible tyre",
      "an inflation pressure above 0 and at most 10 bar"},
     {"transient_grid", "--transient-grid", OptionType::text, "NXxNY, NX even in [2, 4096], NY in [1, 4096]",
-     "32x16", "transient: the shear field's cells along the heading and across the tyre (model.md section 10)",
+     "32x16",
+     "transient: the shear field's cells along the heading and across the tyre (model.md section 10)",
      "NXxNY with NX even in [2, 4096] and NY in [1, 4096] (e.g. 32x16)"},
     {"omega_eps_deg_per_s", "--omega-eps-deg-per-s", OptionType::number, "> 0 deg/s", "0.5",
-     "the hub rate that regularises the direction sign tanh(gamma_dot/omega_eps)", "a positive rate in deg/s"},
+     "the hub rate that regularises the direction sign tanh(gamma_dot/omega_eps)",
+     "a positive rate in deg/s"},
     {"sample_rate_hz", "--sample-rate-hz", OptionType::number, "(0, 1e6] Hz", "1000",
      "the DAQ's nominal scan rate (accepted; the step takes its rates from the samples' times)",
      "a rate in (0, 1e6] Hz"},
@@ -84,11 +86,13 @@ std::string name(std::string_view key, OptionDoor door) {
   throw_parameter(std::string(key), message);
 }
 
-const std::string& checked_text(std::string_view key, const std::optional<std::string>& value, OptionDoor door) {
+const std::string& checked_text(std::string_view key, const std::optional<std::string>& value,
+                                OptionDoor door) {
   if (!text_ok(key, *value))
-    refuse_option(option(key), door == OptionDoor::options_json ? "\"" + bounded_excerpt(*value) + "\""
-                                                                : bounded_excerpt(*value),
-                  door);
+    refuse_option(
+        option(key),
+        door == OptionDoor::options_json ? "\"" + bounded_excerpt(*value) + "\"" : bounded_excerpt(*value),
+        door);
   return *value;
 }
 
@@ -127,7 +131,8 @@ std::optional<double>* ModelOptionValues::number(std::string_view key) {
 }
 
 void refuse_option(const ModelOption& o, std::string_view shown, OptionDoor door) {
-  if (door == OptionDoor::command_line) throw_usage(fmt::format("{} {}: expected {}", o.flag, shown, o.expected));
+  if (door == OptionDoor::command_line)
+    throw_usage(fmt::format("{} {}: expected {}", o.flag, shown, o.expected));
   throw_parameter(std::string(o.key), fmt::format("{}: expected {}", shown, o.expected));
 }
 
@@ -149,14 +154,14 @@ bool parse_transient_grid(std::string_view text, TransientGrid& g) {
 TransientGrid transient_grid_of(std::string_view text, OptionDoor door) {
   TransientGrid g;
   if (!parse_transient_grid(text, g))
-    refuse_option(option("transient_grid"),
-                  door == OptionDoor::options_json ? "\"" + bounded_excerpt(text) + "\"" : bounded_excerpt(text),
-                  door);
+    refuse_option(
+        option("transient_grid"),
+        door == OptionDoor::options_json ? "\"" + bounded_excerpt(text) + "\"" : bounded_excerpt(text), door);
   return g;
 }
 
-DutyCycleRequest stream_request(const ModelOptionValues& v, const std::string& soil, const std::string& tractor,
-                                const std::string& bench, OptionDoor door) {
+DutyCycleRequest stream_request(const ModelOptionValues& v, const std::string& soil,
+                                const std::string& tractor, const std::string& bench, OptionDoor door) {
   DutyCycleRequest r;
   r.stream = true;
   if (!tractor.empty()) r.tractor = tractor;
@@ -167,12 +172,14 @@ DutyCycleRequest stream_request(const ModelOptionValues& v, const std::string& s
   if (v.wheel)
     c.wheel = checked_text("wheel", v.wheel, door) == "locked" ? WheelFreedom::locked : WheelFreedom::rolling;
   if (v.wheel_load_N) c.wheel_load_N = checked_number("wheel_load_N", v.wheel_load_N, door);
-  if (v.wheel_load_fraction) c.wheel_load_fraction = checked_number("wheel_load_fraction", v.wheel_load_fraction, door);
+  if (v.wheel_load_fraction)
+    c.wheel_load_fraction = checked_number("wheel_load_fraction", v.wheel_load_fraction, door);
   if (v.sinkage_m) c.sinkage_m = checked_number("sinkage_m", v.sinkage_m, door);
   if (v.tyre) c.tyre = checked_text("tyre", v.tyre, door) == "rigid" ? TyreModel::rigid : TyreModel::flexible;
   if (v.inflation_bar)
     c.inflation_pressure_Pa = units::bar_to_Pa(checked_number("inflation_bar", v.inflation_bar, door));
-  if (v.omega_eps_deg_per_s) r.omega_eps_deg_per_s = checked_number("omega_eps_deg_per_s", v.omega_eps_deg_per_s, door);
+  if (v.omega_eps_deg_per_s)
+    r.omega_eps_deg_per_s = checked_number("omega_eps_deg_per_s", v.omega_eps_deg_per_s, door);
   if (v.sample_rate_hz) r.sample_rate_hz = checked_number("sample_rate_hz", v.sample_rate_hz, door);
   if (c.wheel_load_N && c.wheel_load_fraction)
     refuse_combination("wheel_load_fraction",
@@ -185,12 +192,13 @@ DutyCycleRequest stream_request(const ModelOptionValues& v, const std::string& s
                                    name("inflation_bar", door), name("tyre", door), name("tyre", door)),
                        door);
   if (model == "transient")
-    r.transient = TransientRequest{v.transient_grid ? transient_grid_of(*v.transient_grid, door) : TransientGrid{}};
+    r.transient =
+        TransientRequest{v.transient_grid ? transient_grid_of(*v.transient_grid, door) : TransientGrid{}};
   else if (v.transient_grid)
-    refuse_combination("transient_grid",
-                       fmt::format("{} applies to {} transient only", name("transient_grid", door),
-                                   name("model", door)),
-                       door);
+    refuse_combination(
+        "transient_grid",
+        fmt::format("{} applies to {} transient only", name("transient_grid", door), name("model", door)),
+        door);
   if (v.contact) {
     const std::string& path = checked_text("contact", v.contact, door);
     if (!soil.empty())
@@ -199,7 +207,8 @@ DutyCycleRequest stream_request(const ModelOptionValues& v, const std::string& s
                              ? "give either --contact FILE or --soil, not both"
                              : "the contact is given: the soil must be null (it made the contact)",
                          door);
-    if (v.model || v.wheel || v.wheel_load_N || v.wheel_load_fraction || v.sinkage_m || v.tyre || v.inflation_bar)
+    if (v.model || v.wheel || v.wheel_load_N || v.wheel_load_fraction || v.sinkage_m || v.tyre ||
+        v.inflation_bar)
       refuse_combination("contact",
                          fmt::format("{}, {}, {}, {}, {}, {} and {} define the contact; with {} they were "
                                      "already applied by soil-sinkage",

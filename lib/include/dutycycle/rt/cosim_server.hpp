@@ -27,9 +27,9 @@ struct CosimServerOptions {
   /// A request older than this (kernel receive time stamp to its turn) is answered with the
   /// fail-safe and status 0x80, not integrated; default: the watchdog's period.
   std::optional<double> max_queue_ms;
-  double peer_idle_s = 2.0;         ///< a peer without a datagram for this long is forgotten
-  std::uint64_t max_peers = 4;      ///< peers served at once; a datagram from one more is counted, unanswered
-  std::vector<std::string> allow;   ///< ADDR[/PREFIX] that may send; empty: loopback (loopback --listen only)
+  double peer_idle_s = 2.0;        ///< a peer without a datagram for this long is forgotten
+  std::uint64_t max_peers = 4;     ///< peers served at once; a datagram from one more is counted, unanswered
+  std::vector<std::string> allow;  ///< ADDR[/PREFIX] that may send; empty: loopback (loopback --listen only)
   std::optional<double> duration_s;            ///< stop by itself after this long
   std::optional<std::uint64_t> max_datagrams;  ///< stop by itself after this many datagrams in
 };
@@ -85,11 +85,11 @@ class CosimServer {
     bool trip_pending = false;  ///< tripped, and no reply has carried 0x2 yet (counted when one does)
     bool have_sequence = false;
     std::uint32_t last_sequence = 0;
-    double last_input_s = 0.0;  ///< the last integrated sample's receive time (steady clock)
-    double last_heard_s = 0.0;  ///< the last datagram's
+    double last_input_s = 0.0;        ///< the last integrated sample's receive time (steady clock)
+    double last_heard_s = 0.0;        ///< the last datagram's
     CosimPeerStats* stats = nullptr;  ///< its line in the statistics (null beyond their capacity)
     bool stalled = false;             ///< this batch holds a late request of it
-    Received* newest = nullptr;  ///< this batch's newest fresh request of it (after a stall)
+    Received* newest = nullptr;       ///< this batch's newest fresh request of it (after a stall)
   };
   /// One datagram of a batch drained from the socket.
   struct Received {
@@ -97,8 +97,8 @@ class CosimServer {
     std::size_t size = 0;
     sockaddr_storage from{};
     socklen_t from_length = 0;
-    double received_s = 0.0;      ///< steady clock when read
-    double queued_s = 0.0;        ///< kernel receive time stamp to when read (0 without a stamp)
+    double received_s = 0.0;  ///< steady clock when read
+    double queued_s = 0.0;    ///< kernel receive time stamp to when read (0 without a stamp)
     RequestDatagram request;
     RequestCheck check = RequestCheck::ok;
     Peer* peer = nullptr;

@@ -32,8 +32,9 @@ struct CosimStats {
   /// Trips that a reply carried (status 0x2): a peer that falls silent for good, or a stop
   /// by signal, duration or count, ends its session and is no trip.
   std::uint64_t watchdog_trips = 0;
-  std::uint64_t late = 0;        ///< answered with 0x80 and 0 bar: waited longer than max_queue_ms
-  std::uint64_t superseded = 0;  ///< answered with 0x1 and 0 bar: a newer request of its peer followed a stall
+  std::uint64_t late = 0;  ///< answered with 0x80 and 0 bar: waited longer than max_queue_ms
+  std::uint64_t superseded =
+      0;  ///< answered with 0x1 and 0 bar: a newer request of its peer followed a stall
   std::uint64_t not_allowed = 0;       ///< from a source outside the allow list: no reply
   std::uint64_t beyond_max_peers = 0;  ///< from a new peer while max_peers were served: no reply
   std::uint64_t peers_seen = 0;
