@@ -81,6 +81,16 @@ def drain(sock, into, times=None):
             times.append(time.monotonic())
 
 
+def replies_to(sock, address, count):
+    """What `count` requests from `sock` get back within 0.2 s."""
+    for i in range(count):
+        sock.sendto(cs.request(i + 1, i * 1e-3, 10.0), address)
+    time.sleep(0.2)
+    got = []
+    drain(sock, got)
+    return got
+
+
 def paced(server_address, socks, n, period=1e-3, on_tick=None):
     """Every period, one request from each socket (sequence i+1, t_s i ms, its manoeuvre), on an
     absolute schedule; the replies of each socket as they come, and for 2 s after the last, with
@@ -133,11 +143,7 @@ def case_peers(o, check):
             if count == 4:
                 # A fifth while four are served: no reply, counted.
                 fifth = client()
-                for i in range(10):
-                    fifth.sendto(cs.request(i + 1, i * 1e-3, 10.0), server.address)
-                time.sleep(0.2)
-                got = []
-                drain(fifth, got)
+                got = replies_to(fifth, server.address, 10)
                 check("a fifth client beyond --max-peers 4 gets no reply", got == [], len(got))
                 fifth.close()
             for s in socks:
@@ -169,12 +175,9 @@ def case_peers(o, check):
             stranger = client("127.0.0.2")
         except OSError:
             stranger = None
+            print("skip the disallowed source: 127.0.0.2 cannot be bound on this host")
         if stranger:
-            for i in range(5):
-                stranger.sendto(cs.request(i + 1, i * 1e-3, 10.0), server.address)
-            time.sleep(0.2)
-            got = []
-            drain(stranger, got)
+            got = replies_to(stranger, server.address, 5)
             check("a source outside --allow (127.0.0.2, only 127.0.0.1 allowed) gets no reply", got == [], len(got))
             stranger.close()
         r = server.ask(cs.request(1, 0.0, 10.0))
