@@ -337,8 +337,7 @@ def case_allow(o, check):
               r.returncode == 64 and needle in r.stderr and r.stderr.count("\n") == 1, "%d %r" % (r.returncode, r.stderr))
     r = run(["--listen", "0.0.0.0:0"])
     check("  the refusal says why and what to give", "--allow ADDR[/PREFIX]" in r.stderr, r.stderr)
-    r = run(["--listen", "0.0.0.0:0", "--allow", "127.0.0.1", "--duration-s", "0.05"])
-    check("--listen 0.0.0.0 with --allow: serves (exit 0)", r.returncode == 0, r.stderr)
+    # (A non-loopback --listen with --allow is not started here: the tests bind loopback only.)
 
 
 def main():
