@@ -1,5 +1,6 @@
 #include "dutycycle/chain/sample_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 

@@ -1,5 +1,7 @@
 #include "dutycycle/rt/cosim_stats.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "dutycycle/core/version.hpp"
