@@ -144,9 +144,11 @@ DC_RT_API int dc_rt_reset(dc_rt* h);
 DC_RT_API void dc_rt_destroy(dc_rt* h);
 
 /*
- * The message of the last failed call on h ("" if none), or for h == NULL of the last failed
- * call of this thread that had no handle (dc_rt_create, or any call given NULL). The text is
- * valid until the next call on h (or, for NULL, until this thread's next failing call).
+ * The message of the last failed call on h, or of its last step flagged
+ * DC_RT_STATUS_INPUT_ERROR (the field, its value and the accepted range), "" if none; for
+ * h == NULL, of the last failed call of this thread that had no handle (dc_rt_create, or any
+ * call given NULL). The text stays until the next failure on h (or, for NULL, this thread's
+ * next failing call).
  */
 DC_RT_API const char* dc_rt_last_error(const dc_rt* h);
 

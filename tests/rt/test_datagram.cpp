@@ -108,3 +108,26 @@ TEST_CASE("datagram: every malformed request is told apart; only readable header
   ReplyDatagram reply;
   CHECK_FALSE(decode_reply(std::vector<std::uint8_t>(55, 0), reply));
 }
+
+TEST_CASE("datagram: sequence numbers compare in serial-number arithmetic (RFC 1982, 32 bits)", "[rt]") {
+  // Against the RFC's definition written out with 64-bit integers: i1 > i2 iff
+  // (i1 < i2 and i2 - i1 > 2^31) or (i1 > i2 and i1 - i2 < 2^31).
+  const auto rfc = [](std::uint64_t i1, std::uint64_t i2) {
+    const std::uint64_t half = 1ull << 31;
+    return (i1 < i2 && i2 - i1 > half) || (i1 > i2 && i1 - i2 < half);
+  };
+  const std::uint32_t samples[] = {0u,          1u,          2u,          0x7FFFFFFEu,
+                                   0x7FFFFFFFu, 0x80000000u, 0x80000001u, 0xFFFFFFFEu,
+                                   0xFFFFFFFFu, 12345u,      0xDEADBEEFu};
+  for (const std::uint32_t a : samples)
+    for (const std::uint32_t b : samples) {
+      INFO(a << " after " << b);
+      // Exactly 2^31 apart is undefined in the RFC: neither is after the other here.
+      const bool undefined = (a > b ? a - b : b - a) == 0x80000000u;
+      CHECK(serial_after(a, b) == (!undefined && rfc(a, b)));
+    }
+  CHECK(serial_after(0u, 0xFFFFFFFFu));        // the wrap: 0 follows 0xFFFFFFFF
+  CHECK_FALSE(serial_after(0xFFFFFFFFu, 0u));  // and 0xFFFFFFFF is then old
+  CHECK(serial_after(0x7FFFFFFFu, 0u));        // 2^31 - 1 ahead is newer
+  CHECK_FALSE(serial_after(0x80000000u, 0u));  // 2^31 ahead: undefined, not newer
+}
