@@ -69,6 +69,7 @@ add_library(dutycycle STATIC
   src/chain/load_generator.cpp
   src/chain/maneuver.cpp
   src/chain/maneuver_log.cpp
+  src/chain/sample_check.cpp
   src/chain/transient_duty_cycle.cpp
   src/tables/lookup_table.cpp
   src/tables/table_formats.cpp
@@ -78,6 +79,7 @@ add_library(dutycycle STATIC
   src/usecases/contact_report.cpp
   src/usecases/contact_sweep.cpp
   src/usecases/duty_cycle_run.cpp
+  src/usecases/model_options.cpp
   src/usecases/table_export.cpp
   src/rt/cosim_server.cpp
   src/rt/cosim_stats.cpp
