@@ -44,5 +44,17 @@ void BM_FmuDoStep(benchmark::State& state) {
   state.SetLabel(preset == 0 ? "paper" : preset == 1 ? "extended rolling" : "transient 2 m/s");
 }
 BENCHMARK(BM_FmuDoStep)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kNanosecond);
+// One whole period of the sweep (2 pi / 1e-3 = 6 283 steps), run once: the window that
+// run_benchmarks.py counts instructions over with callgrind and times natively, so the count
+// and the time are of the same steps (the transient step's cost follows the state: the
+// benchmark above, timed over many periods, and a callgrind run of its first few hundred
+// steps are different windows).
+BENCHMARK(BM_FmuDoStep)
+    ->Name("BM_FmuDoStepPeriod")
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(6283)
+    ->Unit(benchmark::kNanosecond);
 
 }  // namespace

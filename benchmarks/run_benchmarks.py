@@ -248,28 +248,36 @@ def main():
 
 def fmu_instructions(build, env):
     # Instructions per DoStep (callgrind counts them, unlike a clock, the same on a loaded
-    # machine): only inside fmu::Unit::do_step, divided by its number of calls.
+    # machine): only inside fmu::Unit::do_step, divided by its number of calls, over one whole
+    # period of the sweep (BM_FmuDoStepPeriod: 6 283 steps, run once). The same window is timed
+    # natively beside it, so that the count and the time are of the same steps: the transient
+    # step's cost follows the state (its first few hundred steps are its dearest), and a
+    # window of a timed run under valgrind (as many steps as fit in --benchmark_min_time at
+    # valgrind's speed) is not the window the native figure averages over.
     if not shutil.which("valgrind"):
         row("FMU DoStep instructions per sample", "", "not measured (no valgrind)", "")
         return
+    bench = os.path.join(build, "benchmarks", "dutycycle_benchmarks")
     for arg, label in (("0", "paper"), ("1", "extended rolling"), ("2", "transient 2 m/s")):
+        name = "BM_FmuDoStepPeriod/%s/iterations:6283$" % arg
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "callgrind.out")
             subprocess.run(["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out,
-                            "--toggle-collect=dutycycle::fmu::Unit::do_step(double, double)",
-                            os.path.join(build, "benchmarks", "dutycycle_benchmarks"),
-                            "--benchmark_filter=BM_FmuDoStep/%s$" % arg, "--benchmark_min_time=0.3"],
-                           capture_output=True, check=True, env=env)
+                            "--toggle-collect=dutycycle::fmu::Unit::do_step(double, double)", bench,
+                            "--benchmark_filter=" + name], capture_output=True, check=True, env=env)
             lines = open(out).read().splitlines()
             total = next(int(l.split()[1]) for l in lines if l.startswith("summary:"))
             # callgrind names a function once, "(id) name", and by "(id)" after that.
             ids = {l.split()[0].split("=")[1] for l in lines if "Unit::do_step" in l and "=(" in l}
             calls = sum(int(lines[i + 1].split()[0][len("calls="):]) for i, l in enumerate(lines)
                         if l.startswith("cfn=") and l.split()[0][4:] in ids and lines[i + 1].startswith("calls="))
+        # The same window natively (best CPU time of 5 runs).
+        ns = min(json.loads(subprocess.run([bench, "--benchmark_format=json", "--benchmark_filter=" + name],
+                                           capture_output=True, text=True, check=True,
+                                           env=env).stdout)["benchmarks"][0]["cpu_time"] for _ in range(5))
         row("FMU DoStep instructions per sample, " + label, "", "%.0f" % (total / calls), "",
-            # The transient step's cost follows the state (the sweep's first steps, away from
-            # the locks, are its dearest): the figure is that of the steps measured.
-            "callgrind, the sweep's first %d steps" % calls)
+            "callgrind, one period of the sweep (%d steps); natively %.3f us a step, %.1f instructions/ns"
+            % (calls, ns / 1000.0, total / calls / ns))
 
 
 def co_simulation(build, apps, env, options):
@@ -284,7 +292,7 @@ def co_simulation(build, apps, env, options):
     # The FMI unit's DoStep (fmu::Unit::do_step, what fmi2DoStep/fmi3DoStep call); the transient
     # preset solves each wheel's shear field, so it is held to the 1 kHz scan's budget.
     out = subprocess.run([os.path.join(build, "benchmarks", "dutycycle_benchmarks"), "--benchmark_format=json",
-                          "--benchmark_filter=BM_FmuDoStep", "--benchmark_min_time=0.5"], capture_output=True,
+                          "--benchmark_filter=BM_FmuDoStep/", "--benchmark_min_time=0.5"], capture_output=True,
                          text=True, check=True, env=env).stdout
     for b in json.loads(out)["benchmarks"]:
         us = b["cpu_time"] / 1000.0  # ns
