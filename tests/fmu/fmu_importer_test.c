@@ -904,6 +904,25 @@ static void replay(Api* a, const Preset* p, const Out* alone) {
       last_log[0] = 0;
       check(deserialize(a, c, bytes, size - 1, &broken) != 0 && broken == NULL && last_log[0],
             "%s: a truncated state is refused with a message", p->model);
+      /* Into an instance only instantiated (FMI allows DeSerialize/SetFMUstate there: an
+       * importer restoring a saved run, as the reference units' fmusim does with
+       * --initial-fmu-state-file, skipping initialisation): it becomes the unit the state was
+       * got from, its preset and speed too (the new one's are the defaults, paper at rest), and
+       * replays the rest bit for bit. */
+      void* fresh = instantiate(a, "restored", a->d->token);
+      void* into = NULL;
+      check(fresh && deserialize(a, fresh, bytes, size, &into) == 0 && into,
+            "%s: deserialise into an instance not initialised (%s)", p->model, last_log);
+      if (fresh && into) {
+        static Out rest[SAMPLES];
+        check(a->set_state(fresh, into) == 0, "%s: set the state before initialisation (%s)", p->model,
+              last_log);
+        for (int k = mid + 1; k < SAMPLES; ++k) step_to(a, fresh, k, angle_at(times[k]), &rest[k]);
+        check(same_bits(rest + mid + 1, alone + mid + 1, SAMPLES - mid - 1),
+              "%s: restored without initialisation, the rest of the cycle replays bit for bit", p->model);
+        a->free_state(fresh, &into);
+      }
+      if (fresh) a->free_instance(fresh);
       break;
     }
     COUNT_ALLOCATIONS(1);

@@ -373,44 +373,61 @@ Status Unit::enter_initialization(double start_time_s) {
   return Status::ok;
 }
 
+std::unique_ptr<RtStep> Unit::build_step(const std::array<std::string, variable_count>& strings,
+                                         const std::array<double, variable_count>& reals,
+                                         const std::array<std::int32_t, variable_count>& integers) const {
+  // The catalogs: an id is looked up in the unit's resources, an absolute path used as it is;
+  // anything else would depend on the importer's working directory.
+  const auto catalog = [&](std::uint32_t vr, const char* kind) -> std::string {
+    const std::string& given = strings[vr];
+    if (given.empty() && vr == Ref::soil && !strings[Ref::contact].empty())
+      return "";  // the contact replaces it
+    if (!given.empty() && given.front() == '/') return given;
+    if (given.empty() || given.find('/') != std::string::npos)
+      throw_parameter(
+          table[vr].name,
+          fmt::format("\"{}\": expected a catalog id of resources/{} or an absolute path", given, kind));
+    return resolve_catalog_id(given, kind, resources_);
+  };
+  const std::string soil_path = catalog(Ref::soil, "soils");
+  const std::string tractor_path = catalog(Ref::tractor, "tractors");
+  const std::string bench_path = catalog(Ref::bench, "bench");
+  // The options: each parameter that names a key and is given (a non-empty string, a
+  // non-zero number) goes into the JSON under that key.
+  nlohmann::ordered_json options = nlohmann::ordered_json::object();
+  for (std::size_t vr = 0; vr < table.size(); ++vr) {
+    const Variable& v = table[vr];
+    if (!v.option) continue;
+    if (v.type == Type::string && !strings[vr].empty()) options[v.option] = strings[vr];
+    if (v.type == Type::real && reals[vr] != 0.0) {
+      if (!std::isfinite(reals[vr]))
+        throw_parameter(v.name, fmt::format("{}: expected a finite number", reals[vr]));
+      options[v.option] = reals[vr];
+    }
+  }
+  if (integers[Ref::input_kind] != 0 && integers[Ref::input_kind] != 1)
+    throw_parameter("input_kind", fmt::format("{}: expected 0 (wheel angle, deg) or 1 (rod position, m)",
+                                              integers[Ref::input_kind]));
+  const std::string json = options.dump();
+  return std::make_unique<RtStep>(rt_request(soil_path.empty() ? nullptr : soil_path.c_str(),
+                                             tractor_path.c_str(), bench_path.c_str(), json.c_str()));
+}
+
+bool Unit::same_parameters(const Snapshot& s) const {
+  for (std::size_t vr = 0; vr < table.size(); ++vr) {
+    if (table[vr].causality != Causality::parameter) continue;
+    // Bit for bit: a state's parameters are copies of a unit's, never computed.
+    if (std::memcmp(&s.reals[vr], &reals_[vr], sizeof(double)) != 0 || s.integers[vr] != integers_[vr] ||
+        s.strings[vr] != strings_[vr])
+      return false;
+  }
+  return true;
+}
+
 Status Unit::exit_initialization() {
   if (mode_ != Mode::initialization) return fail("initialisation ended without having begun");
   try {
-    // The catalogs: an id is looked up in the unit's resources, an absolute path used as it is;
-    // anything else would depend on the importer's working directory.
-    const auto catalog = [&](std::uint32_t vr, const char* kind) -> std::string {
-      const std::string& given = strings_[vr];
-      if (given.empty() && vr == Ref::soil && !strings_[Ref::contact].empty())
-        return "";  // the contact replaces it
-      if (!given.empty() && given.front() == '/') return given;
-      if (given.empty() || given.find('/') != std::string::npos)
-        throw_parameter(
-            table[vr].name,
-            fmt::format("\"{}\": expected a catalog id of resources/{} or an absolute path", given, kind));
-      return resolve_catalog_id(given, kind, resources_);
-    };
-    const std::string soil_path = catalog(Ref::soil, "soils");
-    const std::string tractor_path = catalog(Ref::tractor, "tractors");
-    const std::string bench_path = catalog(Ref::bench, "bench");
-    // The options: each parameter that names a key and is given (a non-empty string, a
-    // non-zero number) goes into the JSON under that key.
-    nlohmann::ordered_json options = nlohmann::ordered_json::object();
-    for (std::size_t vr = 0; vr < table.size(); ++vr) {
-      const Variable& v = table[vr];
-      if (!v.option) continue;
-      if (v.type == Type::string && !strings_[vr].empty()) options[v.option] = strings_[vr];
-      if (v.type == Type::real && reals_[vr] != 0.0) {
-        if (!std::isfinite(reals_[vr]))
-          throw_parameter(v.name, fmt::format("{}: expected a finite number", reals_[vr]));
-        options[v.option] = reals_[vr];
-      }
-    }
-    if (integers_[Ref::input_kind] != 0 && integers_[Ref::input_kind] != 1)
-      throw_parameter("input_kind", fmt::format("{}: expected 0 (wheel angle, deg) or 1 (rod position, m)",
-                                                integers_[Ref::input_kind]));
-    const std::string json = options.dump();
-    step_ = std::make_unique<RtStep>(rt_request(soil_path.empty() ? nullptr : soil_path.c_str(),
-                                                tractor_path.c_str(), bench_path.c_str(), json.c_str()));
+    step_ = build_step(strings_, reals_, integers_);
   } catch (...) {
     step_.reset();
     log_current_exception(log_);
@@ -469,28 +486,59 @@ Status Unit::get_state(Snapshot& into) const {
   step_->save(into.step);
   into.reals = reals_;
   into.integers = integers_;
+  into.strings = strings_;  // into the same state again: the same lengths, no allocation
   into.time_s = time_s_;
   return Status::ok;
 }
 
 Status Unit::set_state(const Snapshot& from) {
-  if (!step_) return fail("a state is set once initialisation has ended");
-  if (!step_->fits(from.step)) return fail("the state is of a unit with another preset or grid");
+  if (!step_ || !same_parameters(from)) {
+    // Before initialisation, or a state of other parameters: the step the state's parameters
+    // make (reading the catalogs, allocating), as initialisation would build it.
+    std::unique_ptr<RtStep> built;
+    try {
+      built = build_step(from.strings, from.reals, from.integers);
+      if (!built->fits(from.step)) return fail("the state does not fit the step its own parameters make");
+      strings_ = from.strings;
+    } catch (...) {
+      log_current_exception(log_);
+      return Status::error;
+    }
+    step_ = std::move(built);
+  } else if (!step_->fits(from.step)) {
+    return fail("the state is of a unit with another preset or grid");
+  }
   step_->restore(from.step);
   reals_ = from.reals;
   integers_ = from.integers;
   time_s_ = from.time_s;
-  if (mode_ == Mode::terminated) mode_ = Mode::stepping;
+  mode_ = Mode::stepping;  // from any mode: the state is of a unit in step mode
   return Status::ok;
 }
 
+// The serialised state: "dcFU", a format number, the variables' values (reals, integers, the
+// time, each string as its length and bytes), then the step's state (rt_state_bytes).
+namespace {
+constexpr std::uint32_t unit_state_magic = 0x55464364u;  // "dcFU"
+constexpr std::uint32_t unit_state_format = 2;
+}  // namespace
+
 Status Unit::serialize(const Snapshot& state, std::string& bytes) const {
   try {
+    const auto raw = [&](const void* p, std::size_t n) { bytes.append(static_cast<const char*>(p), n); };
+    bytes.clear();
+    raw(&unit_state_magic, sizeof unit_state_magic);
+    raw(&unit_state_format, sizeof unit_state_format);
+    raw(state.reals.data(), sizeof state.reals);
+    raw(state.integers.data(), sizeof state.integers);
+    raw(&state.time_s, sizeof state.time_s);
+    for (const std::string& text : state.strings) {
+      const auto n = static_cast<std::uint32_t>(text.size());
+      raw(&n, sizeof n);
+      raw(text.data(), text.size());
+    }
     const std::vector<unsigned char> step = rt_state_bytes(state.step);
-    bytes.assign(reinterpret_cast<const char*>(step.data()), step.size());
-    bytes.append(reinterpret_cast<const char*>(state.reals.data()), sizeof state.reals);
-    bytes.append(reinterpret_cast<const char*>(state.integers.data()), sizeof state.integers);
-    bytes.append(reinterpret_cast<const char*>(&state.time_s), sizeof state.time_s);
+    raw(step.data(), step.size());
   } catch (...) {
     log_current_exception(log_);
     return Status::error;
@@ -499,18 +547,42 @@ Status Unit::serialize(const Snapshot& state, std::string& bytes) const {
 }
 
 Status Unit::deserialize(const unsigned char* bytes, std::size_t size, Snapshot& into) const {
-  constexpr std::size_t tail = sizeof into.reals + sizeof into.integers + sizeof into.time_s;
-  if (!bytes || size < tail) return fail("the serialised state is too short");
+  if (!bytes) return fail("the serialised state is NULL");
+  std::size_t at = 0;
+  const auto read = [&](void* p, std::size_t n) {
+    if (n > size - at) return false;
+    std::memcpy(p, bytes + at, n);
+    at += n;
+    return true;
+  };
+  std::uint32_t magic = 0, format = 0;
+  if (!read(&magic, sizeof magic) || !read(&format, sizeof format) || magic != unit_state_magic ||
+      format != unit_state_format)
+    return fail("the serialised state is not one of this unit's format");
+  Snapshot read_into;
+  if (!read(read_into.reals.data(), sizeof read_into.reals) ||
+      !read(read_into.integers.data(), sizeof read_into.integers) ||
+      !read(&read_into.time_s, sizeof read_into.time_s))
+    return fail("the serialised state is too short");
   try {
-    rt_state_from_bytes(bytes, size - tail, into.step);
+    for (std::string& text : read_into.strings) {
+      std::uint32_t n = 0;
+      if (!read(&n, sizeof n) || n > size - at) return fail("the serialised state is too short");
+      text.assign(reinterpret_cast<const char*>(bytes + at), n);
+      at += n;
+    }
+    // The step's state has the sizes of the step its parameters make: this unit's, or (other
+    // parameters, not initialised) a step built from them.
+    if (step_ && same_parameters(read_into))
+      step_->save(read_into.step);
+    else
+      build_step(read_into.strings, read_into.reals, read_into.integers)->save(read_into.step);
+    rt_state_from_bytes(bytes + at, size - at, read_into.step);
   } catch (...) {
     log_current_exception(log_);
     return Status::error;
   }
-  const unsigned char* p = bytes + (size - tail);
-  std::memcpy(into.reals.data(), p, sizeof into.reals);
-  std::memcpy(into.integers.data(), p + sizeof into.reals, sizeof into.integers);
-  std::memcpy(&into.time_s, p + sizeof into.reals + sizeof into.integers, sizeof into.time_s);
+  into = std::move(read_into);
   return Status::ok;
 }
 
@@ -570,7 +642,11 @@ Status serialize_fmu_state(Unit& unit, const void* state, unsigned char* out, st
 Status deserialize_fmu_state(Unit& unit, const unsigned char* in, std::size_t size, void** state) {
   if (!in || !state) return unit.fail("DeSerializeFMUstate: NULL argument");
   std::unique_ptr<Snapshot> fresh;
-  if (Status s = unit.new_snapshot(fresh); s != Status::ok) return s;
+  try {
+    fresh = std::make_unique<Snapshot>();
+  } catch (const std::bad_alloc&) {
+    return unit.fail("DeSerializeFMUstate: out of memory");
+  }
   if (Status s = unit.deserialize(in, size, *fresh); s != Status::ok) return s;
   delete static_cast<Snapshot*>(*state);  // an existing state is replaced
   *state = fresh.release();

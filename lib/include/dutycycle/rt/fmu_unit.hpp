@@ -60,12 +60,15 @@ class Log {
   virtual void message(Status status, const char* category, const char* text) = 0;
 };
 
-/// What a unit's state holds: the step's state and every variable's value (the strings are
-/// fixed parameters and do not change after initialisation, so they are not part of it).
+/// What a unit's state holds: the step's state and every variable's value, the parameters
+/// too, so that a state set into a unit of other parameters, or into one not yet initialised
+/// (FMI allows SetFMUstate and DeSerializeFMUstate right after instantiation: an importer
+/// restoring a saved run), makes it the unit the state was got from.
 struct Snapshot {
   RtStepState step;
   std::array<double, variable_count> reals{};
   std::array<std::int32_t, variable_count> integers{};
+  std::array<std::string, variable_count> strings;
   double time_s = 0.0;
 };
 
@@ -99,8 +102,12 @@ class Unit {
 
   /// A copy of the state; the first allocates it, later ones reuse `into` (same chain).
   Status get_state(Snapshot& into) const;
+  /// Continues from `from`, in any mode (the unit is then in step mode). A state of this
+  /// unit's parameters is restored without allocating; one of other parameters, or set before
+  /// initialisation, first builds the step from the state's parameters (as initialisation).
   Status set_state(const Snapshot& from);
-  /// The state as bytes, and back (into a snapshot of this unit's sizes).
+  /// The state as bytes, and back: the bytes carry the parameters, so that they deserialise
+  /// in any unit of this binary, initialised or not.
   Status serialize(const Snapshot& state, std::string& bytes) const;
   Status deserialize(const unsigned char* bytes, std::size_t size, Snapshot& into) const;
   /// A snapshot sized for this unit (to deserialize into); error before initialisation.
@@ -116,6 +123,13 @@ class Unit {
   Status check_vr(std::uint32_t vr, Type type) const;
   void publish(const RtOutput& out);
   void set_start_values();
+  /// The step of the given parameters (exit_initialization's, set_state's for a state of other
+  /// parameters); throws the library's error for a bad one.
+  std::unique_ptr<RtStep> build_step(const std::array<std::string, variable_count>& strings,
+                                     const std::array<double, variable_count>& reals,
+                                     const std::array<std::int32_t, variable_count>& integers) const;
+  /// Whether `s` was got from a unit of this unit's parameters.
+  bool same_parameters(const Snapshot& s) const;
 
   std::string resources_;
   Log& log_;
