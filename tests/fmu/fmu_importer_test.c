@@ -923,6 +923,20 @@ static void replay(Api* a, const Preset* p, const Out* alone) {
         a->free_state(fresh, &into);
       }
       if (fresh) a->free_instance(fresh);
+      /* Pointers that are not states are refused with a message, not dereferenced as ones: the
+       * state itself where FreeFMUstate wants its address (as fmusim up to v0.0.39 passes it),
+       * any other memory to SetFMUstate; the state survives both, and freeing NULL is nothing. */
+      last_log[0] = 0;
+      check(a->free_state(c, (void**)state) != 0 && last_log[0],
+            "%s: FreeFMUstate given the state instead of its address is refused with a message (%s)",
+            p->model, last_log);
+      double not_a_state[8] = {0};
+      last_log[0] = 0;
+      check(a->set_state(c, not_a_state) != 0 && last_log[0],
+            "%s: SetFMUstate of memory that is no state is refused with a message", p->model);
+      check(a->set_state(c, state) == 0, "%s: the state is set after both (%s)", p->model, last_log);
+      void* none = NULL;
+      check(a->free_state(c, &none) == 0 && none == NULL, "%s: freeing a NULL state is nothing", p->model);
       break;
     }
     COUNT_ALLOCATIONS(1);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <map>
+#include <mutex>
 #include <new>
 #include <string_view>
 
@@ -282,7 +284,62 @@ Unit::Unit(std::string resources, Log& log) : resources_(std::move(resources)), 
   set_start_values();
 }
 
-Unit::~Unit() = default;
+namespace {
+
+// The FMU states the units of this binary made (got or deserialised), each with the unit that
+// made it: an importer's pointer is used as a state only if it is one of them (a wrong pointer,
+// such as the state passed where its address is due, is refused with a message instead of
+// being dereferenced as one), and a unit's states are freed with it (FMI: FreeInstance frees
+// what the interface allocated). Looking a state up allocates nothing.
+struct StateRegistry {
+  std::mutex mutex;
+  std::map<const void*, const Unit*> owner;
+};
+
+StateRegistry& registry() {
+  static StateRegistry r;
+  return r;
+}
+
+bool registered(const void* state) {
+  std::lock_guard<std::mutex> lock(registry().mutex);
+  return registry().owner.count(state) != 0;
+}
+
+/// Registers a new state of `unit` and hands it to the importer.
+Status hand_over(Unit& unit, std::unique_ptr<Snapshot>& fresh, void** into) {
+  try {
+    std::lock_guard<std::mutex> lock(registry().mutex);
+    registry().owner.emplace(fresh.get(), &unit);
+  } catch (const std::exception&) {
+    return unit.fail("out of memory for a new FMU state");
+  }
+  *into = fresh.release();
+  return Status::ok;
+}
+
+void forget(const void* state) {
+  {
+    std::lock_guard<std::mutex> lock(registry().mutex);
+    registry().owner.erase(state);
+  }
+  delete static_cast<const Snapshot*>(state);
+}
+
+}  // namespace
+
+Unit::~Unit() {
+  std::lock_guard<std::mutex> lock(registry().mutex);
+  auto& owner = registry().owner;
+  for (auto it = owner.begin(); it != owner.end();) {
+    if (it->second == this) {
+      delete static_cast<const Snapshot*>(it->first);
+      it = owner.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
 
 void Unit::set_start_values() {
   for (std::size_t vr = 0; vr < table.size(); ++vr) {
@@ -600,30 +657,36 @@ Status Unit::new_snapshot(std::unique_ptr<Snapshot>& out) const {
 
 Status get_fmu_state(Unit& unit, void** state) {
   if (!state) return unit.fail("GetFMUstate: NULL argument");
-  std::unique_ptr<Snapshot> fresh;
-  if (!*state) {
-    if (Status s = unit.new_snapshot(fresh); s != Status::ok) return s;
+  if (*state) {  // into a state got before: overwritten without allocating
+    if (!registered(*state))
+      return unit.fail("GetFMUstate: *FMUstate is neither NULL nor a state of this unit");
+    return unit.get_state(*static_cast<Snapshot*>(*state));
   }
-  Snapshot* into = *state ? static_cast<Snapshot*>(*state) : fresh.get();
-  if (Status s = unit.get_state(*into); s != Status::ok) return s;
-  if (fresh) *state = fresh.release();
-  return Status::ok;
+  std::unique_ptr<Snapshot> fresh;
+  if (Status s = unit.new_snapshot(fresh); s != Status::ok) return s;
+  if (Status s = unit.get_state(*fresh); s != Status::ok) return s;
+  return hand_over(unit, fresh, state);
 }
 
 Status set_fmu_state(Unit& unit, const void* state) {
   if (!state) return unit.fail("SetFMUstate: NULL state");
+  if (!registered(state)) return unit.fail("SetFMUstate: not a state of this unit (got or deserialised)");
   return unit.set_state(*static_cast<const Snapshot*>(state));
 }
 
 Status free_fmu_state(Unit& unit, void** state) {
   if (!state) return unit.fail("FreeFMUstate: NULL argument");
-  delete static_cast<Snapshot*>(*state);
+  if (!*state) return Status::ok;  // nothing to free
+  if (!registered(*state))
+    return unit.fail("FreeFMUstate: *FMUstate is not a state of this unit (the state's address is due)");
+  forget(*state);
   *state = nullptr;
   return Status::ok;
 }
 
 Status serialized_fmu_state_size(Unit& unit, const void* state, std::size_t* size) {
   if (!state || !size) return unit.fail("SerializedFMUstateSize: NULL argument");
+  if (!registered(state)) return unit.fail("SerializedFMUstateSize: not a state of this unit");
   std::string bytes;
   if (Status s = unit.serialize(*static_cast<const Snapshot*>(state), bytes); s != Status::ok) return s;
   *size = bytes.size();
@@ -632,6 +695,7 @@ Status serialized_fmu_state_size(Unit& unit, const void* state, std::size_t* siz
 
 Status serialize_fmu_state(Unit& unit, const void* state, unsigned char* out, std::size_t size) {
   if (!state || !out) return unit.fail("SerializeFMUstate: NULL argument");
+  if (!registered(state)) return unit.fail("SerializeFMUstate: not a state of this unit");
   std::string bytes;
   if (Status s = unit.serialize(*static_cast<const Snapshot*>(state), bytes); s != Status::ok) return s;
   if (size != bytes.size()) return unit.fail("SerializeFMUstate: the size is not SerializedFMUstateSize's");
@@ -648,9 +712,9 @@ Status deserialize_fmu_state(Unit& unit, const unsigned char* in, std::size_t si
     return unit.fail("DeSerializeFMUstate: out of memory");
   }
   if (Status s = unit.deserialize(in, size, *fresh); s != Status::ok) return s;
-  delete static_cast<Snapshot*>(*state);  // an existing state is replaced
-  *state = fresh.release();
-  return Status::ok;
+  // A state of this unit's in *state is replaced; any other value is not ours to free.
+  if (*state && registered(*state)) forget(*state);
+  return hand_over(unit, fresh, state);
 }
 
 }  // namespace dutycycle::fmu

@@ -151,9 +151,12 @@ Status each_reference(Unit& unit, const std::uint32_t* vr, std::size_t nvr, F&& 
   return Status::ok;
 }
 
-/// The FMU-state functions of both FMI versions over an opaque state pointer (an owned
-/// Snapshot): getting into a non-null state overwrites it without allocating; deserialising
-/// replaces *state. NULL arguments are errors through the unit's log.
+/// The FMU-state functions of both FMI versions over an opaque state pointer (a Snapshot the
+/// binary's units made and keep a list of): getting into a non-null state overwrites it without
+/// allocating; deserialising replaces *state if it is one; a pointer that is not a state (the
+/// state where its address is due, say) is refused, never dereferenced as one; a unit's states
+/// are freed with it. NULL arguments are errors through the unit's log (freeing a NULL state is
+/// nothing).
 Status get_fmu_state(Unit& unit, void** state);
 Status set_fmu_state(Unit& unit, const void* state);
 Status free_fmu_state(Unit& unit, void** state);
