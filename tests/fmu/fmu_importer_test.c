@@ -904,6 +904,39 @@ static void replay(Api* a, const Preset* p, const Out* alone) {
       last_log[0] = 0;
       check(deserialize(a, c, bytes, size - 1, &broken) != 0 && broken == NULL && last_log[0],
             "%s: a truncated state is refused with a message", p->model);
+      /* Into an instance only instantiated (FMI allows DeSerialize/SetFMUstate there: an
+       * importer restoring a saved run, as the reference units' fmusim does with
+       * --initial-fmu-state-file, skipping initialisation): it becomes the unit the state was
+       * got from, its preset and speed too (the new one's are the defaults, paper at rest), and
+       * replays the rest bit for bit. */
+      void* fresh = instantiate(a, "restored", a->d->token);
+      void* into = NULL;
+      check(fresh && deserialize(a, fresh, bytes, size, &into) == 0 && into,
+            "%s: deserialise into an instance not initialised (%s)", p->model, last_log);
+      if (fresh && into) {
+        static Out rest[SAMPLES];
+        check(a->set_state(fresh, into) == 0, "%s: set the state before initialisation (%s)", p->model,
+              last_log);
+        for (int k = mid + 1; k < SAMPLES; ++k) step_to(a, fresh, k, angle_at(times[k]), &rest[k]);
+        check(same_bits(rest + mid + 1, alone + mid + 1, SAMPLES - mid - 1),
+              "%s: restored without initialisation, the rest of the cycle replays bit for bit", p->model);
+        a->free_state(fresh, &into);
+      }
+      if (fresh) a->free_instance(fresh);
+      /* Pointers that are not states are refused with a message, not dereferenced as ones: the
+       * state itself where FreeFMUstate wants its address (as fmusim up to v0.0.39 passes it),
+       * any other memory to SetFMUstate; the state survives both, and freeing NULL is nothing. */
+      last_log[0] = 0;
+      check(a->free_state(c, (void**)state) != 0 && last_log[0],
+            "%s: FreeFMUstate given the state instead of its address is refused with a message (%s)",
+            p->model, last_log);
+      double not_a_state[8] = {0};
+      last_log[0] = 0;
+      check(a->set_state(c, not_a_state) != 0 && last_log[0],
+            "%s: SetFMUstate of memory that is no state is refused with a message", p->model);
+      check(a->set_state(c, state) == 0, "%s: the state is set after both (%s)", p->model, last_log);
+      void* none = NULL;
+      check(a->free_state(c, &none) == 0 && none == NULL, "%s: freeing a NULL state is nothing", p->model);
       break;
     }
     COUNT_ALLOCATIONS(1);
