@@ -1,5 +1,6 @@
 #include "dutycycle_apps/cli_support.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -39,23 +40,28 @@ bool parse_command_line(CLI::App& app, const std::vector<std::string>& args, std
 
 namespace {
 CLI::Option* add_parsed(CLI::App& app, const std::string& name, std::function<void(double)> store,
-                        const std::string& help) {
-  return app.add_option_function<std::string>(
-      name,
-      [name, store](const std::string& text) {
-        double value = 0.0;
-        if (!parse_finite_double(text, value))
-          throw CLI::ValidationError(name, fmt::format("\"{}\" is not a finite decimal number", text));
-        store(value);
-      },
-      help);
+                        const std::string& help, const char* type_name = "FLOAT") {
+  return app
+      .add_option_function<std::string>(
+          name,
+          [name, store](const std::string& text) {
+            double value = 0.0;
+            if (!parse_finite_double(text, value))
+              throw CLI::ValidationError(
+                  name, fmt::format("\"{}\" is not a finite decimal number (an optional sign, digits, a "
+                                    "point, an exponent: e.g. -12.5 or 1e3)",
+                                    text));
+            store(value);
+          },
+          help)
+      ->type_name(type_name);
 }
 }  // namespace
 
 CLI::Option* add_number_option(CLI::App& app, const std::string& name, std::optional<double>& target,
-                               const std::string& help) {
+                               const std::string& help, const char* type_name) {
   return add_parsed(
-      app, name, [&target](double v) { target = v; }, help);
+      app, name, [&target](double v) { target = v; }, help, type_name);
 }
 
 CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& target,
@@ -63,6 +69,33 @@ CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& t
   return add_parsed(
              app, name, [&target](double v) { target = v; }, help)
       ->default_str(fmt::format("{}", target));
+}
+
+CLI::Option* add_integer_option(CLI::App& app, const std::string& name, int& target,
+                                const std::string& help) {
+  return add_parsed(
+             app, name,
+             [name, &target](double v) {
+               if (!(v == std::floor(v) && std::abs(v) <= 2147483647.0))
+                 throw CLI::ValidationError(name, fmt::format("{} is not a whole number", v));
+               target = static_cast<int>(v);
+             },
+             help, "INT")
+      ->default_str(fmt::format("{}", target));
+}
+
+void refuse_options_outside(const CLI::App& app, const ModeOptionTable& table, const std::string& mode) {
+  const auto row =
+      std::find_if(table.begin(), table.end(), [&](const ModeOptions& m) { return m.mode == mode; });
+  const std::vector<std::string> none;
+  const std::vector<std::string>& taken = row == table.end() ? none : row->options;
+  for (const ModeOptions& other : table)
+    for (const std::string& option : other.options) {
+      if (app.count(option) == 0 || std::find(taken.begin(), taken.end(), option) != taken.end()) continue;
+      throw_usage(fmt::format("{} does not apply to {}, which takes {}", option, mode,
+                              taken.empty() ? std::string("no mode-specific options")
+                                            : fmt::format("{}", fmt::join(taken, ", "))));
+    }
 }
 
 void add_contact_options(CLI::App& app, ContactCliOptions& o, bool with_transient) {

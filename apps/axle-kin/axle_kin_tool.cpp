@@ -57,8 +57,8 @@ void add_options(CLI::App& app, Options& o) {
                  "kingpin inclination)")
       ->check(CLI::IsMember({"closed-form", "multibody"}))
       ->capture_default_str();
-  app.add_option("--points", o.points, "Sweep mode: rows evenly spaced between the end stops (>= 2)")
-      ->capture_default_str();
+  add_integer_option(app, "--points", o.points,
+                     "Sweep mode: rows evenly spaced between the end stops (>= 2)");
   app.add_option("--from", o.from, "Filter mode: read u_m, wheel_angle_deg or gamma_R_deg values on stdin")
       ->check(CLI::IsMember({"u_m", "wheel_angle_deg", "gamma_R_deg"}));
   app.add_flag("--compare", o.compare,

@@ -24,10 +24,13 @@ constexpr const char* description =
     "bench.load_chambers names them; share/doc/model.md sections 7 and 13).\n"
     "Passive-limited points (the model asks the generator to assist) are set to 0 and flagged;\n"
     "set-points above the bench's limit are clamped and flagged; both are summarised on stderr.\n"
-    "tsv (default) and csv tables get a provenance sidecar <file>.json next to them with -o.\n"
-    "--check FILE validates a table before it goes onto the DAQ.\n\n"
+    "tsv (default) and csv tables get a provenance sidecar <file>.json next to them with -o (a\n"
+    "regular file only; --sidecar PATH puts it elsewhere, --sidecar none leaves it out).\n"
+    "--check FILE validates a table before it goes onto the DAQ and counts its limited points;\n"
+    "--strict (generation or --check) makes any limited point an error (exit 79).\n\n"
     "Exit status: 0 ok, 64 usage, 65 bad data (or a table that fails --check), 66 unreadable\n"
-    "input, 73 cannot create output, 74 write error, 70 internal error.";
+    "input, 73 cannot create output, 74 write error, 79 limited points under --strict, 70 internal\n"
+    "error.";
 
 struct Options {
   TableExportRequest request;
@@ -37,6 +40,19 @@ struct Options {
   std::string format = "tsv";
   std::string output;
   std::string check;
+  std::string sidecar;
+  bool strict = false;
+};
+
+/// The options each mode takes beyond the common ones (README, "Options that do not apply").
+const ModeOptionTable lut_export_modes = {
+    {"--check", {"--check", "--sidecar", "--strict"}},
+    {"a table from a duty cycle",
+     {"--input", "--index", "--points", "--tolerance-N", "--from", "--to", "--bench", "--valve-calibration",
+      "--format", "-o", "--sidecar", "--strict"}},
+    {"--constant-pressure",
+     {"--constant-pressure", "--index", "--points", "--from", "--to", "--bench", "--tractor",
+      "--valve-calibration", "--format", "-o", "--sidecar", "--strict"}},
 };
 
 void add_options(CLI::App& app, Options& o) {
@@ -48,7 +64,7 @@ void add_options(CLI::App& app, Options& o) {
                  "wheel-angle (steering wheel, wheel_angle_deg)")
       ->check(CLI::IsMember({"u", "hub-angle", "wheel-angle"}))
       ->capture_default_str();
-  auto* points = add_number_option(app, "--points", o.points, "An even grid of N points (N >= 2)");
+  auto* points = add_number_option(app, "--points", o.points, "An even grid of N points (N >= 2)", "INT");
   auto* tolerance = add_number_option(app, "--tolerance-N", o.tolerance_N,
                                       "Or the smallest even grid whose linear interpolation reproduces every "
                                       "duty-cycle sample within this force error, N (default 1)");
@@ -68,7 +84,16 @@ void add_options(CLI::App& app, Options& o) {
       ->check(CLI::IsMember({"tsv", "csv", "json", "tdms"}))
       ->capture_default_str();
   app.add_option("-o,--output", o.output, "Write to FILE atomically (and its sidecar FILE.json for tsv/csv)");
-  app.add_option("--check", o.check, "Validate a table file (with its sidecar) and exit");
+  app.add_option(
+      "--check", o.check,
+      "Validate a table file (with its sidecar), count its passive- and pressure-limited points per "
+      "direction, and exit");
+  app.add_option("--sidecar", o.sidecar,
+                 "tsv/csv: the sidecar's path (default FILE.json beside a regular -o FILE; none beside a "
+                 "device, FIFO or stdout), or 'none' to write none");
+  app.add_flag("--strict", o.strict,
+               "Any passive- or pressure-limited point is an error (exit 79): a table the bench cannot "
+               "reproduce stops make and CI");
   add_number_option(app, "--constant-pressure", r.constant_pressure_bar,
                     "The paper's first scenario: a flat table at this set-point, bar, over the whole stroke "
                     "(reads no duty cycle)");
@@ -83,8 +108,20 @@ void check_options(const CLI::App& app, Options& o) {
     throw_usage(fmt::format("--tolerance-N {}: expected a positive force error in N", *o.tolerance_N));
   if (r.from && r.to && !(*r.to > *r.from))
     throw_usage(fmt::format("--from {} --to {}: expected from < to", *r.from, *r.to));
-  if (r.constant_pressure_bar && app.count("--input"))
-    throw_usage("--constant-pressure writes a flat table without a duty cycle: it takes no --input");
+  refuse_options_outside(app, lut_export_modes,
+                         !o.check.empty()          ? "--check"
+                         : r.constant_pressure_bar ? "--constant-pressure"
+                                                   : "a table from a duty cycle");
+  if (r.constant_pressure_bar && r.index != "hub-angle" && app.count("--tractor"))
+    throw_usage(
+        "--tractor gives a constant-pressure table the hub-angle range: it applies to --index hub-angle");
+  const bool text = o.format == "tsv" || o.format == "csv";
+  if (!o.sidecar.empty() && o.check.empty() && !text)
+    throw_usage(fmt::format(
+        "--sidecar: a {} table carries its metadata inside; only tsv and csv have a sidecar", o.format));
+  if (o.sidecar.empty() && app.count("--sidecar")) throw_usage("--sidecar: expected a path or 'none'");
+  if (!o.check.empty() && o.sidecar == "none")
+    throw_usage("--check --sidecar none: a table is checked against its sidecar; give its path");
   if (r.constant_pressure_bar && !(*r.constant_pressure_bar >= 0))
     throw_usage(
         fmt::format("--constant-pressure {}: expected a set-point >= 0 bar", *r.constant_pressure_bar));
@@ -100,19 +137,35 @@ int lut_export(const std::vector<std::string>& args, std::istream& in, std::ostr
   Options o;
   add_options(app, o);
   if (!parse_command_line(app, args, out)) return 0;
+  check_options(app, o);
   if (!o.check.empty()) {
-    out << check_table_file(o.check) << '\n';
+    const TableCheck check = check_table_file(o.check, o.sidecar);
+    if (o.strict && check.limited() > 0)
+      throw_limited(o.check, check.passive_pos, check.passive_neg, check.limited_A, check.limited_B);
+    out << check.summary << '\n';
     return 0;
   }
-  check_options(app, o);
   const TableFormat format = table_format_from_name(o.format);
   std::optional<InputSource> input;
   if (!o.request.constant_pressure_bar) input.emplace(o.input, in);
   const TableExport table =
       make_table_export(o.request, input ? input->stream() : in, input ? input->name() : "");
   for (const std::string& note : table.notes) err << "lut-export: note: " << note << '\n';
+  if (o.strict) {  // before a byte is written: a refused table is not left for the DAQ
+    const auto& s = table.metadata["summary"];
+    const int counts[] = {s["passive_limited_pos"].get<int>(), s["passive_limited_neg"].get<int>(),
+                          s["pressure_limited_A"].get<int>(), s["pressure_limited_B"].get<int>()};
+    if (counts[0] + counts[1] + counts[2] + counts[3] > 0)
+      throw_limited(o.output.empty() ? "the table" : o.output, counts[0], counts[1], counts[2], counts[3]);
+  }
+  SidecarChoice sidecar;
+  if (o.sidecar == "none")
+    sidecar.kind = SidecarChoice::Kind::none;
+  else if (!o.sidecar.empty())
+    sidecar = {SidecarChoice::Kind::at, o.sidecar};
   OutputSink sink("", out);
-  write_table_export(table, format, o.output, sink);
+  for (const std::string& note : write_table_export(table, format, o.output, sink, sidecar))
+    err << "lut-export: note: " << note << '\n';
   sink.commit();
   err << "lut-export: " << table_export_summary(table) << '\n';
   return 0;

@@ -21,7 +21,8 @@ unless the case says otherwise, and stdin from the case (empty otherwise). Check
   stdout_lines     number of lines on stdout
   stdout_json      list of {"pointer": "/a/b", then "equals" | "min"/"max" | "type" | "regex"}:
                    stdout must be one JSON document (no NaN, no duplicate keys)
-  same_stdout_as   the name of an earlier case whose stdout must be byte-identical
+  same_stdout_as   the name of an earlier case whose stdout must be byte-identical but for the
+                   provenance's catalog "path" fields (the same catalog read from elsewhere)
   file_same_as_stdout_of   {"file": "case name"}: the file's bytes equal that case's stdout
   file_equals      {"file": "content"}: the file's content after the run
   file_mode        {"file": "0644"}: permission bits (runs use umask 022)
@@ -119,6 +120,14 @@ def run_tool(ctx, args, cwd, env=None, stdin=b"", timeout=20, stdout=None):
     proc = subprocess.run([ctx.tool] + list(args), cwd=cwd, env=env or clean_env(),
                           input=stdin, stderr=subprocess.PIPE, timeout=timeout, **kwargs)
     return proc.returncode, proc.stdout if stdout is None else b"", proc.stderr
+
+
+CATALOG_PATH = re.compile(rb'"path": ?"[^"]*"')
+
+
+def without_paths(data):
+    """The output with the provenance's catalog paths blanked: where a catalog was read from."""
+    return CATALOG_PATH.sub(b'"path":""', data)
 
 
 def describe_exit(code):
@@ -329,7 +338,7 @@ def run_case(ctx, case):
             other = case["same_stdout_as"]
             if other not in ctx.stdouts:
                 problems.append("same_stdout_as: no earlier case %r" % other)
-            elif ctx.stdouts[other] != out:
+            elif without_paths(ctx.stdouts[other]) != without_paths(out):
                 problems.append("stdout differs from case %r's" % other)
 
         after = snapshot(tmp)

@@ -270,8 +270,10 @@ def check_contact_json(tools, ref, args, soil, tractor, preset="paper", wheel=No
     m.equal("/model/wheel", doc["model"]["wheel"], (wheel or "rolling") if preset == "extended" else None)
     m.equal("/model/lift_law", doc["model"]["lift_law"], t.lift_law)
     m.equal("/provenance/inputs", doc["provenance"]["inputs"],
-            [{"role": "soil", "id": S.id, "sha256": catalogs.sha256_of(S.path)},
-             {"role": "tractor", "id": T.id, "sha256": catalogs.sha256_of(T.path)}])
+            [{"role": "soil", "id": S.id, "sha256": catalogs.sha256_of(S.path),
+              "path": os.path.normpath(os.path.abspath(S.path))},
+             {"role": "tractor", "id": T.id, "sha256": catalogs.sha256_of(T.path),
+              "path": os.path.normpath(os.path.abspath(T.path))}])
     m.equal("/provenance/parameters/model", params["model"], preset)
     m.done()
     return doc
@@ -703,8 +705,10 @@ def reference_contact_document(ref, soil, tractor, preset, wheel=None):
         "torque": {"shear_Nm": t.shear, "bulldozing_Nm": t.bulldozing, "rolling_Nm": t.rolling,
                    "rolling_resistance_N": t.rolling_resistance, "lift_amplitude_Nm": t.lift_amplitude},
         "provenance": {"tool": "tests/reference", "version": "0", "inputs": [
-            {"role": "soil", "id": S.id, "sha256": catalogs.sha256_of(S.path)},
-            {"role": "tractor", "id": T.id, "sha256": catalogs.sha256_of(T.path)}],
+            {"role": "soil", "id": S.id, "sha256": catalogs.sha256_of(S.path),
+             "path": os.path.normpath(os.path.abspath(S.path))},
+            {"role": "tractor", "id": T.id, "sha256": catalogs.sha256_of(T.path),
+             "path": os.path.normpath(os.path.abspath(T.path))}],
             "parameters": {"model": preset, "wheel": wheel, "wheel_load_fraction": k.W / T.front_axle_load,
                            "wheel_load_N": k.W, "forced_sinkage_m": None}},
         "tyre_mode": "rigid", "ground_pressure_Pa": None, "rigid_peak_pressure_Pa": k.peak,

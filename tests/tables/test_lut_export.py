@@ -160,7 +160,8 @@ class Tools:
 
     def lut(self, args, cwd=None, **kwargs):
         """lut-export with the repository's bench catalog, unless args name another."""
-        bench = [] if "--bench" in args else ["--bench", self.bench()]
+        # --check reads the bench from the table's metadata: it takes no --bench.
+        bench = [] if "--bench" in args or "--check" in args else ["--bench", self.bench()]
         return self.run(TOOL, bench + list(args), cwd=cwd, **kwargs)
 
 

@@ -19,12 +19,28 @@ namespace dutycycle::apps {
 /// `out` (the tool then exits 0); throws Error(usage) with CLI11's message otherwise.
 bool parse_command_line(CLI::App& app, const std::vector<std::string>& args, std::ostream& out);
 
-/// A numeric option parsed like every number in this project: std::from_chars, finite, no
-/// locale, no hex (CLI11's own conversion takes "nan", "inf" and "0x10").
+/// A numeric option parsed like every number in this project (is_decimal_number, then
+/// std::from_chars: finite, no locale, no hex; CLI11's own conversion takes "nan", "inf", "0x10"
+/// and "+-10"); --help shows its type (FLOAT, or `type_name`).
 CLI::Option* add_number_option(CLI::App& app, const std::string& name, std::optional<double>& target,
-                               const std::string& help);
+                               const std::string& help, const char* type_name = "FLOAT");
 CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& target,
                                const std::string& help);
+/// The same grammar for a whole number (INT in --help): "1e3" is 1000, "2.5" is refused.
+CLI::Option* add_integer_option(CLI::App& app, const std::string& name, int& target, const std::string& help);
+
+/// The options that only some modes of a tool take, mode by mode: one table per tool, the one
+/// place that says which option a mode uses (README, "Options that do not apply"). An option in
+/// no row is taken by every mode.
+struct ModeOptions {
+  std::string mode;                  ///< as the message names it, e.g. "--maneuver sine"
+  std::vector<std::string> options;  ///< the mode-specific options it takes
+};
+using ModeOptionTable = std::vector<ModeOptions>;
+
+/// Refuses (Error(usage)) the first option given on the command line that appears in `table`
+/// but not in the row of `mode`; the message lists what that mode takes.
+void refuse_options_outside(const CLI::App& app, const ModeOptionTable& table, const std::string& mode);
 
 /// The contact-model options soil-sinkage and dutycycle-gen share, as given on the command line.
 struct ContactCliOptions {

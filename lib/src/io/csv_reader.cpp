@@ -30,10 +30,36 @@ void split(const std::string& line, std::vector<std::string>& fields) {
 
 }  // namespace
 
+bool is_decimal_number(std::string_view text) {
+  // [+-]? (digits [. digits?] | . digits) ([eE] [+-]? digits)?: the one grammar of every number
+  // a tool reads (README, "Numbers"); "+-10", "--10", hex, inf and nan are not numbers.
+  std::size_t i = 0;
+  const auto digits = [&] {
+    const std::size_t start = i;
+    while (i < text.size() && text[i] >= '0' && text[i] <= '9') ++i;
+    return i > start;
+  };
+  if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+  const bool integer_part = digits();
+  bool fraction_part = false;
+  if (i < text.size() && text[i] == '.') {
+    ++i;
+    fraction_part = digits();
+  }
+  if (!integer_part && !fraction_part) return false;
+  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-')) ++i;
+    if (!digits()) return false;
+  }
+  return i == text.size();
+}
+
 bool parse_finite_double(const std::string& text, double& value) {
+  if (!is_decimal_number(text)) return false;
   const char* begin = text.data();
   const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;  // from_chars rejects a leading '+'
+  if (*begin == '+') ++begin;  // from_chars rejects a leading '+'
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   return ec == std::errc() && ptr == end && std::isfinite(value);
 }

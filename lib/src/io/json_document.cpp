@@ -1,6 +1,7 @@
 #include "dutycycle/io/json_document.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -283,6 +284,9 @@ JsonDocument read_json_document(const std::string& path) {
   document.source = path;
   const std::string bytes = read_file_bytes(path);
   document.sha256 = sha256_hex(bytes);
+  std::error_code ec;
+  const std::filesystem::path absolute = std::filesystem::absolute(path, ec);
+  document.path = ec ? path : absolute.lexically_normal().string();
   document.value = parse_json_text(bytes, path);
   return document;
 }

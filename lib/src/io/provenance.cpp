@@ -9,8 +9,11 @@ namespace dutycycle {
 
 nlohmann::ordered_json provenance_json(const Provenance& p) {
   nlohmann::ordered_json inputs = nlohmann::ordered_json::array();
-  for (const InputRecord& input : p.inputs)
-    inputs.push_back({{"role", input.role}, {"id", input.id}, {"sha256", input.sha256}});
+  for (const InputRecord& input : p.inputs) {
+    nlohmann::ordered_json record = {{"role", input.role}, {"id", input.id}, {"sha256", input.sha256}};
+    if (!input.path.empty()) record["path"] = input.path;
+    inputs.push_back(record);
+  }
   nlohmann::ordered_json document = {
       {"tool", p.tool}, {"version", version}, {"inputs", inputs}, {"parameters", p.parameters}};
   if (!p.upstream.empty()) document["upstream"] = p.upstream;
@@ -32,6 +35,8 @@ void check_provenance_shape(const nlohmann::ordered_json& p, const std::string& 
     for (const char* key : {"role", "id", "sha256"})
       if (!input.is_object() || !input.contains(key) || !input[key].is_string())
         bad(fmt::format("every input needs a string \"{}\"", key));
+  for (const auto& input : p["inputs"])
+    if (input.contains("path") && !input["path"].is_string()) bad("an input's \"path\" must be a string");
   if (p.contains("upstream")) {
     if (!p["upstream"].is_array()) bad("\"upstream\" must be an array");
     for (const auto& stage : p["upstream"])
@@ -45,7 +50,7 @@ Provenance downstream_provenance(const std::string& tool, const nlohmann::ordere
   Provenance p;
   p.tool = tool;
   for (const auto& input : upstream["inputs"])
-    p.inputs.push_back({input["role"], input["id"], input["sha256"]});
+    p.inputs.push_back({input["role"], input["id"], input["sha256"], input.value("path", std::string())});
   if (upstream.contains("upstream")) p.upstream = upstream["upstream"];
   p.upstream.push_back({{"tool", upstream["tool"]}, {"version", upstream["version"]}});
   return p;

@@ -1,5 +1,6 @@
 #include "dutycycle/tables/table_formats.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "dutycycle/core/units.hpp"
 #include "dutycycle/io/csv_reader.hpp"
 #include "dutycycle/io/json_document.hpp"
+#include "dutycycle/io/output_file.hpp"
 #include "dutycycle/io/tdms_writer.hpp"
 #include "dutycycle/io/text_input.hpp"
 
@@ -61,7 +63,8 @@ struct ReadTable {
   oj metadata;
 };
 
-ReadTable read_text_table(const std::string& path, const std::string& bytes, char delimiter) {
+ReadTable read_text_table(const std::string& path, const std::string& bytes, char delimiter,
+                          const std::string& sidecar_override) {
   ReadTable r;
   std::istringstream in(bytes);
   std::string line;
@@ -92,7 +95,7 @@ ReadTable read_text_table(const std::string& path, const std::string& bytes, cha
       r.values[c].push_back(v);
     }
   }
-  const std::string sidecar = sidecar_path(path);
+  const std::string sidecar = sidecar_override.empty() ? sidecar_path(path) : sidecar_override;
   std::error_code ec;
   if (!std::filesystem::exists(sidecar, ec))
     throw_data(
@@ -103,11 +106,35 @@ ReadTable read_text_table(const std::string& path, const std::string& bytes, cha
   validate_json(document.value, "lut-sidecar.schema.json", sidecar);
   r.metadata = oj::parse(document.value.dump());
   const std::string sha = sha256_hex(bytes);
-  if (r.metadata["table"]["sha256"] != sha)
+  if (r.metadata["table"]["sha256"] != sha) {
+    // A table that reads as a whole table of the grid its sidecar describes was changed after
+    // it was written; one with another grid (or whose sidecar is newer) is the other half of an
+    // interrupted replacement of the pair.
+    // The table's temporary that a SIGKILL between the pair's renames left shows it for sure.
+    const std::string& expected = r.metadata["table"]["sha256"].get_ref<const std::string&>();
+    std::string interrupted;
+    for (const std::string& temporary : stale_temporaries(path))
+      if (sha256_hex(read_file_bytes(temporary, max_table_bytes)) == expected) interrupted = temporary;
+    const oj& index = r.metadata["index"];
+    const std::vector<double>& x = r.values.empty() ? std::vector<double>{} : r.values[0];
+    const bool other_grid =
+        x.size() != index["points"].get<std::size_t>() || x.size() < 2 ||
+        std::abs(x[0] - index["x0"].get<double>()) > 1e-6 ||
+        std::abs((x[1] - x[0]) - index["dx"].get<double>()) > 2e-6;  // 1e-6 printed, twice
+    if (!interrupted.empty() || other_grid)
+      throw_data(fmt::format(
+          "{}: table and sidecar are from different runs: re-run the generation ({}; the sidecar {} "
+          "describes {} points from {} step {}, the table has {})",
+          path,
+          interrupted.empty() ? "its grid is not the sidecar's"
+                              : "an interrupted replacement left the sidecar's table in " + interrupted,
+          sidecar, index["points"].get<std::size_t>(), index["x0"].get<double>(), index["dx"].get<double>(),
+          x.size()));
     throw_data(
         fmt::format("{}: SHA-256 {} does not match the sidecar's {} (the table was changed after it was "
                     "written)",
                     path, sha, r.metadata["table"]["sha256"].get<std::string>()));
+  }
   return r;
 }
 
@@ -243,8 +270,16 @@ oj table_sidecar(const oj& metadata, const std::string& file_name, TableFormat f
 
 std::string sidecar_path(const std::string& table_path) { return table_path + ".json"; }
 
-std::string check_table_file(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
+void throw_limited(const std::string& what, int passive_pos, int passive_neg, int limited_A, int limited_B) {
+  throw Error(
+      ExitCode::limited,
+      fmt::format("{}: --strict: the bench cannot reproduce every point (passive-limited +u {} -u {}, "
+                  "pressure-limited A {} B {}): widen the bench's limit or change the manoeuvre",
+                  what, passive_pos, passive_neg, limited_A, limited_B));
+}
+
+TableCheck check_table_file(const std::string& path, const std::string& sidecar) {
+  const std::string bytes = read_file_bytes(path, max_table_bytes);
   // The extension names the format; a file without one is recognised by its content.
   const std::string extension = std::filesystem::path(path).extension().string();
   ReadTable r;
@@ -253,9 +288,9 @@ std::string check_table_file(const std::string& path) {
   else if (extension == ".json" || (extension.empty() && !bytes.empty() && bytes.front() == '{'))
     r = read_json_table(path, bytes);
   else if (extension == ".tsv" || (extension.empty() && bytes.find('\t') != std::string::npos))
-    r = read_text_table(path, bytes, '\t');
+    r = read_text_table(path, bytes, '\t', sidecar);
   else if (extension == ".csv" || extension.empty())
-    r = read_text_table(path, bytes, ',');
+    r = read_text_table(path, bytes, ',', sidecar);
   else
     throw_data(fmt::format("{}: unknown table format \"{}\" (expected .tsv, .csv, .json or .tdms)", path,
                            extension));
@@ -325,8 +360,21 @@ std::string check_table_file(const std::string& path) {
                                pressure[k], f, force[k], expected));
     }
   }
-  return fmt::format("{}: ok: {} points of {} from {} step {}, set-points within {} bar", path, x.size(),
-                     index_column, x0, dx, limit);
+  TableCheck result;
+  const auto flags = [&](const char* name) {
+    const auto& values = column(name);
+    return static_cast<int>(std::count(values.begin(), values.end(), 1.0));
+  };
+  result.passive_pos = flags("passive_pos");
+  result.passive_neg = flags("passive_neg");
+  result.limited_A = flags("limited_A");
+  result.limited_B = flags("limited_B");
+  result.summary = fmt::format(
+      "{}: ok: {} points of {} from {} step {}, set-points within {} bar; passive-limited +u {} -u {}; "
+      "pressure-limited A {} B {}",
+      path, x.size(), index_column, x0, dx, limit, result.passive_pos, result.passive_neg, result.limited_A,
+      result.limited_B);
+  return result;
 }
 
 }  // namespace dutycycle

@@ -74,8 +74,8 @@ ContactCase solve_contact_case(const JsonDocument& soil_document, const JsonDocu
 
   Provenance provenance;
   provenance.tool = "soil-sinkage";
-  provenance.inputs = {{"soil", c.soil.id, soil_document.sha256},
-                       {"tractor", c.tractor.id, tractor_document.sha256}};
+  provenance.inputs = {{"soil", c.soil.id, soil_document.sha256, soil_document.path},
+                       {"tractor", c.tractor.id, tractor_document.sha256, tractor_document.path}};
   const bool paper = o.preset == ModelPreset::paper;
   using oj = nlohmann::ordered_json;
   provenance.parameters = {{"model", to_string(o.preset)},

@@ -103,7 +103,7 @@ DutyCycleRun::DutyCycleRun(const DutyCycleRequest& r)
       chain_(*axle_, unit_, bench_, contact_.terms, units::deg_to_rad(r.omega_eps_deg_per_s)) {
   const oj& upstream = contact_.document["provenance"];
   Provenance provenance = downstream_provenance("dutycycle-gen", upstream);
-  provenance.inputs.push_back({"bench", bench_.id, bench_document_.sha256});
+  provenance.inputs.push_back({"bench", bench_.id, bench_document_.sha256, bench_document_.path});
   provenance.parameters = {
       {"contact", upstream["parameters"]},
       {"hub_torque", transient_ ? oj(transient_hub_torque) : contact_.document["model"]["hub_torque"]},

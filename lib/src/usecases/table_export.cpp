@@ -54,7 +54,7 @@ LookupTable constant_table(const TableExportRequest& r, TableIndex index, const 
   if (index == TableIndex::hub_angle) {
     const JsonDocument document = read_json_document(resolve_catalog(r.tractor, "tractors"));
     tractor = tractor_from_catalog(document);
-    provenance.inputs.push_back({"tractor", tractor->id, document.sha256});
+    provenance.inputs.push_back({"tractor", tractor->id, document.sha256, document.path});
   }
   auto [lo, hi] = stroke_range(index, bench, tractor);
   const int points = r.points.value_or(2);
@@ -83,7 +83,7 @@ LookupTable duty_cycle_table(const TableExportRequest& r, TableIndex index,
   } else {
     notes.push_back(fmt::format("{} has no '# provenance:' line; the table records only its hash", source));
   }
-  provenance.inputs.push_back({"duty-cycle", "duty-cycle", hashed.hex()});
+  provenance.inputs.push_back({"duty-cycle", "duty-cycle", hashed.hex(), ""});  // a stream: no path
   TableOptions options;
   options.index = index;
   if (r.points)
@@ -124,33 +124,57 @@ TableExport make_table_export(const TableExportRequest& r, std::istream& duty_cy
                 : duty_cycle_table(r, index, bench_document, bench, duty_cycle, source, provenance, e.notes);
   const auto is_bench = [](const InputRecord& input) { return input.role == "bench"; };
   if (std::none_of(provenance.inputs.begin(), provenance.inputs.end(), is_bench))
-    provenance.inputs.push_back({"bench", bench.id, bench_document.sha256});
+    provenance.inputs.push_back({"bench", bench.id, bench_document.sha256, bench_document.path});
   if (calibration) {
     apply_valve_calibration(e.table, *calibration);
-    provenance.inputs.push_back({"valve-calibration", calibration->id, calibration_document->sha256});
+    provenance.inputs.push_back(
+        {"valve-calibration", calibration->id, calibration_document->sha256, calibration_document->path});
   }
   e.metadata = table_metadata(e.table, bench, provenance_json(provenance));
   return e;
 }
 
-void write_table_export(const TableExport& e, TableFormat format, const std::string& path, TextSink& out) {
+std::vector<std::string> write_table_export(const TableExport& e, TableFormat format, const std::string& path,
+                                            TextSink& out, const SidecarChoice& choice) {
   const std::string bytes = table_bytes(e.table, e.metadata, format);
+  const bool text = format == TableFormat::tsv || format == TableFormat::csv;
+  std::string sidecar_file;
+  std::vector<std::string> notes;
+  if (text && choice.kind == SidecarChoice::Kind::at) sidecar_file = choice.path;
+  if (text && choice.kind == SidecarChoice::Kind::beside) {
+    if (!path.empty() && is_regular_output(path))
+      sidecar_file = sidecar_path(path);
+    else if (!path.empty())  // /dev/null.json, /dev/stdout.json, fifo.json: never beside a non-file
+      notes.push_back(
+          fmt::format("{} is not a regular file: no sidecar beside it (--sidecar PATH writes one elsewhere, "
+                      "--sidecar none "
+                      "leaves it out without this note)",
+                      path));
+  }
+  const std::string name = path.empty() ? "-" : std::filesystem::path(path).filename().string();
+  const std::string sidecar_text =
+      sidecar_file.empty() ? "" : table_sidecar(e.metadata, name, format, sha256_hex(bytes)).dump(2) + "\n";
   if (path.empty()) {
+    if (!sidecar_file.empty()) write_file_atomically(sidecar_file, sidecar_text);
     out.write(bytes);
-    return;
+    return notes;
   }
   AtomicOutputFile file(path);  // first, so that an unwritable place is named by the table's path
-  if (format == TableFormat::tsv || format == TableFormat::csv) {
-    AtomicOutputFile sidecar(sidecar_path(path));
-    file.write(bytes);
-    const std::string name = std::filesystem::path(path).filename().string();
-    sidecar.write(table_sidecar(e.metadata, name, format, sha256_hex(bytes)).dump(2) + "\n");
-    sidecar.commit();  // a table never stands without the sidecar that describes it
-    file.commit();
-    return;
-  }
   file.write(bytes);
+  if (sidecar_file.empty()) {
+    file.commit();
+    return notes;
+  }
+  AtomicOutputFile sidecar(sidecar_file);
+  sidecar.write(sidecar_text);
+  // The sidecar first, the table last: the table the DAQ loads is replaced only once its sidecar
+  // is in place, and never before (an interruption leaves the old table, which --check then
+  // refuses beside the new sidecar). Held signals keep the two renames together; only SIGKILL
+  // can split them, and it leaves the table's temporary behind, which --check names.
+  const SignalsHeld held;
+  sidecar.commit();
   file.commit();
+  return notes;
 }
 
 std::string table_export_summary(const TableExport& e) {

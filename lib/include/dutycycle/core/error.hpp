@@ -15,6 +15,7 @@ enum class ExitCode : int {
   software = 70,     // EX_SOFTWARE: an internal error (a bug)
   cant_create = 73,  // EX_CANTCREAT: an output file that cannot be created
   io_error = 74,     // EX_IOERR: a failed write
+  limited = 79,      // --strict: a table with passive- or pressure-limited points (not in sysexits)
 };
 
 /// An error a tool reports as one line on stderr and turns into its exit code.

@@ -4,6 +4,7 @@
 #include <functional>
 #include <istream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace dutycycle {
@@ -56,7 +57,12 @@ class CsvReader {
   std::function<void()> wait_hook_;
 };
 
-/// Parses the whole text as a finite double with std::from_chars (no locale); false otherwise.
+/// Whether `text` is a decimal number: an optional single sign, digits with an optional point
+/// (or a point and digits), an optional exponent. No hex, inf, nan, nor a second sign.
+bool is_decimal_number(std::string_view text);
+
+/// Parses the whole text as a finite double with std::from_chars (no locale) when it is a
+/// decimal number (is_decimal_number); false otherwise.
 bool parse_finite_double(const std::string& text, double& value);
 
 }  // namespace dutycycle

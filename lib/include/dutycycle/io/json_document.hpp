@@ -9,6 +9,7 @@ namespace dutycycle {
 struct JsonDocument {
   std::string source;  ///< the path as given, used in every message
   std::string sha256;  ///< of the file's bytes
+  std::string path;    ///< the file it was read from, absolute (the provenance's "path")
   nlohmann::json value;
 };
 

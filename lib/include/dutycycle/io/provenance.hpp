@@ -12,6 +12,7 @@ struct InputRecord {
   std::string role;  ///< "soil", "tractor", "bench", ...
   std::string id;
   std::string sha256;
+  std::string path;  ///< the file it was read from (absolute); empty for a stream: no "path"
 };
 
 struct Provenance {

@@ -36,9 +36,20 @@ struct TableExport {
 TableExport make_table_export(const TableExportRequest& request, std::istream& duty_cycle,
                               const std::string& source);
 
-/// Writes the table: to `path` atomically, with its sidecar `path.json` for the text formats (a
-/// table never stands without the sidecar that describes it), or to `out` when path is empty.
-void write_table_export(const TableExport& table, TableFormat format, const std::string& path, TextSink& out);
+/// Where a text table's sidecar goes: beside a regular output file (`path.json`), at a path of
+/// its own, or nowhere (a device, a FIFO or standard output gets none unless one is named).
+struct SidecarChoice {
+  enum class Kind { beside, at, none } kind = Kind::beside;
+  std::string path;  ///< for `at`
+};
+
+/// Writes the table: to `path` atomically, with its sidecar for the text formats, or to `out`
+/// when path is empty. The sidecar is renamed into place before the table, both with the
+/// catchable signals held: the table is the pair's commit point (README, "lut-export").
+/// Returns what the user should know (a sidecar left out), one line each.
+std::vector<std::string> write_table_export(const TableExport& table, TableFormat format,
+                                            const std::string& path, TextSink& out,
+                                            const SidecarChoice& sidecar = {});
 
 /// The one-line summary: points, grid, error reached, limited and passive points.
 std::string table_export_summary(const TableExport& table);
