@@ -168,13 +168,20 @@ OutputSink::OutputSink(const std::string& path, std::ostream& out) : out_(out) {
 
 OutputSink::~OutputSink() = default;
 
+std::string standard_output_failure(int error_number) {
+  // The stream keeps no errno of its own: the one write(2) left is the reason (a full disk).
+  return error_number != 0 ? fmt::format("cannot write to standard output: {}", std::strerror(error_number))
+                           : "cannot write to standard output";
+}
+
 void OutputSink::write(std::string_view text) {
   if (file_) {
     file_->write(text);
     return;
   }
+  errno = 0;
   out_ << text;
-  if (!out_) throw Error(ExitCode::io_error, "cannot write to standard output");
+  if (!out_) throw Error(ExitCode::io_error, standard_output_failure(errno));
 }
 
 void OutputSink::flush() {
@@ -186,8 +193,9 @@ void OutputSink::commit() {
     file_->commit();
     return;
   }
+  errno = 0;
   out_.flush();  // a full disk shows here, before the tool reports success
-  if (!out_) throw Error(ExitCode::io_error, "cannot write to standard output");
+  if (!out_) throw Error(ExitCode::io_error, standard_output_failure(errno));
 }
 
 InputSource::InputSource(const std::string& path, std::istream& standard_input)

@@ -1,10 +1,13 @@
 #include "dutycycle_apps/tool_runner.hpp"
 
+#include <cerrno>
 #include <cstdio>
 #include <exception>
 #include <iostream>
 
 #include "dutycycle/core/error.hpp"
+#include "dutycycle/io/output_file.hpp"
+#include "dutycycle_apps/cli_support.hpp"
 
 namespace dutycycle {
 namespace {
@@ -39,6 +42,9 @@ std::string option_of(const std::string& parameter) {
   return option;
 }
 
+/// The tool that reports the stale temporaries an output removes (a plain function pointer).
+std::string reporting_tool;
+
 }  // namespace
 
 int run_tool(const std::string& tool_name, const ToolFunction& tool, const std::vector<std::string>& args,
@@ -64,11 +70,17 @@ int tool_main(const std::string& tool_name, const ToolFunction& tool, int argc, 
   // std::cin's tie to std::cout.
   std::ios::sync_with_stdio(false);
   std::vector<std::string> args(argv + 1, argv + argc);
+  reporting_tool = tool_name;
+  set_stale_temporary_reporter(
+      [](const std::string& message) { std::cerr << reporting_tool << ": note: " << message << '\n'; });
   int code = run_tool(tool_name, tool, args, std::cin, std::cout, std::cerr);
+  errno = 0;
   std::cout.flush();
+  const int error_number = errno;
   const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
   if (failed && code == 0) {  // a failure the tool already reported is not reported twice
-    std::cerr << tool_name << ": cannot write to standard output\n";
+    std::cerr << tool_name << ": " << apps::standard_output_failure(error_number != 0 ? error_number : errno)
+              << '\n';
     code = static_cast<int>(ExitCode::io_error);
   }
   return code;

@@ -5,6 +5,8 @@
 #include <iterator>
 #include <optional>
 #include <ostream>
+#include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -29,8 +31,11 @@ constexpr const char* description =
     "wheel meters its oil into the chambers that grow (a differential cylinder's bore one way, its\n"
     "annulus the other); each direction's set-point uses the load cylinder's area for it.\n\n"
     "The contact comes from soil-sinkage's JSON (--contact FILE, or - for stdin) or is computed\n"
-    "directly from --soil and --tractor with the same options as soil-sinkage; both give identical\n"
-    "bytes. Output: CSV, preceded by '#' lines with the provenance (one JSON object).\n\n"
+    "directly from --soil (default fertile-loam, as soil-sinkage's) and --tractor with the same\n"
+    "options as soil-sinkage; both give identical bytes. Output: CSV, preceded by '#' lines with the\n"
+    "provenance (one JSON object), written with the first valid row. A file manoeuvre's log (comma,\n"
+    "tab, or semicolon with decimal commas, from its header line) is read and checked whole before\n"
+    "the first row. An option the manoeuvre does not use is refused (exit 64).\n\n"
     "Steering while driving (--model transient, share/doc/model.md section 10): each wheel's shear\n"
     "builds up with the soil's shear displacement on a contact that rolls, sample by sample, at the\n"
     "tractor's speed: --speed-m-per-s for the analytic manoeuvres, or a v_m_per_s column in a file\n"
@@ -48,7 +53,19 @@ struct Options {
   ContactCliOptions contact_options;
   std::string from_lock = "left";
   std::string input = "-";
+  std::string time_unit;
   std::string output;
+};
+
+/// The options each manoeuvre takes beyond the common ones: the one place that says which
+/// manoeuvre uses which option (README, "Options that do not apply").
+const ModeOptionTable maneuver_modes = {
+    {"--maneuver lock-to-lock", {"--wheel-rate-deg-per-s", "--return", "--from-lock", "--sample-rate-hz"}},
+    {"--maneuver sine", {"--amplitude-deg", "--frequency-hz", "--cycles", "--sample-rate-hz"}},
+    {"--maneuver ramp-hold", {"--target-deg", "--wheel-rate-deg-per-s", "--hold-s", "--sample-rate-hz"}},
+    {"--maneuver headland", {"--wheel-rate-deg-per-s", "--hold-s", "--sample-rate-hz"}},
+    {"--maneuver file", {"--input", "--time-unit", "--sample-rate-hz"}},
+    {"--stream", {}},  // its samples come as they are: no rate, no shape
 };
 
 void add_options(CLI::App& app, Options& o) {
@@ -87,6 +104,10 @@ void add_options(CLI::App& app, Options& o) {
                  "transient: the shear field's cells NXxNY along the heading (even) and across the tyre "
                  "(default 32x16, share/doc/model.md section 10)");
   app.add_option("--input", o.input, "file: the log to read (default stdin)")->capture_default_str();
+  app.add_option("--time-unit", o.time_unit,
+                 "file: the unit of the log's t_s column, s (confirms seconds where t_s looks like "
+                 "milliseconds: whole-number steps over 1000 s or more) or ms (converted to seconds)")
+      ->check(CLI::IsMember({"s", "ms"}));
   add_number_option(app, "--sample-rate-hz", r.sample_rate_hz,
                     "Output sample rate, Hz (the NI Scan Engine's 1 kHz)");
   add_number_option(app, "--omega-eps-deg-per-s", r.omega_eps_deg_per_s,
@@ -132,8 +153,12 @@ void check_options(const CLI::App& app, const Options& o) {
         fmt::format("--wheel locked with --speed-m-per-s {}: a locked wheel cannot drive (it only "
                     "steers standing, model.md section 10)",
                     *o.speed_m_per_s));
-  if (o.contact.empty() == r.soil.empty())
-    throw_usage("give either --contact FILE|- (soil-sinkage's JSON) or --soil (compute it directly)");
+  refuse_options_outside(app, maneuver_modes, r.stream ? "--stream" : "--maneuver " + r.maneuver.kind);
+  if (r.stream && app.count("--maneuver"))
+    throw_usage("--stream reads its samples on stdin: it takes no --maneuver");
+  if (!o.contact.empty() && !r.soil.empty())
+    throw_usage(
+        "give either --contact FILE|- (soil-sinkage's JSON) or --soil (compute it directly), not both");
   if (!o.contact.empty() && (app.count("--model") || app.count("--wheel") || app.count("--wheel-load") ||
                              app.count("--wheel-load-fraction") || app.count("--sinkage") ||
                              app.count("--tyre") || app.count("--inflation-bar")))
@@ -144,6 +169,17 @@ void check_options(const CLI::App& app, const Options& o) {
     throw_usage("--stream reads the wheel samples on stdin; give --contact a file");
   if (r.maneuver.kind == "file" && o.input == "-" && o.contact == "-")
     throw_usage("--contact - and a file manoeuvre cannot both read stdin; use --input FILE");
+  // A catalog on stdin would swallow the log (or the contact, or the stream) as JSON.
+  const bool stdin_taken = r.stream || o.contact == "-" || (r.maneuver.kind == "file" && o.input == "-");
+  for (const auto& [option, path] :
+       {std::pair{"--soil", r.soil}, std::pair{"--tractor", r.tractor}, std::pair{"--bench", r.bench},
+        std::pair{"--contact", o.contact}, std::pair{"--input", o.input}})
+    if (stdin_taken && path != "-" && !path.empty() && is_standard_input(path))
+      throw_usage(fmt::format("{} {}: standard input already carries the {}; give the file itself", option,
+                              path,
+                              r.stream           ? "stream's samples"
+                              : o.contact == "-" ? "contact (--contact -)"
+                                                 : "manoeuvre's log"));
   const auto positive = [](const char* name, double v) {
     if (!(v > 0)) throw_usage(fmt::format("{} {}: expected a positive value", name, v));
   };
@@ -161,18 +197,25 @@ void check_options(const CLI::App& app, const Options& o) {
 /// The request from the options; reads soil-sinkage's document when --contact names one.
 DutyCycleRequest request_of(Options& o, std::istream& in) {
   DutyCycleRequest r = o.request;
+  if (o.contact.empty() && r.soil.empty())
+    r.soil = "fertile-loam";  // soil-sinkage's and dutycycle-rt's default
   r.contact_options = contact_case_options(o.contact_options);
+  if (!o.time_unit.empty())
+    r.maneuver.time_unit = o.time_unit == "ms" ? LogTimeUnit::milliseconds : LogTimeUnit::seconds;
   r.maneuver.speed_m_per_s = o.speed_m_per_s;
   if (o.contact_options.model == "transient")
     r.transient = TransientRequest{o.transient_grid.empty() ? TransientGrid{} : parse_grid(o.transient_grid)};
   r.maneuver.from_right = o.from_lock == "right";
   r.log_name = o.input == "-" ? "<stdin>" : o.input;
   if (o.contact == "-")
-    r.contact = ContactDocumentText{std::string(std::istreambuf_iterator<char>(in), {}), "<stdin>"};
+    r.contact = ContactDocumentText{read_stream_bytes(in, "<stdin>"), "<stdin>"};
   else if (!o.contact.empty())
     r.contact = ContactDocumentText{read_file_bytes(o.contact), o.contact};
   return r;
 }
+
+/// A log on stdin is held in memory for its two passes; a larger one is read from its file.
+constexpr std::size_t max_log_bytes_on_stdin = std::size_t{1} << 30;
 
 }  // namespace dutycycle_gen_cli
 
@@ -185,21 +228,24 @@ int dutycycle_gen(const std::vector<std::string>& args, std::istream& in, std::o
   if (!parse_command_line(app, args, out)) return 0;
   check_options(app, o);
   const DutyCycleRun run(request_of(o, in));
-  // Everything that can be checked before the first row is: stdout is streamed.
+  // Everything that can be checked before the first row is: a file log is read whole first
+  // (from a file, or from stdin into memory), only the stream comes as it comes.
   std::optional<InputSource> log;
+  std::istringstream log_on_stdin;
   std::unique_ptr<Maneuver> maneuver;
   if (!o.request.stream) {
-    if (o.request.maneuver.kind == "file" && o.input != "-") log.emplace(o.input, in);
-    maneuver = run.maneuver(log ? log->stream() : in);
+    const bool file = o.request.maneuver.kind == "file";
+    if (file && o.input != "-") log.emplace(o.input, in);
+    if (file && o.input == "-")
+      log_on_stdin.str(read_stream_bytes(in, "<stdin>", max_log_bytes_on_stdin,
+                                         "a log on stdin (give a larger one as --input FILE)"));
+    maneuver = run.maneuver(log ? log->stream() : log_on_stdin);
   }
   OutputSink sink(o.output, out);
-  sink.write(run.preamble());
-  if (o.request.stream) {
-    sink.flush();
+  if (o.request.stream)
     run.write_stream(in, "<stdin>", sink);
-  } else {
+  else
     run.write_rows(*maneuver, sink);
-  }
   sink.commit();
   return 0;
 }

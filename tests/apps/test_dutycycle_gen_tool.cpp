@@ -240,7 +240,7 @@ TEST_CASE("dutycycle-gen: bad input", "[dutycycle][errors]") {
   const Run slow = run(apps::dutycycle_gen, {"--soil", "@soils/fertile-loam.json", "--sample-rate-hz", "1"});
   CHECK(slow.code == 64);
   CHECK_THAT(slow.err, Catch::Contains("cannot resolve"));
-  CHECK(run(apps::dutycycle_gen, {}).code == 64);  // neither --contact nor --soil
+  CHECK(run(apps::dutycycle_gen, {"--soil", "fertile-loam", "--contact", "-"}).code == 64);  // both
   const Run bad_contact =
       run(apps::dutycycle_gen, {"--contact", "-"}, "{\"$schema\": \"soil-sinkage.schema.json\"}");
   CHECK(bad_contact.code == 65);

@@ -43,16 +43,17 @@ def main():
     process = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                stderr=subprocess.PIPE, env=env, bufsize=0)
     process.stdin.write(b"t_s,wheel_angle_deg\n")
-    header = None
-    for _ in range(3):  # two '#' provenance lines, then the CSV header
-        header = read_line(process.stdout)
-        if header is None or not header.startswith("#"):
-            break
-    check("header arrives before any sample is sent", header is not None and header.startswith("t_s,"),
-          repr(header))
     rows = []
-    for sample in samples:
+    for index, sample in enumerate(samples):
         process.stdin.write((sample + "\n").encode())
+        if index == 0:  # the provenance and the header come with the first valid row, not before
+            header = None
+            for _ in range(3):  # two '#' provenance lines, then the CSV header
+                header = read_line(process.stdout)
+                if header is None or not header.startswith("#"):
+                    break
+            check("header arrives with the first sample's row", header is not None and header.startswith("t_s,"),
+                  repr(header))
         row = read_line(process.stdout)
         check("row for %s arrives before the next line is written" % sample, row is not None)
         if row is None:

@@ -465,8 +465,9 @@ class Checks:
                                                       "standard-sandy-loam")):
             for k, v in enumerate(("-2", "3")):
                 m = maneuvers[(2 * i + k) % len(maneuvers)]
-                rows = run(self.bin, ["--tractor", tractor, "--soil", soil, "--model", "transient", "--maneuver", m,
-                                      "--input", log, "--speed-m-per-s", v, "--sample-rate-hz", "50"], self.tmp)
+                log_option = ["--input", log] if m == "file" else []  # the others take no --input
+                rows = run(self.bin, ["--tractor", tractor, "--soil", soil, "--model", "transient", "--maneuver", m]
+                           + log_option + ["--speed-m-per-s", v, "--sample-rate-hz", "50"], self.tmp)
                 runs += 1
                 for r in rows:
                     if len(r) != 21 or r["v_m_per_s"] != "%.6f" % float(v):

@@ -58,6 +58,9 @@ void add_contact_options(CLI::App& app, ContactCliOptions& options, bool with_tr
 /// preset's contact (model.md §10).
 ContactCaseOptions contact_case_options(const ContactCliOptions& options);
 
+/// "cannot write to standard output: <why>" (strerror of `error_number`, when there is one).
+std::string standard_output_failure(int error_number);
+
 /// A tool's output: standard output, or -o FILE written atomically (dutycycle::AtomicOutputFile).
 /// Nothing reaches FILE unless commit() is called.
 class OutputSink : public TextSink {

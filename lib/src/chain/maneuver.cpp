@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -20,7 +21,7 @@ class AnalyticManeuver : public Maneuver {
       : rate_hz_(sample_rate_hz), angle_(std::move(angle)) {
     // 10^8 samples is 28 hours at 1 kHz: anything longer is a typo, not a bench run.
     const double samples = std::floor(duration_s * sample_rate_hz + 1e-9) + 1;
-    if (!(samples <= 1e8))
+    if (!(samples <= max_maneuver_samples))
       throw_parameter("maneuver",
                       fmt::format("the manoeuvre lasts {} s: {} samples at {} Hz (at most 1e8; shorten it)",
                                   duration_s, samples, sample_rate_hz));
@@ -159,26 +160,61 @@ class AtSpeed : public Maneuver {
   double speed_;
 };
 
-/// Linear interpolation of a logged (t, θw[, V]) series onto k/rate, streaming.
+/// What the first pass over a log found.
+struct LogSpan {
+  double first_t = 0, last_t = 0;
+  long long rows = 0;
+  bool whole_steps = true;  ///< every t_s a whole number: steps of 1 or more
+};
+
+/// Linear interpolation of a logged (t, θw[, V]) series onto k/rate: checked whole first, then
+/// read again from the start, streaming.
 class LoggedManeuver : public Maneuver {
  public:
-  LoggedManeuver(std::istream& in, std::string source, double rate_hz, double speed)
-      : log_(in, std::move(source)), rate_hz_(rate_hz), speed_(speed) {
-    if (!log_.next(p1_)) throw_data(fmt::format("{}: no samples after the header", log_.where()));
+  LoggedManeuver(std::istream& in, std::string source, double rate_hz, double speed,
+                 const LogReading& reading)
+      : in_(in),
+        source_(std::move(source)),
+        rate_hz_(rate_hz),
+        speed_(speed),
+        scale_(reading.time_unit == LogTimeUnit::milliseconds ? 1e-3 : 1.0) {
+    const LogSpan span = check_whole(reading);
+    const double seconds = (span.last_t - span.first_t) * scale_;
+    const double samples = std::floor(seconds * rate_hz_ + 1e-9) + 1;
+    // Looks like milliseconds: whole-number steps over what would be 1000 s or more (a million
+    // samples at 1 kHz); a bench logs in seconds with fractions (1 kHz: steps of 0.001).
+    if (reading.time_unit == LogTimeUnit::unconfirmed && span.whole_steps && seconds >= 1000)
+      throw_data(fmt::format(
+          "{}: t_s looks like milliseconds: every step is a whole number and the log spans {} s ({} to {}), "
+          "{} samples at {} Hz; give --time-unit ms to read t_s in milliseconds, or --time-unit s to "
+          "confirm seconds",
+          source_, seconds, span.first_t, span.last_t, samples, rate_hz_));
+    if (!(samples <= max_maneuver_samples))
+      throw_data(fmt::format(
+          "{}: the log spans {} s (t_s {} to {}): {} samples at {} Hz, more than {:.0f} (shorten it or lower "
+          "--sample-rate-hz)",
+          source_, seconds, span.first_t * scale_, span.last_t * scale_, samples, rate_hz_,
+          max_maneuver_samples));
+    samples_ = static_cast<long long>(samples);
+    // The second pass, from the start: every row was checked already.
+    in_.clear();
+    in_.seekg(0);
+    if (!in_) throw Error(ExitCode::software, fmt::format("{}: cannot read the log a second time", source_));
+    log_.emplace(in_, source_);
+    next_row(p1_);
     p0_ = p1_;
     first_t_ = p1_.t_s;
-    if (!log_.next(p1_))
-      throw_data(fmt::format("{}: one sample is not a manoeuvre (need at least two)", log_.where()));
+    next_row(p1_);
   }
 
   bool next(ManeuverSample& s) override {
-    if (index_ >= 100000000)  // as for the analytic manoeuvres: 28 hours at 1 kHz
-      throw_data(fmt::format("{}: the log spans more than 1e8 samples at {} Hz (t_s up to {} s)",
-                             log_.where(), rate_hz_, p1_.t_s));
+    // Ends past the last row, as the interpolation sees it; samples_ (counted in the first pass,
+    // within a rounding of it) only bounds what a damaged second pass could make.
+    if (index_ > samples_) return false;
     const double t = first_t_ + static_cast<double>(index_) / rate_hz_;
     while (t > p1_.t_s) {  // advance to the segment [t0, t1] holding t
       p0_ = p1_;
-      if (!log_.next(p1_)) return false;  // past the last sample
+      if (!next_row(p1_)) return false;  // past the last sample
     }
     // The rate is the slope of the segment a sample falls in.
     const double slope = (p1_.wheel_angle_deg - p0_.wheel_angle_deg) / (p1_.t_s - p0_.t_s);
@@ -186,38 +222,72 @@ class LoggedManeuver : public Maneuver {
     s.wheel_angle_rad = units::deg_to_rad(p0_.wheel_angle_deg + slope * (t - p0_.t_s));
     s.wheel_rate_rad_per_s = units::deg_to_rad(slope);
     const double share = (t - p0_.t_s) / (p1_.t_s - p0_.t_s);
-    s.v_m_per_s = log_.has_speed() ? p0_.v_m_per_s + share * (p1_.v_m_per_s - p0_.v_m_per_s) : speed_;
+    s.v_m_per_s = log_->has_speed() ? p0_.v_m_per_s + share * (p1_.v_m_per_s - p0_.v_m_per_s) : speed_;
     ++index_;
     return true;
   }
 
-  bool has_speed() const { return log_.has_speed(); }
+  bool has_speed() const { return log_->has_speed(); }
+  CsvDialect dialect() const { return log_->dialect(); }
 
  private:
-  ManeuverLogReader log_;
-  double rate_hz_, speed_;
+  /// The first pass: every row parsed and checked, the span and its steps measured.
+  LogSpan check_whole(const LogReading& reading) {
+    ManeuverLogReader log(in_, source_);
+    LogSpan span;
+    ManeuverLogRow row;
+    while (log.next(row)) {
+      if (reading.check_row) reading.check_row(row, log.where());
+      if (span.rows == 0) span.first_t = row.t_s;
+      span.last_t = row.t_s;
+      span.whole_steps = span.whole_steps && row.t_s == std::floor(row.t_s);
+      ++span.rows;
+    }
+    if (span.rows == 0) throw_data(fmt::format("{}: no samples after the header", log.where()));
+    if (span.rows == 1)
+      throw_data(fmt::format("{}: one sample is not a manoeuvre (need at least two)", log.where()));
+    return span;
+  }
+
+  bool next_row(ManeuverLogRow& row) {
+    if (!log_->next(row)) return false;
+    row.t_s *= scale_;
+    return true;
+  }
+
+  std::istream& in_;
+  std::string source_;
+  std::optional<ManeuverLogReader> log_;
+  double rate_hz_, speed_, scale_;
   ManeuverLogRow p0_, p1_;
   double first_t_ = 0;
-  long long index_ = 0;
+  long long index_ = 0, samples_ = 0;
 };
 
 }  // namespace
 
 std::unique_ptr<Maneuver> from_log(std::istream& in, const std::string& source, double sample_rate_hz,
-                                   double speed_m_per_s) {
-  return std::make_unique<LoggedManeuver>(in, source, sample_rate_hz, speed_m_per_s);
+                                   double speed_m_per_s, const LogReading& reading) {
+  return std::make_unique<LoggedManeuver>(in, source, sample_rate_hz, speed_m_per_s, reading);
 }
 
-std::unique_ptr<Maneuver> make_maneuver(const ManeuverSpec& spec, const WheelLocks& locks,
-                                        double sample_rate_hz, std::istream& log,
-                                        const std::string& log_name) {
+CsvDialect log_dialect(const Maneuver& maneuver) {
+  const auto* logged = dynamic_cast<const LoggedManeuver*>(&maneuver);
+  return logged ? logged->dialect() : CsvDialect::comma;
+}
+
+std::unique_ptr<Maneuver> make_maneuver(
+    const ManeuverSpec& spec, const WheelLocks& locks, double sample_rate_hz, std::istream& log,
+    const std::string& log_name,
+    const std::function<void(const ManeuverLogRow&, const std::string&)>& check_row) {
   const double rate = units::deg_to_rad(spec.wheel_rate_deg_per_s);
   const double speed = spec.speed_m_per_s.value_or(0.0);
   if (!(std::abs(speed) <= max_vehicle_speed_m_per_s))
     throw_parameter("speed_m_per_s", fmt::format("{}: expected a tractor speed within +-{} m/s", speed,
                                                  max_vehicle_speed_m_per_s));
   if (spec.kind == "file") {
-    auto logged = std::make_unique<LoggedManeuver>(log, log_name, sample_rate_hz, speed);
+    auto logged = std::make_unique<LoggedManeuver>(log, log_name, sample_rate_hz, speed,
+                                                   LogReading{spec.time_unit, check_row});
     if (spec.speed_m_per_s && logged->has_speed())
       throw_parameter("speed_m_per_s",
                       fmt::format("{} has a v_m_per_s column: give the speed either there or as a parameter, "

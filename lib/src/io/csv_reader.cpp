@@ -17,18 +17,50 @@ std::string trim(const std::string& s) {
   return s.substr(first, last - first + 1);
 }
 
-void split(const std::string& line, std::vector<std::string>& fields) {
+char delimiter_of(CsvDialect dialect) {
+  return dialect == CsvDialect::tab ? '\t' : dialect == CsvDialect::comma ? ',' : ';';
+}
+
+void split(const std::string& line, char delimiter, std::vector<std::string>& fields) {
   fields.clear();
   std::size_t start = 0;
   while (true) {
-    const auto comma = line.find(',', start);
+    const auto comma = line.find(delimiter, start);
     fields.push_back(trim(line.substr(start, comma - start)));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
 }
 
+/// The delimiter of a header line (CsvReader's rule); Error(data) for one it does not take.
+CsvDialect detect_dialect(const std::string& line, const std::string& where) {
+  if (line.find(',') != std::string::npos) return CsvDialect::comma;  // as always: tabs are spaces there
+  const bool tab = line.find('\t') != std::string::npos, semicolon = line.find(';') != std::string::npos;
+  const auto refuse = [&](const std::string& found) {
+    throw_data(
+        fmt::format("{}: the header line is {}: expected columns separated by commas, by tabs, or "
+                    "by semicolons (with decimal commas)",
+                    where, found));
+  };
+  if (tab && semicolon) refuse("separated by both tabs and semicolons");
+  if (tab) return CsvDialect::tab;
+  if (semicolon) return CsvDialect::semicolon_decimal_comma;
+  if (line.find('|') != std::string::npos) refuse("separated by '|'");
+  const std::string content = trim(line);
+  if (content.find(' ') != std::string::npos) refuse("separated by spaces");
+  return CsvDialect::comma;  // one column
+}
+
 }  // namespace
+
+const char* to_string(CsvDialect dialect) {
+  switch (dialect) {
+    case CsvDialect::comma: return "comma";
+    case CsvDialect::tab: return "tab";
+    case CsvDialect::semicolon_decimal_comma: break;
+  }
+  return "semicolon-decimal-comma";
+}
 
 bool is_decimal_number(std::string_view text) {
   // [+-]? (digits [. digits?] | . digits) ([eE] [+-]? digits)?: the one grammar of every number
@@ -108,7 +140,8 @@ bool CsvReader::read_line(std::string& line) {
 const std::vector<std::string>& CsvReader::read_header(bool numbers_allowed) {
   std::string line;
   if (!read_line(line)) throw_data(fmt::format("{}: empty input, expected a CSV header line", source_));
-  split(line, header_);
+  dialect_ = detect_dialect(line, where());
+  split(line, delimiter_of(dialect_), header_);
   double number = 0.0;
   if (!numbers_allowed && parse_finite_double(header_.front(), number))
     throw_data(
@@ -127,7 +160,7 @@ const std::vector<std::string>& CsvReader::read_header(bool numbers_allowed) {
 bool CsvReader::next(std::vector<std::string>& fields) {
   std::string line;
   if (!read_line(line)) return false;
-  split(line, fields);
+  split(line, delimiter_of(dialect_), fields);
   if (fields.size() != header_.size())
     throw_data(fmt::format("{}: {} fields, expected {} as in the header ({})", where(), fields.size(),
                            header_.size(), fmt::join(header_, ",")));
@@ -142,6 +175,19 @@ int CsvReader::column(const std::string& name) const {
 
 double CsvReader::number(const std::vector<std::string>& fields, std::size_t index) const {
   double value = 0.0;
+  if (dialect_ == CsvDialect::semicolon_decimal_comma) {
+    // The decimal comma is the point; a '.' there (a thousands separator?) is not a number.
+    std::string text = fields[index];
+    const bool point = text.find('.') != std::string::npos;
+    for (char& c : text)
+      if (c == ',') c = '.';
+    if (!point && parse_finite_double(text, value)) return value;
+    throw_data(
+        fmt::format("{}: column {}: \"{}\" is not a finite number with a decimal comma (the header is "
+                    "semicolon-separated)",
+                    where(), header_[index],
+                    fields[index].size() > 40 ? fields[index].substr(0, 40) + "..." : fields[index]));
+  }
   if (!parse_finite_double(fields[index], value))
     throw_data(fmt::format("{}: column {}: \"{}\" is not a finite number", where(), header_[index],
                            fields[index].size() > 40 ? fields[index].substr(0, 40) + "..." : fields[index]));

@@ -14,11 +14,10 @@
 namespace dutycycle {
 namespace {
 
-[[noreturn]] void too_large(const std::string& path, std::size_t limit) {
+[[noreturn]] void too_large(const std::string& path, std::size_t limit,
+                            const char* what = "a catalog or option file (is it the right file?)") {
   throw Error(ExitCode::no_input,
-              fmt::format("{}: larger than {}, the most a catalog or option file may hold (is it the right "
-                          "file?)",
-                          path, byte_limit_text(limit)));
+              fmt::format("{}: larger than {}, the most {} may hold", path, byte_limit_text(limit), what));
 }
 
 /// Closes a descriptor on every path out of read_file_bytes.
@@ -65,11 +64,12 @@ std::string read_file_bytes(const std::string& path, std::size_t limit) {
   return bytes;
 }
 
-std::string read_stream_bytes(std::istream& in, const std::string& source, std::size_t limit) {
+std::string read_stream_bytes(std::istream& in, const std::string& source, std::size_t limit,
+                              const char* what) {
   std::string bytes;
   char buffer[1 << 16];
   while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    if (bytes.size() + static_cast<std::size_t>(in.gcount()) > limit) too_large(source, limit);
+    if (bytes.size() + static_cast<std::size_t>(in.gcount()) > limit) too_large(source, limit, what);
     bytes.append(buffer, static_cast<std::size_t>(in.gcount()));
   }
   if (in.bad()) throw Error(ExitCode::no_input, fmt::format("{}: read failed", source));

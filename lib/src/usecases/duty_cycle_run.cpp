@@ -152,25 +152,52 @@ oj DutyCycleRun::maneuver_parameters() const {
   if (m.kind == "headland")
     parameters.update({{"wheel_rate_deg_per_s", m.wheel_rate_deg_per_s}, {"hold_s", m.hold_s}});
   if (m.kind == "file") parameters["input"] = request_.log_name;
+  // Only a unit given on the command line is recorded: the logs in seconds stay as they were.
+  if (m.kind == "file" && m.time_unit != LogTimeUnit::unconfirmed)
+    parameters["time_unit"] = m.time_unit == LogTimeUnit::milliseconds ? "ms" : "s";
   if (request_.transient && m.kind != "file") parameters["speed_m_per_s"] = m.speed_m_per_s.value_or(0.0);
   return parameters;
 }
 
 std::unique_ptr<Maneuver> DutyCycleRun::maneuver(std::istream& log) const {
   const WheelLocks locks{unit_.wheel_angle_rad(axle_->u_min()), unit_.wheel_angle_rad(axle_->u_max())};
-  return make_maneuver(request_.maneuver, locks, request_.sample_rate_hz, log, request_.log_name);
+  // Every row of a log is checked before the first sample is made: a speed the preset cannot
+  // drive at is refused before anything is written.
+  return make_maneuver(request_.maneuver, locks, request_.sample_rate_hz, log, request_.log_name,
+                       [this](const ManeuverLogRow& row, const std::string& where) {
+                         check_speed(row.v_m_per_s, [&] { return where; });
+                       });
 }
 
-std::string DutyCycleRun::preamble() const {
+std::string DutyCycleRun::preamble(CsvDialect log_dialect) const {
+  std::string provenance = provenance_.dump();
+  if (log_dialect != CsvDialect::comma) {  // a log's delimiter other than the tools' own is stated
+    oj p = provenance_;
+    p["parameters"]["maneuver"]["log_format"] = to_string(log_dialect);
+    provenance = p.dump();
+  }
   return fmt::format("# dutycycle-gen {}: steering-cylinder duty cycle (README: reading the CSV)\n",
                      version) +
-         "# provenance: " + provenance_.dump() + "\n" +
+         "# provenance: " + provenance + "\n" +
          (transient_ ? transient_duty_cycle_csv_header() : duty_cycle_csv_header());
 }
 
 void DutyCycleRun::write_rows(Maneuver& maneuver, TextSink& out) const {
   ManeuverSample sample;
   long long rows = 0;
+  // The preamble and the first row wait for the second: a manoeuvre of one sample writes nothing.
+  std::string first;
+  const auto emit = [&](std::string_view row) {
+    if (rows == 0) {
+      first = row;
+    } else if (rows == 1) {
+      out.write(preamble(log_dialect(maneuver)));
+      out.write(first);
+      out.write(row);
+    } else {
+      out.write(row);
+    }
+  };
   std::optional<TransientDutyCycle> transient;
   if (transient_) transient.emplace(chain_, *transient_);
   while (maneuver.next(sample)) {
@@ -181,11 +208,10 @@ void DutyCycleRun::write_rows(Maneuver& maneuver, TextSink& out) const {
       return fmt::format("{} at t = {} s", what, sample.t_s);
     });
     if (transient)
-      out.write(transient_duty_cycle_csv_row(
+      emit(transient_duty_cycle_csv_row(
           transient->at(sample.t_s, sample.wheel_angle_rad, sample.wheel_rate_rad_per_s, sample.v_m_per_s)));
     else
-      out.write(
-          duty_cycle_csv_row(chain_.at(sample.t_s, sample.wheel_angle_rad, sample.wheel_rate_rad_per_s)));
+      emit(duty_cycle_csv_row(chain_.at(sample.t_s, sample.wheel_angle_rad, sample.wheel_rate_rad_per_s)));
     ++rows;
   }
   if (rows < 2) {
@@ -203,6 +229,17 @@ void DutyCycleRun::write_stream(std::istream& in, const std::string& source, Tex
   // waits for each answer gets it at once; samples already buffered are answered in one write.
   log.on_wait([&out] { out.flush(); });
   ManeuverLogRow row;
+  // The preamble goes out with the first row: an empty or bad first sample leaves stdout empty.
+  bool started = false;
+  const auto emit = [&](std::string_view text) {
+    if (!started) out.write(preamble(log.dialect()));
+    started = true;
+    out.write(text);
+  };
+  const auto finish = [&] {
+    if (!started) throw_data(fmt::format("{}: no samples after the header", log.where()));
+    out.flush();
+  };
   if (transient_) {
     // The speed: the stream's v_m_per_s column, or the request's constant (not both).
     const std::optional<double>& speed = request_.maneuver.speed_m_per_s;
@@ -215,18 +252,17 @@ void DutyCycleRun::write_stream(std::istream& in, const std::string& source, Tex
     while (log.next(row)) {
       const double V = log.has_speed() ? row.v_m_per_s : speed.value_or(0.0);
       check_speed(V, [&] { return log.where(); });
-      out.write(
-          transient_duty_cycle_csv_row(transient.step(row.t_s, units::deg_to_rad(row.wheel_angle_deg), V)));
+      emit(transient_duty_cycle_csv_row(transient.step(row.t_s, units::deg_to_rad(row.wheel_angle_deg), V)));
     }
-    out.flush();
+    finish();
     return;
   }
   DutyCycleStream stream(chain_);
   while (log.next(row)) {
     check_speed(row.v_m_per_s, [&] { return log.where(); });
-    out.write(duty_cycle_csv_row(stream.step(row.t_s, units::deg_to_rad(row.wheel_angle_deg))));
+    emit(duty_cycle_csv_row(stream.step(row.t_s, units::deg_to_rad(row.wheel_angle_deg))));
   }
-  out.flush();
+  finish();
 }
 
 }  // namespace dutycycle

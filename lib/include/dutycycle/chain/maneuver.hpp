@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "dutycycle/chain/maneuver_log.hpp"
+
 namespace dutycycle {
 
 struct ManeuverSample {
@@ -49,12 +51,29 @@ std::unique_ptr<Maneuver> ramp_hold(double target_rad, double rate_rad_per_s, do
 /// ramp adjusted like lock_to_lock's so that it ends on a sample).
 std::unique_ptr<Maneuver> headland(double lock_angle_rad, double rate_rad_per_s, double hold_s,
                                    double sample_rate_hz);
+/// The unit of a log's t_s column: unconfirmed (seconds, unless it looks like milliseconds),
+/// seconds (confirmed) or milliseconds (converted).
+enum class LogTimeUnit { unconfirmed, seconds, milliseconds };
+
+/// How a file manoeuvre's log is read, and what its first pass found.
+struct LogReading {
+  LogTimeUnit time_unit = LogTimeUnit::unconfirmed;
+  /// Called for every row in the first pass, before a sample is made (a preset that stands
+  /// still refuses a speed there); `where` names the row.
+  std::function<void(const ManeuverLogRow& row, const std::string& where)> check_row;
+};
+
 /// A logged CSV with columns t_s, wheel_angle_deg (strictly increasing time) and optionally
 /// v_m_per_s, linearly interpolated onto the output rate from its first sample to its last; the
 /// rate is the slope of the segment a sample falls in; without a v_m_per_s column the speed is
-/// `speed_m_per_s`. Streams: only two input rows are held.
+/// `speed_m_per_s`. The log is read and checked whole first (every row, the number of samples it
+/// makes, a t_s that looks like milliseconds), then again row by row from the start: `in` must
+/// be seekable (a file, or a log read into memory). Only two input rows are held.
 std::unique_ptr<Maneuver> from_log(std::istream& in, const std::string& source, double sample_rate_hz,
-                                   double speed_m_per_s = 0.0);
+                                   double speed_m_per_s = 0.0, const LogReading& reading = {});
+
+/// The most samples a manoeuvre may make: 28 hours at 1 kHz; anything longer is a typo.
+inline constexpr double max_maneuver_samples = 1e8;
 
 /// A manoeuvre as a duty cycle asks for it; angles and rates at the steering wheel.
 struct ManeuverSpec {
@@ -70,13 +89,19 @@ struct ManeuverSpec {
   /// The tractor's speed, m/s, signed (model.md §10): every analytic manoeuvre drives at it; a
   /// file manoeuvre takes its log's v_m_per_s column instead where it has one (not both).
   std::optional<double> speed_m_per_s;
+  LogTimeUnit time_unit = LogTimeUnit::unconfirmed;  ///< file: the log's t_s unit
 };
 
 /// The manoeuvre of a spec, sampled at `sample_rate_hz`; `locks` are the steering-wheel angles
 /// of the end stops. A `file` manoeuvre reads its log from `log` (named `log_name`);
 /// ParameterError(speed_m_per_s) when the spec gives a speed and the log a v_m_per_s column.
-std::unique_ptr<Maneuver> make_maneuver(const ManeuverSpec& spec, const WheelLocks& locks,
-                                        double sample_rate_hz, std::istream& log,
-                                        const std::string& log_name);
+/// `check_row` as in LogReading. A file manoeuvre's log format is then log_dialect(maneuver).
+std::unique_ptr<Maneuver> make_maneuver(
+    const ManeuverSpec& spec, const WheelLocks& locks, double sample_rate_hz, std::istream& log,
+    const std::string& log_name,
+    const std::function<void(const ManeuverLogRow&, const std::string&)>& check_row = {});
+
+/// The delimiter of a file manoeuvre's log (comma for every other manoeuvre).
+CsvDialect log_dialect(const Maneuver& maneuver);
 
 }  // namespace dutycycle

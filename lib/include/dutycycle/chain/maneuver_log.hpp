@@ -34,6 +34,8 @@ class ManeuverLogReader {
   std::string where() const { return reader_.where(); }
   /// Whether the header has a v_m_per_s column.
   bool has_speed() const { return speed_column_ >= 0; }
+  /// The delimiter the header showed (CsvReader).
+  CsvDialect dialect() const { return reader_.dialect(); }
 
   /// See CsvReader::on_wait: called before the reader waits for more input.
   void on_wait(std::function<void()> hook) { reader_.on_wait(std::move(hook)); }

@@ -9,9 +9,19 @@
 
 namespace dutycycle {
 
-/// Reads comma-separated records with a header line. Tolerates CRLF line ends, a UTF-8
-/// byte-order mark, blank lines and '#' comment lines; fields are trimmed of spaces.
-/// Lines longer than max_line_bytes are a data error (bounded memory on hostile input).
+/// How the records' fields are separated, as the header line shows it: commas (the tools' own
+/// CSV), tabs (LabVIEW's Write Delimited Spreadsheet) or semicolons with decimal commas (a
+/// spreadsheet in a comma-decimal locale).
+enum class CsvDialect { comma, tab, semicolon_decimal_comma };
+/// "comma", "tab" or "semicolon-decimal-comma": the name the provenance gives it.
+const char* to_string(CsvDialect dialect);
+
+/// Reads delimited records with a header line, the delimiter detected from the header: a comma
+/// if it has one, else a tab, else a semicolon (then the fields' decimal separator is ','); a
+/// header separated otherwise ('|', spaces, tabs and semicolons mixed) is refused naming what it
+/// found. Tolerates CRLF line ends, a UTF-8 byte-order mark, blank lines and '#' comment lines;
+/// fields are trimmed of spaces. Lines longer than max_line_bytes are a data error (bounded
+/// memory on hostile input).
 class CsvReader {
  public:
   CsvReader(std::istream& in, std::string source, std::size_t max_line_bytes = 1 << 20);
@@ -21,6 +31,8 @@ class CsvReader {
   /// instead of column names.
   const std::vector<std::string>& read_header(bool numbers_allowed = false);
   const std::vector<std::string>& header() const { return header_; }
+  /// The delimiter read_header detected.
+  CsvDialect dialect() const { return dialect_; }
 
   /// Reads the next record into fields; false at end of input. Throws Error(data) naming
   /// source:line when the number of fields differs from the header's.
@@ -53,6 +65,7 @@ class CsvReader {
   std::size_t max_line_bytes_;
   std::size_t line_number_ = 0;
   std::vector<std::string> header_;
+  CsvDialect dialect_ = CsvDialect::comma;
   std::vector<std::string> comments_;
   std::function<void()> wait_hook_;
 };

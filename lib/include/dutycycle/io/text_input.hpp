@@ -17,9 +17,11 @@ inline constexpr std::size_t max_document_bytes = std::size_t{16} << 20;
 /// this way.
 std::string read_file_bytes(const std::string& path, std::size_t limit = max_document_bytes);
 
-/// Reads `in` (named `source`) to its end, at most `limit` bytes; Error(no_input) beyond.
+/// Reads `in` (named `source`) to its end, at most `limit` bytes; Error(no_input) beyond, naming
+/// `what` the limit is for.
 std::string read_stream_bytes(std::istream& in, const std::string& source,
-                              std::size_t limit = max_document_bytes);
+                              std::size_t limit = max_document_bytes,
+                              const char* what = "a catalog or option file (is it the right file?)");
 
 /// Whether `path` names the file standard input reads (/dev/stdin, /proc/self/fd/0, or the
 /// same file or pipe by device and inode): a catalog there would swallow a log on stdin.

@@ -56,13 +56,17 @@ class DutyCycleRun {
   DutyCycleRun& operator=(const DutyCycleRun&) = delete;
 
   /// The manoeuvre, checked against the sample rate before anything is written; a file
-  /// manoeuvre reads its log from `log`.
+  /// manoeuvre reads its log from `log` (seekable: it is checked whole first, every row's speed
+  /// against the preset too).
   std::unique_ptr<Maneuver> maneuver(std::istream& log) const;
-  /// The '#' lines (title, provenance) and the column header.
-  std::string preamble() const;
-  /// One row per sample of the manoeuvre; Error(data) when it gives fewer than two.
+  /// The '#' lines (title, provenance) and the column header; a log's delimiter other than a
+  /// comma is stated in the provenance (parameters.maneuver.log_format).
+  std::string preamble(CsvDialect log_dialect = CsvDialect::comma) const;
+  /// The preamble and one row per sample of the manoeuvre; Error(data), with nothing written,
+  /// when it gives fewer than two.
   void write_rows(Maneuver& maneuver, TextSink& out) const;
-  /// Co-simulation: answers each t_s,wheel_angle_deg line of `in` with its row at once.
+  /// Co-simulation: answers each t_s,wheel_angle_deg line of `in` with its row at once, the
+  /// preamble with the first; Error(data), with nothing written, when no sample comes.
   void write_stream(std::istream& in, const std::string& source, TextSink& out) const;
 
   const DutyCycleChain& chain() const { return chain_; }
