@@ -73,12 +73,25 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("-o,--output", o.output, "Write to FILE atomically instead of standard output");
 }
 
-void check_options(const Options& o) {
+/// The options each mode takes beyond the common ones (README, "Options that do not apply").
+const ModeOptionTable axle_kin_modes = {
+    {"the sweep", {"--points", "--solver", "--hub-torque-Nm"}},
+    {"--from", {"--from", "--solver", "--hub-torque-Nm"}},
+    {"--compare", {"--compare", "--points", "--hub-torque-Nm"}},  // both solvers
+    {"--plan-view", {"--plan-view"}},                             // poses: no stroke, no load
+};
+
+void check_options(const CLI::App& app, const Options& o) {
   if (o.points < 2) throw_usage(fmt::format("--points {}: expected at least 2", o.points));
   if (o.points > 10000000) throw_usage(fmt::format("--points {}: expected at most 10000000", o.points));
   if (o.compare && !o.from.empty()) throw_usage("--compare sweeps the stroke; it does not take --from");
   if (o.plan_view && (o.compare || !o.from.empty()))
     throw_usage("--plan-view writes the linkage's poses; it takes neither --compare nor --from");
+  refuse_options_outside(app, axle_kin_modes,
+                         o.plan_view       ? "--plan-view"
+                         : o.compare       ? "--compare"
+                         : !o.from.empty() ? "--from"
+                                           : "the sweep");
   const std::optional<double>& delta = o.request.kingpin_angle_deg;
   if (delta && !(*delta >= 0 && *delta < 30))
     throw_usage(fmt::format("--kingpin-angle-deg {}: expected 0 <= delta < 30", *delta));
@@ -93,7 +106,7 @@ int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostrea
   Options o;
   add_options(app, o);
   if (!parse_command_line(app, args, out)) return 0;
-  check_options(o);
+  check_options(app, o);
   o.request.multibody = o.solver == "multibody";
   AxleKinRun run(o.request);
   OutputSink sink(o.output, out);

@@ -2,7 +2,7 @@
 """Replays a bench log through the co-simulation server (dutycycle-rt) and writes its replies.
 
 Usage: replay.py [--server 127.0.0.1:5005] [--input LOG] [--output REPLIES.csv] [--fast]
-                 [--timeout-ms 100]
+                 [--timeout-ms 100] [--version]
 
 The log is a CSV with columns t_s and wheel_angle_deg (or u_m: the rod position in m), and an
 optional v_m_per_s; other columns are ignored, as are '#' and blank lines. Each row becomes one
@@ -14,11 +14,13 @@ back. The output has one row per log row:
 
 numbers printed exactly (Python's shortest round-trip form); a request whose reply did not come
 back within --timeout-ms has empty reply columns. Exit status: 0 when every request was
-answered, 1 when some were lost, 64 usage, 65 a bad log line, 66 an unreadable log.
+answered, 1 when some were lost, 64 usage (an unknown option too), 65 a bad log line, 66 an
+unreadable log.
 Python's standard library only (socket, struct).
 """
 import argparse
 import csv
+import re
 import select
 import socket
 import struct
@@ -30,8 +32,30 @@ REPLY = struct.Struct(">IHHIIddddd")
 MAGIC, VERSION, ROD = 0x44435254, 1, 0x1
 
 
+# The project's version (CMakeLists.txt's project(); tests/cli/test_bad_input_matrix.py checks
+# that they agree).
+PROJECT_VERSION = "0.1.0"
+# The tools' number grammar: an optional sign, digits, a point, an exponent (no inf, nan, hex).
+DECIMAL = re.compile(r"[+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?\Z")
+
+
 class LogError(Exception):
     pass
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with the tools' usage exit status, 64 (argparse's own is 2)."""
+
+    def error(self, message):
+        self.print_usage(sys.stderr)
+        print("replay.py: %s" % message, file=sys.stderr)
+        sys.exit(64)
+
+
+def decimal(text):
+    if not DECIMAL.match(text):
+        raise argparse.ArgumentTypeError("%r is not a finite decimal number" % text)
+    return float(text)
 
 
 def read_log(stream, name):
@@ -54,7 +78,10 @@ def read_log(stream, name):
             columns = [header.index(c) for c in need] + ([header.index("v_m_per_s")] if "v_m_per_s" in header else [])
             continue
         try:
-            values = [float(fields[c]) for c in columns]
+            texts = [fields[c].strip() for c in columns]
+            if not all(DECIMAL.match(t) for t in texts):  # float() would take "1_0" and "inf"
+                raise ValueError(texts)
+            values = [float(t) for t in texts]
         except (ValueError, IndexError):
             raise LogError("%s:%d: expected numbers in columns %s: %r" % (name, number, ",".join(need), line))
         if any(v != v or v in (float("inf"), float("-inf")) for v in values):
@@ -75,12 +102,13 @@ def server_address(text):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = Parser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--version", action="version", version="replay.py " + PROJECT_VERSION)
     parser.add_argument("--server", default="127.0.0.1:5005", help="ADDRESS:PORT, [IPv6]:PORT for IPv6")
     parser.add_argument("--input", default="-", help="the bench log (default stdin)")
     parser.add_argument("--output", default="-", help="the replies as CSV (default stdout)")
     parser.add_argument("--fast", action="store_true", help="as fast as possible instead of the log's pace")
-    parser.add_argument("--timeout-ms", type=float, default=100.0, help="a reply later than this is lost")
+    parser.add_argument("--timeout-ms", type=decimal, default=100.0, help="a reply later than this is lost")
     o = parser.parse_args()
     try:
         family, address = server_address(o.server)

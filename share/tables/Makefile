@@ -141,8 +141,10 @@ $(foreach s,$(SOILS),$(foreach v,$(TRANSIENT_SPEEDS),$(eval $(call TRANSIENT,$(s
 $(OUT)/transient_%_extended.dc.csv: $(TRANSIENT_TRACTOR) $(CATALOG)/soils/%.json $(BENCH) $(DUTYCYCLE_GEN) | $(OUT)
 	$(DUTYCYCLE_GEN) --soil $(CATALOG)/soils/$*.json $(TRANSIENT_RUN) --model extended -o $@
 TRANSIENT_DATA := $(foreach s,$(SOILS),$(OUT)/transient_$(s)_extended.dc.csv $(foreach v,$(TRANSIENT_SPEEDS),$(OUT)/transient_$(s)_$(v).dc.csv))
+# gnuplot runs in $(OUT): anything a script writes by a relative name lands there, never in the
+# source tree (an earlier transient.gp's `set print` left four files named $$speed1..4 here).
 $(OUT)/transient.svg: $(TRANSIENT_DATA) $(PLOTS)/transient.gp
-	$(GNUPLOT) -e "dir='$(OUT)'; speeds='$(TRANSIENT_SPEEDS)'; output='$@.tmp'" $(PLOTS)/transient.gp
+	cd $(OUT) && $(GNUPLOT) -e "dir='$(abspath $(OUT))'; speeds='$(TRANSIENT_SPEEDS)'; output='$(abspath $@).tmp'" $(PLOTS)/transient.gp
 	mv $@.tmp $@
 
 clean:

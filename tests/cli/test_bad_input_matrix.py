@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The same bad inputs through every tool's real executable (hardening, issue 8).
+"""The same bad inputs through every tool's real executable (README, "Hardening").
 
 Usage: test_bad_input_matrix.py --bin-dir DIR --source-dir SRC
 

@@ -31,13 +31,14 @@ def main():
     process = subprocess.Popen(args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                env=env, bufsize=0)
     process.stdin.write(b"wheel_load_N,n\n")
-    header = read_line(process.stdout)
-    ok = header is not None and header.startswith("wheel_load_N,theta_s_rad")
-    print("ok" if ok else "FAIL", "header arrives before any row is sent", "" if ok else repr(header))
-    failed += not ok
     answers = []
-    for row in rows_in:
+    for index, row in enumerate(rows_in):
         process.stdin.write((row + "\n").encode())
+        if index == 0:  # the header goes out with the first valid row, not before
+            header = read_line(process.stdout)
+            ok = header is not None and header.startswith("wheel_load_N,theta_s_rad")
+            print("ok" if ok else "FAIL", "header arrives with the first row's answer", "" if ok else repr(header))
+            failed += not ok
         answer = read_line(process.stdout)
         ok = answer is not None and answer.startswith("%.6f," % float(row.split(",")[0]))
         print("ok" if ok else "FAIL", "answer to %s arrives before the next row is written" % row,

@@ -109,7 +109,7 @@ double AxleKinRun::u_from(const std::string& column, double value, const std::st
 }
 
 void AxleKinRun::write_filter(std::istream& in, const std::string& source, const std::string& column,
-                              TextSink& out) {
+                              TextSink& sink) {
   CsvReader reader(in, source);
   const auto& header = reader.read_header(/*numbers_allowed=*/true);
   double first_value = 0.0;
@@ -120,7 +120,7 @@ void AxleKinRun::write_filter(std::istream& in, const std::string& source, const
         fmt::format("{}:{}: no column \"{}\" in the header ({}); give one value per line or a CSV with "
                     "that column",
                     source, reader.line_number(), column, fmt::join(header, ",")));
-  out.write(table_->csv_header());  // only once the input's header was accepted
+  PrefixedSink out(sink, table_->csv_header());  // the header goes out with the first valid row
   // A CSV with M_R_Nm and M_L_Nm (dutycycle-gen's output) gives each row its own hub torques.
   const int M_R_column = bare ? -1 : reader.column("M_R_Nm"),
             M_L_column = bare ? -1 : reader.column("M_L_Nm");
@@ -145,6 +145,7 @@ void AxleKinRun::write_filter(std::istream& in, const std::string& source, const
           fmt::format("{}: column {}: \"{}\" is not a finite number", reader.where(), column, fields[0]));
     emit(value, &fields);
   }
+  out.finish();
 }
 
 }  // namespace dutycycle

@@ -9,7 +9,7 @@
 namespace dutycycle {
 
 void write_contact_sweep(const ContactCase& base, const std::optional<double>& forced_sinkage_m,
-                         std::istream& in, const std::string& source, TextSink& sink) {
+                         std::istream& in, const std::string& source, TextSink& out) {
   const Soil& catalog_soil = base.soil;
   CsvReader reader(in, source);
   const auto& header = reader.read_header();
@@ -50,7 +50,7 @@ void write_contact_sweep(const ContactCase& base, const std::optional<double>& f
       soil_columns.emplace_back(static_cast<int>(i), name);
     }
   }
-  sink.write(contact_csv_header());
+  PrefixedSink sink(out, contact_csv_header());  // the header goes out with the first valid row
   // Answers go out when the input runs dry (and in buffer-sized pieces otherwise): a client
   // that waits for each row gets it at once, bulk input costs one write per buffer.
   reader.on_wait([&sink] { sink.flush(); });
@@ -74,6 +74,7 @@ void write_contact_sweep(const ContactCase& base, const std::optional<double>& f
         solve_tyre_contact(soil, base.tractor.tyre, {W, sinkage}, ground_pressure, where);
     sink.write(contact_csv_row(contact, tyre_torque_terms(soil, base.tractor, contact, base.torque_options)));
   }
+  sink.finish();
 }
 
 }  // namespace dutycycle

@@ -229,15 +229,12 @@ void DutyCycleRun::write_stream(std::istream& in, const std::string& source, Tex
   // waits for each answer gets it at once; samples already buffered are answered in one write.
   log.on_wait([&out] { out.flush(); });
   ManeuverLogRow row;
-  // The preamble goes out with the first row: an empty or bad first sample leaves stdout empty.
-  bool started = false;
-  const auto emit = [&](std::string_view text) {
-    if (!started) out.write(preamble(log.dialect()));
-    started = true;
-    out.write(text);
-  };
+  // The preamble goes out with the first row: an empty or bad first sample leaves stdout empty
+  // (a header without samples answers with the preamble alone, as before).
+  PrefixedSink answer(out, preamble(log.dialect()));
+  const auto emit = [&](std::string_view text) { answer.write(text); };
   const auto finish = [&] {
-    if (!started) throw_data(fmt::format("{}: no samples after the header", log.where()));
+    answer.finish();
     out.flush();
   };
   if (transient_) {
