@@ -14,6 +14,7 @@
 #include "dutycycle/core/version.hpp"
 #include "dutycycle/io/csv_reader.hpp"
 #include "dutycycle/io/output_file.hpp"
+#include "dutycycle/io/text_input.hpp"
 
 namespace dutycycle::apps {
 
@@ -96,6 +97,14 @@ void refuse_options_outside(const CLI::App& app, const ModeOptionTable& table, c
                               taken.empty() ? std::string("no mode-specific options")
                                             : fmt::format("{}", fmt::join(taken, ", "))));
     }
+}
+
+void refuse_catalogs_on_stdin(const std::vector<std::pair<std::string, std::string>>& catalogs,
+                              const std::string& stdin_carries) {
+  for (const auto& [option, path] : catalogs)
+    if (path != "-" && !path.empty() && is_standard_input(path))
+      throw_usage(fmt::format("{} {}: standard input already carries the {}; give the file itself", option,
+                              path, stdin_carries));
 }
 
 void add_contact_options(CLI::App& app, ContactCliOptions& o, bool with_transient) {

@@ -107,6 +107,9 @@ int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostrea
   add_options(app, o);
   if (!parse_command_line(app, args, out)) return 0;
   check_options(app, o);
+  if (!o.from.empty())
+    refuse_catalogs_on_stdin({{"--tractor", o.request.tractor}, {"--bench", o.request.bench}},
+                             "filter's values");
   o.request.multibody = o.solver == "multibody";
   AxleKinRun run(o.request);
   OutputSink sink(o.output, out);

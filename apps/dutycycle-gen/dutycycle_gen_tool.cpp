@@ -170,16 +170,15 @@ void check_options(const CLI::App& app, const Options& o) {
   if (r.maneuver.kind == "file" && o.input == "-" && o.contact == "-")
     throw_usage("--contact - and a file manoeuvre cannot both read stdin; use --input FILE");
   // A catalog on stdin would swallow the log (or the contact, or the stream) as JSON.
-  const bool stdin_taken = r.stream || o.contact == "-" || (r.maneuver.kind == "file" && o.input == "-");
-  for (const auto& [option, path] :
-       {std::pair{"--soil", r.soil}, std::pair{"--tractor", r.tractor}, std::pair{"--bench", r.bench},
-        std::pair{"--contact", o.contact}, std::pair{"--input", o.input}})
-    if (stdin_taken && path != "-" && !path.empty() && is_standard_input(path))
-      throw_usage(fmt::format("{} {}: standard input already carries the {}; give the file itself", option,
-                              path,
-                              r.stream           ? "stream's samples"
-                              : o.contact == "-" ? "contact (--contact -)"
-                                                 : "manoeuvre's log"));
+  if (r.stream || o.contact == "-" || (r.maneuver.kind == "file" && o.input == "-"))
+    refuse_catalogs_on_stdin({{"--soil", r.soil},
+                              {"--tractor", r.tractor},
+                              {"--bench", r.bench},
+                              {"--contact", o.contact},
+                              {"--input", o.input}},
+                             r.stream           ? "stream's samples"
+                             : o.contact == "-" ? "contact (--contact -)"
+                                                : "manoeuvre's log");
   const auto positive = [](const char* name, double v) {
     if (!(v > 0)) throw_usage(fmt::format("{} {}: expected a positive value", name, v));
   };

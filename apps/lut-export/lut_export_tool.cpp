@@ -147,6 +147,9 @@ int lut_export(const std::vector<std::string>& args, std::istream& in, std::ostr
   }
   const TableFormat format = table_format_from_name(o.format);
   std::optional<InputSource> input;
+  if (!o.request.constant_pressure_bar && o.input == "-")
+    refuse_catalogs_on_stdin(
+        {{"--bench", o.request.bench}, {"--valve-calibration", o.request.valve_calibration}}, "duty cycle");
   if (!o.request.constant_pressure_bar) input.emplace(o.input, in);
   const TableExport table =
       make_table_export(o.request, input ? input->stream() : in, input ? input->name() : "");

@@ -65,6 +65,8 @@ int soil_sinkage(const std::vector<std::string>& args, std::istream& in, std::os
   if (!parse_command_line(app, args, out)) return 0;
 
   const ContactCaseOptions contact_options = contact_case_options(o.contact);
+  if (o.from == "-")
+    refuse_catalogs_on_stdin({{"--soil", o.soil}, {"--tractor", o.tractor}}, "filter's rows");
   if (!o.from.empty() && o.format != "csv" && app.count("--format") > 0)
     throw_usage("--from writes CSV; --format json is for a single case");
 

@@ -252,6 +252,12 @@ def bench_misuse(run, check, one_error, tool, tmp, src):
     check("--soil /dev/stdin with the log on stdin is refused (64)", *empty_out(r, 64, "dutycycle-gen"))
     r = run([gen, "--stream", "--tractor", "/dev/stdin"], comma)
     check("--tractor /dev/stdin with the stream on stdin is refused (64)", *empty_out(r, 64, "dutycycle-gen"))
+    for args, stdin in (([tool("soil-sinkage"), "--from", "-", "--soil", "/dev/stdin"], b"wheel_load_N\n8000\n"),
+                        ([tool("axle-kin"), "--from", "u_m", "--tractor", "/dev/stdin"], b"u_m\n0\n"),
+                        ([lut, "--bench", "/dev/stdin"], b"t_s,u_m\n")):
+        r = run(args, stdin)
+        check("%s with a catalog on the stdin its input comes on is refused (64)" % " ".join(args[1:]),
+              *empty_out(r, 64, os.path.basename(args[0])))
     # The provenance names each catalog's file.
     soil_copy = os.path.join(tmp, "my-soil.json")
     shutil.copy(os.path.join(src, "soils", "fertile-loam.json"), soil_copy)

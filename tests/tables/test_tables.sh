@@ -45,11 +45,17 @@ done
   || fail "share/doc/axles/ is stale:$stale (copy them from make -C share/tables OUT=...)"
 # The second run from clean, at -j1, makes the tables of every tractor on two of the soils (the
 # rigid surface and the softest): the same code paths at half the CI time of the whole catalog.
-mkdir -p "$work/half/soils" "$work/half/share"
-cp -r "$work/catalog/tractors" "$work/half/"
-cp -r "$work/catalog/share/bench" "$work/half/share/"
-cp "$work/catalog/soils/asphalt.json" "$work/catalog/soils/moist-heavy-clay.json" "$work/half/soils/"
-if make -s -C "$src/share/tables" BIN="$work/bin" CATALOG="$work/half" OUT="$work/b" -j1 tables > "$work/make-b.log" 2>&1; then
+# From the same catalog directory, named target by target: the provenance records each
+# catalog's path, so a copy of the catalogs elsewhere would differ in those paths alone.
+half_targets=()
+for t in "$work"/catalog/tractors/*.json; do
+  for s in asphalt moist-heavy-clay; do
+    for p in paper extended; do
+      for e in tsv tdms svg; do half_targets+=("$work/b/$(basename "$t" .json)_${s}_${p}.$e"); done
+    done
+  done
+done
+if run_make "$work/b" -j1 "${half_targets[@]}" > "$work/make-b.log" 2>&1; then
   differ=""
   for f in "$work/b"/*; do cmp -s "$f" "$work/a/$(basename "$f")" || differ="$differ $(basename "$f")"; done
   n_b=$(ls "$work/b"/*.tsv | wc -l)

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -41,6 +42,12 @@ using ModeOptionTable = std::vector<ModeOptions>;
 /// Refuses (Error(usage)) the first option given on the command line that appears in `table`
 /// but not in the row of `mode`; the message lists what that mode takes.
 void refuse_options_outside(const CLI::App& app, const ModeOptionTable& table, const std::string& mode);
+
+/// Refuses (Error(usage)) a catalog option whose file is the standard input (`--soil
+/// /dev/stdin`) when `stdin_carries` (e.g. "manoeuvre's log") is read from there: the catalog
+/// would swallow it. `catalogs`: (option, path) pairs; "-" and "" are not catalogs.
+void refuse_catalogs_on_stdin(const std::vector<std::pair<std::string, std::string>>& catalogs,
+                              const std::string& stdin_carries);
 
 /// The contact-model options soil-sinkage and dutycycle-gen share, as given on the command line.
 struct ContactCliOptions {

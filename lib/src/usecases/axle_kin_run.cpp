@@ -43,11 +43,12 @@ double AxleKinRun::sweep_u(int k, int points) const {
   return k == points - 1 ? hi : lo + (hi - lo) * k / (points - 1);
 }
 
-void AxleKinRun::write_sweep(int points, TextSink& out) {
+void AxleKinRun::write_sweep(int points, TextSink& sink) {
   const double M = request_.hub_torque_Nm;
-  out.write(table_->csv_header());
+  PrefixedSink out(sink, table_->csv_header());  // with the first row: a solve refused there writes nothing
   for (int k = 0; k < points; ++k)
     out.write(table_->csv_row(sample(request_.multibody, sweep_u(k, points), M, M)));
+  out.finish();
 }
 
 void AxleKinRun::write_comparison(int points, TextSink& out) {
