@@ -2,6 +2,7 @@
 // manoeuvre (model.md §0, §6, §7). A thin layer over the library.
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iterator>
 #include <optional>
 #include <ostream>
@@ -213,7 +214,7 @@ DutyCycleRequest request_of(Options& o, std::istream& in) {
   return r;
 }
 
-/// A log on stdin is held in memory for its two passes; a larger one is read from its file.
+/// A log on stdin or a FIFO is held in memory for its two passes; a larger one must be a file.
 constexpr std::size_t max_log_bytes_on_stdin = std::size_t{1} << 30;
 
 }  // namespace dutycycle_gen_cli
@@ -235,9 +236,13 @@ int dutycycle_gen(const std::vector<std::string>& args, std::istream& in, std::o
   if (!o.request.stream) {
     const bool file = o.request.maneuver.kind == "file";
     if (file && o.input != "-") log.emplace(o.input, in);
-    if (file && o.input == "-")
-      log_on_stdin.str(read_stream_bytes(in, "<stdin>", max_log_bytes_on_stdin,
-                                         "a log on stdin (give a larger one as --input FILE)"));
+    // A log that cannot be read twice (stdin, a FIFO) is held in memory for its two passes.
+    std::error_code ec;
+    const bool seekable = log && std::filesystem::is_regular_file(o.input, ec);
+    if (file && !seekable)
+      log_on_stdin.str(read_stream_bytes(log ? log->stream() : in, log ? o.input : "<stdin>",
+                                         max_log_bytes_on_stdin, "a log that is not a regular file"));
+    if (log && !seekable) log.reset();
     maneuver = run.maneuver(log ? log->stream() : log_on_stdin);
   }
   OutputSink sink(o.output, out);

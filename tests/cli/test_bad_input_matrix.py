@@ -188,6 +188,15 @@ def bench_misuse(run, check, one_error, tool, tmp, src):
         ok, detail = empty_out(r, 65, "dutycycle-gen")
         check("a header separated by %s is refused naming what it found" % label,
               ok and b"expected columns separated by commas, by tabs, or by semicolons" in r.stderr, detail)
+    fifo = os.path.join(tmp, "log.fifo")
+    os.mkfifo(fifo)
+    writer = threading.Thread(target=lambda: open(fifo, "wb").write(tab))
+    writer.start()
+    r = run([gen, "--maneuver", "file", "--input", fifo])
+    writer.join(timeout=30)
+    check("a log from a FIFO (read once, held for both passes) gives the file's rows",
+          r.returncode == 0 and rows_of(r.stdout) == rows_of(reference.stdout), r.stderr[:200])
+    os.remove(fifo)
     r = run([gen, "--maneuver", "file"], b"t_s;wheel_angle_deg\n0;1.5\n1;2\n")
     check("a point in a decimal-comma log is refused (65)", *empty_out(r, 65, "dutycycle-gen"))
 
