@@ -209,12 +209,13 @@ def main():
         throughput = options.stream_samples / (time.monotonic() - start)
         process = subprocess.Popen(stream, stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env, bufsize=0)
         fd = process.stdout.fileno()
-        os.write(process.stdin.fileno(), b"t_s,wheel_angle_deg\n")
+        # The provenance and the header come with the first sample's row, not before it.
+        os.write(process.stdin.fileno(), b"t_s,wheel_angle_deg\n0.000000,0.000000\n")
         pending = b""
-        while pending.count(b"\n") < 3:
+        while pending.count(b"\n") < 4:
             pending += os.read(fd, 65536)
         latencies = []
-        for i in range(10000):
+        for i in range(1, 10001):
             start = time.perf_counter()
             os.write(process.stdin.fileno(), b"%.6f,%.6f\n" % (i / 1000.0, 0.1 * i % 600))
             data = b""
