@@ -185,7 +185,8 @@ void AtomicOutputFile::drain() {
   buffer_.clear();
 }
 
-void AtomicOutputFile::commit() {
+void AtomicOutputFile::sync() {
+  if (fd_ < 0) return;  // synced already
   drain();
   if (temporary_.empty()) {  // a device: nothing to rename
     if (::close(fd_) != 0) {
@@ -193,7 +194,6 @@ void AtomicOutputFile::commit() {
       fail("close failed", errno);
     }
     fd_ = -1;
-    committed_ = true;
     return;
   }
   // Readable like a file the shell creates (mkstemp makes it 0600).
@@ -206,6 +206,14 @@ void AtomicOutputFile::commit() {
     fail("write failed", errno);
   }
   fd_ = -1;
+}
+
+void AtomicOutputFile::commit() {
+  sync();
+  if (temporary_.empty()) {
+    committed_ = true;
+    return;
+  }
   const SignalsHeld held;  // renamed and out of the handler's list together
   if (::rename(temporary_.c_str(), path_.c_str()) != 0) {
     const int saved = errno;

@@ -171,6 +171,8 @@ std::vector<std::string> write_table_export(const TableExport& e, TableFormat fo
   // is in place, and never before (an interruption leaves the old table, which --check then
   // refuses beside the new sidecar). Held signals keep the two renames together; only SIGKILL
   // can split them, and it leaves the table's temporary behind, which --check names.
+  file.sync();  // the slow part (fsync) before the signals are held
+  sidecar.sync();
   const SignalsHeld held;
   sidecar.commit();
   file.commit();

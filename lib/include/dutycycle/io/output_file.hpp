@@ -24,6 +24,9 @@ class AtomicOutputFile {
   AtomicOutputFile& operator=(const AtomicOutputFile&) = delete;
 
   void write(std::string_view bytes);
+  /// Every byte on disk (written, fsync'd, closed), not yet renamed into place; commit() does it
+  /// too. Lets a pair of files be synced before the signals are held for their renames.
+  void sync();
   void commit();
   /// The temporary being written ("" for a device).
   const std::string& temporary() const { return temporary_; }
