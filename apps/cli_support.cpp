@@ -1,5 +1,6 @@
 #include "dutycycle_apps/cli_support.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -14,6 +15,7 @@
 #include "dutycycle/io/csv_reader.hpp"
 #include "dutycycle/io/output_file.hpp"
 #include "dutycycle/usecases/model_options.hpp"
+#include "dutycycle/io/text_input.hpp"
 
 namespace dutycycle::apps {
 
@@ -40,23 +42,28 @@ bool parse_command_line(CLI::App& app, const std::vector<std::string>& args, std
 
 namespace {
 CLI::Option* add_parsed(CLI::App& app, const std::string& name, std::function<void(double)> store,
-                        const std::string& help) {
-  return app.add_option_function<std::string>(
-      name,
-      [name, store](const std::string& text) {
-        double value = 0.0;
-        if (!parse_finite_double(text, value))
-          throw CLI::ValidationError(name, fmt::format("\"{}\" is not a finite decimal number", text));
-        store(value);
-      },
-      help);
+                        const std::string& help, const char* type_name = "FLOAT") {
+  return app
+      .add_option_function<std::string>(
+          name,
+          [name, store](const std::string& text) {
+            double value = 0.0;
+            if (!parse_finite_double(text, value))
+              throw CLI::ValidationError(
+                  name, fmt::format("\"{}\" is not a finite decimal number (an optional sign, digits, a "
+                                    "point, an exponent: e.g. -12.5 or 1e3)",
+                                    text));
+            store(value);
+          },
+          help)
+      ->type_name(type_name);
 }
 }  // namespace
 
 CLI::Option* add_number_option(CLI::App& app, const std::string& name, std::optional<double>& target,
-                               const std::string& help) {
+                               const std::string& help, const char* type_name) {
   return add_parsed(
-      app, name, [&target](double v) { target = v; }, help);
+      app, name, [&target](double v) { target = v; }, help, type_name);
 }
 
 CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& target,
@@ -64,6 +71,41 @@ CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& t
   return add_parsed(
              app, name, [&target](double v) { target = v; }, help)
       ->default_str(fmt::format("{}", target));
+}
+
+CLI::Option* add_integer_option(CLI::App& app, const std::string& name, int& target,
+                                const std::string& help) {
+  return add_parsed(
+             app, name,
+             [name, &target](double v) {
+               if (!(v == std::floor(v) && std::abs(v) <= 2147483647.0))
+                 throw CLI::ValidationError(name, fmt::format("{} is not a whole number", v));
+               target = static_cast<int>(v);
+             },
+             help, "INT")
+      ->default_str(fmt::format("{}", target));
+}
+
+void refuse_options_outside(const CLI::App& app, const ModeOptionTable& table, const std::string& mode) {
+  const auto row =
+      std::find_if(table.begin(), table.end(), [&](const ModeOptions& m) { return m.mode == mode; });
+  const std::vector<std::string> none;
+  const std::vector<std::string>& taken = row == table.end() ? none : row->options;
+  for (const ModeOptions& other : table)
+    for (const std::string& option : other.options) {
+      if (app.count(option) == 0 || std::find(taken.begin(), taken.end(), option) != taken.end()) continue;
+      throw_usage(fmt::format("{} does not apply to {}, which takes {}", option, mode,
+                              taken.empty() ? std::string("no mode-specific options")
+                                            : fmt::format("{}", fmt::join(taken, ", "))));
+    }
+}
+
+void refuse_catalogs_on_stdin(const std::vector<std::pair<std::string, std::string>>& catalogs,
+                              const std::string& stdin_carries) {
+  for (const auto& [option, path] : catalogs)
+    if (path != "-" && !path.empty() && is_standard_input(path))
+      throw_usage(fmt::format("{} {}: standard input already carries the {}; give the file itself", option,
+                              path, stdin_carries));
 }
 
 void add_contact_options(CLI::App& app, ContactCliOptions& o, bool with_transient) {
@@ -131,13 +173,20 @@ OutputSink::OutputSink(const std::string& path, std::ostream& out) : out_(out) {
 
 OutputSink::~OutputSink() = default;
 
+std::string standard_output_failure(int error_number) {
+  // The stream keeps no errno of its own: the one write(2) left is the reason (a full disk).
+  return error_number != 0 ? fmt::format("cannot write to standard output: {}", std::strerror(error_number))
+                           : "cannot write to standard output";
+}
+
 void OutputSink::write(std::string_view text) {
   if (file_) {
     file_->write(text);
     return;
   }
+  errno = 0;
   out_ << text;
-  if (!out_) throw Error(ExitCode::io_error, "cannot write to standard output");
+  if (!out_) throw Error(ExitCode::io_error, standard_output_failure(errno));
 }
 
 void OutputSink::flush() {
@@ -149,8 +198,9 @@ void OutputSink::commit() {
     file_->commit();
     return;
   }
+  errno = 0;
   out_.flush();  // a full disk shows here, before the tool reports success
-  if (!out_) throw Error(ExitCode::io_error, "cannot write to standard output");
+  if (!out_) throw Error(ExitCode::io_error, standard_output_failure(errno));
 }
 
 InputSource::InputSource(const std::string& path, std::istream& standard_input)

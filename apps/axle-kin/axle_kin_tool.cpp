@@ -57,8 +57,8 @@ void add_options(CLI::App& app, Options& o) {
                  "kingpin inclination)")
       ->check(CLI::IsMember({"closed-form", "multibody"}))
       ->capture_default_str();
-  app.add_option("--points", o.points, "Sweep mode: rows evenly spaced between the end stops (>= 2)")
-      ->capture_default_str();
+  add_integer_option(app, "--points", o.points,
+                     "Sweep mode: rows evenly spaced between the end stops (>= 2)");
   app.add_option("--from", o.from, "Filter mode: read u_m, wheel_angle_deg or gamma_R_deg values on stdin")
       ->check(CLI::IsMember({"u_m", "wheel_angle_deg", "gamma_R_deg"}));
   app.add_flag("--compare", o.compare,
@@ -77,12 +77,25 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("-o,--output", o.output, "Write to FILE atomically instead of standard output");
 }
 
-void check_options(const Options& o) {
+/// The options each mode takes beyond the common ones (README, "Options that do not apply").
+const ModeOptionTable axle_kin_modes = {
+    {"the sweep", {"--points", "--solver", "--hub-torque-Nm", "--per-hub"}},
+    {"--from", {"--from", "--solver", "--hub-torque-Nm", "--per-hub"}},
+    {"--compare", {"--compare", "--points", "--hub-torque-Nm"}},  // both solvers
+    {"--plan-view", {"--plan-view"}},                             // poses: no stroke, no load
+};
+
+void check_options(const CLI::App& app, const Options& o) {
   if (o.points < 2) throw_usage(fmt::format("--points {}: expected at least 2", o.points));
   if (o.points > 10000000) throw_usage(fmt::format("--points {}: expected at most 10000000", o.points));
   if (o.compare && !o.from.empty()) throw_usage("--compare sweeps the stroke; it does not take --from");
   if (o.plan_view && (o.compare || !o.from.empty()))
     throw_usage("--plan-view writes the linkage's poses; it takes neither --compare nor --from");
+  refuse_options_outside(app, axle_kin_modes,
+                         o.plan_view       ? "--plan-view"
+                         : o.compare       ? "--compare"
+                         : !o.from.empty() ? "--from"
+                                           : "the sweep");
   if (o.request.per_hub && (o.solver == "multibody" || o.compare || o.plan_view))
     throw_usage(
         "--per-hub adds the closed form's columns (the multibody model solves first derivatives only); it "
@@ -101,7 +114,10 @@ int axle_kin(const std::vector<std::string>& args, std::istream& in, std::ostrea
   Options o;
   add_options(app, o);
   if (!parse_command_line(app, args, out)) return 0;
-  check_options(o);
+  check_options(app, o);
+  if (!o.from.empty())
+    refuse_catalogs_on_stdin({{"--tractor", o.request.tractor}, {"--bench", o.request.bench}},
+                             "filter's values");
   o.request.multibody = o.solver == "multibody";
   AxleKinRun run(o.request);
   OutputSink sink(o.output, out);

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -19,12 +20,34 @@ namespace dutycycle::apps {
 /// `out` (the tool then exits 0); throws Error(usage) with CLI11's message otherwise.
 bool parse_command_line(CLI::App& app, const std::vector<std::string>& args, std::ostream& out);
 
-/// A numeric option parsed like every number in this project: std::from_chars, finite, no
-/// locale, no hex (CLI11's own conversion takes "nan", "inf" and "0x10").
+/// A numeric option parsed like every number in this project (is_decimal_number, then
+/// std::from_chars: finite, no locale, no hex; CLI11's own conversion takes "nan", "inf", "0x10"
+/// and "+-10"); --help shows its type (FLOAT, or `type_name`).
 CLI::Option* add_number_option(CLI::App& app, const std::string& name, std::optional<double>& target,
-                               const std::string& help);
+                               const std::string& help, const char* type_name = "FLOAT");
 CLI::Option* add_number_option(CLI::App& app, const std::string& name, double& target,
                                const std::string& help);
+/// The same grammar for a whole number (INT in --help): "1e3" is 1000, "2.5" is refused.
+CLI::Option* add_integer_option(CLI::App& app, const std::string& name, int& target, const std::string& help);
+
+/// The options that only some modes of a tool take, mode by mode: one table per tool, the one
+/// place that says which option a mode uses (README, "Options that do not apply"). An option in
+/// no row is taken by every mode.
+struct ModeOptions {
+  std::string mode;                  ///< as the message names it, e.g. "--maneuver sine"
+  std::vector<std::string> options;  ///< the mode-specific options it takes
+};
+using ModeOptionTable = std::vector<ModeOptions>;
+
+/// Refuses (Error(usage)) the first option given on the command line that appears in `table`
+/// but not in the row of `mode`; the message lists what that mode takes.
+void refuse_options_outside(const CLI::App& app, const ModeOptionTable& table, const std::string& mode);
+
+/// Refuses (Error(usage)) a catalog option whose file is the standard input (`--soil
+/// /dev/stdin`) when `stdin_carries` (e.g. "manoeuvre's log") is read from there: the catalog
+/// would swallow it. `catalogs`: (option, path) pairs; "-" and "" are not catalogs.
+void refuse_catalogs_on_stdin(const std::vector<std::pair<std::string, std::string>>& catalogs,
+                              const std::string& stdin_carries);
 
 /// The contact-model options soil-sinkage and dutycycle-gen share, as given on the command line.
 struct ContactCliOptions {
@@ -41,6 +64,9 @@ void add_contact_options(CLI::App& app, ContactCliOptions& options, bool with_tr
 /// Checks the values (Error(usage) otherwise) and converts them; `transient` takes the extended
 /// preset's contact (model.md §10).
 ContactCaseOptions contact_case_options(const ContactCliOptions& options);
+
+/// "cannot write to standard output: <why>" (strerror of `error_number`, when there is one).
+std::string standard_output_failure(int error_number);
 
 /// A tool's output: standard output, or -o FILE written atomically (dutycycle::AtomicOutputFile).
 /// Nothing reaches FILE unless commit() is called.

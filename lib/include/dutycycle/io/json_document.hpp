@@ -14,6 +14,7 @@ inline constexpr int json_max_depth = 64;
 struct JsonDocument {
   std::string source;  ///< the path as given, used in every message
   std::string sha256;  ///< of the file's bytes
+  std::string path;    ///< the file it was read from, absolute (the provenance's "path")
   nlohmann::json value;
 };
 
