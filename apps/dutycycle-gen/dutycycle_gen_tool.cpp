@@ -66,7 +66,7 @@ const ModeOptionTable maneuver_modes = {
     {"--maneuver lock-to-lock", {"--wheel-rate-deg-per-s", "--return", "--from-lock", "--sample-rate-hz"}},
     {"--maneuver sine", {"--amplitude-deg", "--frequency-hz", "--cycles", "--sample-rate-hz"}},
     {"--maneuver ramp-hold", {"--target-deg", "--wheel-rate-deg-per-s", "--hold-s", "--sample-rate-hz"}},
-    {"--maneuver headland", {"--wheel-rate-deg-per-s", "--hold-s", "--sample-rate-hz"}},
+    {"--maneuver headland", {"--to-lock", "--wheel-rate-deg-per-s", "--hold-s", "--sample-rate-hz"}},
     {"--maneuver file", {"--input", "--time-unit", "--sample-rate-hz"}},
     {"--stream", {}},  // its samples come as they are: no rate, no shape
 };
@@ -153,10 +153,6 @@ void check_options(const CLI::App& app, const Options& o) {
     throw_usage(
         "--model, --wheel, --wheel-load(-fraction), --sinkage, --tyre and --inflation-bar define the "
         "contact; with --contact they were already applied by soil-sinkage");
-  // Which manoeuvre takes which option: --to-lock is the headland turn's.
-  if (app.count("--to-lock") && (r.maneuver.kind != "headland" || r.stream))
-    throw_usage(fmt::format("--to-lock applies to --maneuver headland only (not {})",
-                            r.stream ? "--stream" : r.maneuver.kind));
   if (r.stream && o.contact == "-")
     throw_usage("--stream reads the wheel samples on stdin; give --contact a file");
   if (r.maneuver.kind == "file" && o.input == "-" && o.contact == "-")

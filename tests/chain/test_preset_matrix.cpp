@@ -398,7 +398,7 @@ TEST_CASE("headland --to-lock: right by default, byte for byte; left to the -u s
                                  "--to-lock", "right"}}) {
     const Result r = call(apps::dutycycle_gen, other);
     CHECK(r.code == 64);
-    CHECK_THAT(r.err, Catch::Contains("--to-lock applies to --maneuver headland only"));
+    CHECK_THAT(r.err, Catch::Contains("--to-lock does not apply to --maneuver"));
     CHECK(r.out.empty());
   }
   const Result bad = call(apps::dutycycle_gen, base + std::vector<std::string>{"--to-lock", "up"});
