@@ -24,10 +24,12 @@ if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
   # 230 s of processor time).
   foreach(source IN LISTS DUTYCYCLE_TEST_SOURCES)
     get_filename_component(unit "${source}" NAME_WE)
-    add_test(NAME unit.${unit} COMMAND dutycycle_tests "-#" "[#${unit}]~[sweep]")
+    add_test(NAME unit.${unit} COMMAND dutycycle_tests "-#" "[#${unit}]~[sweep]" --warn NoTests)
   endforeach()
 else()
-  catch_discover_tests(dutycycle_tests)
+  # --warn NoTests: an entry whose name matches no test case fails (Catch2 v2 exits 0 on "No
+  # tests ran" otherwise); structure.test_discovery checks that entries and cases pair up.
+  catch_discover_tests(dutycycle_tests EXTRA_ARGS --warn NoTests)
 endif()
 
 # Tests through the real executables, and the independent schema validator.
@@ -38,7 +40,7 @@ endif()
 add_test(NAME cli.soil_sinkage
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_cases.py"
                  --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>"
-                 --source-dir "${PROJECT_SOURCE_DIR}" --skip-specials locale
+                 --source-dir "${PROJECT_SOURCE_DIR}"
                  "${CMAKE_CURRENT_SOURCE_DIR}/cli/soil_sinkage_cases.json")
 add_test(NAME cli.axle_kin
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_cases.py"
@@ -94,6 +96,12 @@ add_test(NAME structure.layers
                  --source-dir "${PROJECT_SOURCE_DIR}")
 add_test(NAME structure.format
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/structure/check_format.sh" "${PROJECT_SOURCE_DIR}")
+# Every Catch2 test case is run by exactly one CTest entry, and every entry runs a test case.
+add_test(NAME structure.test_discovery
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/structure/check_test_discovery.py"
+                 --ctest "${CMAKE_CTEST_COMMAND}" --build-dir "${CMAKE_BINARY_DIR}"
+                 --test-binary "$<TARGET_FILE:dutycycle_tests>")
+set_tests_properties(structure.test_discovery PROPERTIES LABELS structure)
 # The independent reference model (tests/reference) checks itself, then holds every physics
 # column of the four tools to it.
 add_test(NAME reference.selftest
@@ -145,15 +153,19 @@ add_test(NAME rt.ctypes
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/rt/test_rt_ctypes.py" ${rt_python_args})
 add_test(NAME rt.equality_library_server_stream
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/rt/test_cosim_equality.py" ${rt_python_args})
-foreach(case protocol load bad_input watchdog replay)
+# The library's and the server's forces against the independent reference (tests/reference).
+add_test(NAME rt.reference_lock_to_lock
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/rt/test_rt_reference.py" ${rt_python_args})
+foreach(case protocol ipv6 load bad_input watchdog replay)
   add_test(NAME rt.server_${case}
            COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/rt/test_cosim_server.py" --case ${case}
                    ${rt_python_args})
 endforeach()
+# A host without IPv6 cannot run that case: reported as skipped (exit 77), which .ci/run fails.
+set_tests_properties(rt.server_ipv6 PROPERTIES SKIP_RETURN_CODE 77)
 # Every tool dies quietly of SIGPIPE under pipefail (exit 141), and writes the same bytes under a
 # comma-decimal locale (de_DE.UTF-8, built with localedef into a temporary LOCPATH where none is
-# installed; the test fails, never skips, if neither works). Replaces run_cli_cases.py's
-# `--specials locale`, which covered soil-sinkage only.
+# installed; the test fails, never skips, if neither works).
 add_test(NAME cli.pipes_and_locale
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_pipes_and_locale.py"
                  --bin-dir "$<TARGET_FILE_DIR:soil-sinkage>" --source-dir "${PROJECT_SOURCE_DIR}")

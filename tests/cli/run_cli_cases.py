@@ -2,7 +2,7 @@
 """Black-box tests of one dutycycle executable (soil-sinkage unless --tool says otherwise).
 
 Usage: run_cli_cases.py --bin-dir DIR [--tool NAME] --source-dir SRC
-                        [--specials all|none|PREFIX] [--skip-specials PREFIX] [CASES.json]
+                        [--specials all|none|PREFIX] [CASES.json]
 
 --tool NAME (default soil-sinkage) is the executable in DIR that every case runs; its error
 lines start with "NAME: " (TOOL below).
@@ -45,9 +45,8 @@ timeout (s, default 20), comment (ignored).
 
 Then the checks that need code (functions named special_*; they are soil-sinkage's, so
 another tool runs with --specials none). Prints "ok NAME" or
-"FAIL NAME: reason" per case, a "SKIP ..." line for a check that cannot run here, and
-"N passed, M failed". Exit status: 1 if anything failed, else 77 if something was skipped
-(CTest: SKIP_RETURN_CODE 77), else 0.
+"FAIL NAME: reason" per case and "N passed, M failed". Exit status: 1 if anything failed,
+else 0. (The tools' output under a comma-decimal locale is tests/cli/test_pipes_and_locale.py's.)
 """
 import argparse
 import json
@@ -72,10 +71,6 @@ CASE_FIELDS = {
 CSV_HEADER = ("wheel_load_N,theta_s_rad,sinkage_m,contact_length_m,minimal_imprint,"
               "pressure_coefficient_Pa,kingpin_ground_offset_m,shear_Nm,bulldozing_Nm,rolling_Nm,"
               "lift_amplitude_Nm,tyre_mode,ground_pressure_Pa,rigid_peak_pressure_Pa,flat_patch_length_m")
-
-
-class Skip(Exception):
-    """A special check that cannot run on this machine."""
 
 
 class Context:
@@ -446,60 +441,6 @@ def special_dev_full_version(ctx, tmp):
     return dev_full_check(ctx, tmp, ["--version"])
 
 
-def comma_locale():
-    """A UTF-8 locale with a comma decimal point, or None."""
-    try:
-        listed = subprocess.run(["locale", "-a"], capture_output=True, timeout=10,
-                                env=clean_env()).stdout.decode("utf-8", "replace").split()
-    except (OSError, subprocess.SubprocessError):
-        return None
-
-    def utf8(name):
-        return name.lower().replace("utf-8", "utf8").endswith(".utf8")
-
-    candidates = [n for n in listed if n.lower().replace("utf-8", "utf8") == "de_de.utf8"]
-    candidates += [n for n in listed if utf8(n) and re.match(r"^[a-z]+_DE\.", n) and n not in candidates]
-    candidates += [n for n in listed if utf8(n) and re.match(r"^(fr_FR|it_IT)\.", n)]
-    for name in candidates:
-        probe = subprocess.run(["locale", "decimal_point"], capture_output=True, timeout=10,
-                               env=dict(clean_env(), LC_ALL=name))
-        if probe.stdout.strip() == b",":
-            return name
-    return None
-
-
-@special("locale: byte-identical output under LC_ALL=C and a comma-decimal locale")
-def special_locale(ctx, tmp):
-    name = comma_locale()
-    if name is None:
-        raise Skip("no comma-decimal UTF-8 locale (de_DE, *_DE, fr_FR, it_IT) in `locale -a`; "
-                   "install one (e.g. locales: de_DE.UTF-8) to run this check")
-    runs = [
-        ([], b""),
-        (["--format", "csv", "--model", "extended", "--wheel", "locked", "--soil",
-          "moist-heavy-clay", "--tractor", "t6-180"], b""),
-        (["--wheel-load", "4321.5", "--sinkage", "0.0625", "--model", "extended"], b""),
-        (["--from", "-", "--soil", "standard-sandy-loam"],
-         b"wheel_load_N,n,k_c,friction_angle_deg\n8000.5,0.75,5270.25,28.5\n9000,0.7,1e3,29\n"),
-        (["--wheel-load", "1e9"], b""),          # an error message with decimals
-        (["--wheel-load", "8829,5"], b""),       # a comma is not a decimal point anywhere
-        (["--soil", "asphalt", "--wheel-load-fraction", "0.25", "--model", "extended"], b""),
-    ]
-    problems = []
-    for args, stdin in runs:
-        results = []
-        for locale_name in ("C", name):
-            env = dict(clean_env(), LC_ALL=locale_name, LANG=locale_name)
-            results.append(run_tool(ctx, args, tmp, env, stdin))
-        if results[0] != results[1]:
-            problems.append("%s: LC_ALL=C and LC_ALL=%s differ (exit %d/%d, stdout %r / %r, "
-                            "stderr %r / %r)" % (" ".join(args) or "(default)", name,
-                                                 results[0][0], results[1][0],
-                                                 short(results[0][1], 80), short(results[1][1], 80),
-                                                 short(results[0][2], 80), short(results[1][2], 80)))
-    return problems
-
-
 def project_version(source_dir):
     with open(os.path.join(source_dir, "CMakeLists.txt"), encoding="utf-8") as f:
         match = re.search(r"project\s*\(\s*dutycycle\s+VERSION\s+([0-9][0-9.]*)", f.read())
@@ -711,9 +652,7 @@ def main():
     parser.add_argument("--tool", default=TOOL, help="executable in --bin-dir the cases run")
     parser.add_argument("--specials", default="all",
                         help="which coded checks (soil-sinkage's) to run: all, none, or a "
-                             "name prefix such as 'locale'")
-    parser.add_argument("--skip-specials", default="",
-                        help="name prefix of coded checks to leave to another CTest entry")
+                             "name prefix such as 'filter'")
     parser.add_argument("cases", nargs="?")
     options = parser.parse_args()
     os.umask(0o022)
@@ -729,7 +668,7 @@ def main():
     if isinstance(cases, dict):
         cases = cases["cases"]
 
-    passed = failed = skipped = 0
+    passed = failed = 0
     started = time.monotonic()
     names = set()
 
@@ -758,28 +697,16 @@ def main():
     for name, function in SPECIALS:
         if options.specials == "none" or (options.specials != "all" and not name.startswith(options.specials)):
             continue
-        if options.skip_specials and name.startswith(options.skip_specials):
-            continue
         with tempfile.TemporaryDirectory(prefix=ctx.name + "-special-") as tmp:
             try:
                 problems = function(ctx, tmp)
-            except Skip as e:
-                skipped += 1
-                print("SKIP %s: %s" % (name, e))
-                continue
             except Exception as e:
                 problems = ["runner error: %r" % e]
         report(name, problems)
 
-    print("# %.1f s%s" % (time.monotonic() - started,
-                          "; %d check(s) skipped: exit 77 unless something failed" % skipped
-                          if skipped else ""))
+    print("# %.1f s" % (time.monotonic() - started))
     print("%d passed, %d failed" % (passed, failed))
-    if failed:
-        return 1
-    if skipped:
-        return 77
-    return 0
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":

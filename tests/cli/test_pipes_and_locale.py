@@ -26,66 +26,15 @@ import subprocess
 import sys
 import tempfile
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+from comma_locale import comma_locale, without_locale  # noqa: E402
+
 TOOLS = ("soil-sinkage", "axle-kin", "dutycycle-gen", "lut-export")
 PIPE_BUFFER = 64 * 1024  # Linux's default pipe capacity
 
 
-def clean_env(extra=None):
-    """The environment without any locale or dutycycle variable, LC_ALL=C, plus `extra`."""
-    env = {k: v for k, v in os.environ.items()
-           if not (k.startswith("LC_") or k in ("LANG", "LANGUAGE", "LOCPATH") or k.startswith("DUTYCYCLE_"))}
-    env["LC_ALL"] = "C"
-    env.update(extra or {})
-    return env
-
-
-def decimal_point(env):
-    """The decimal point a C program sees after setlocale(LC_ALL, "") in `env`, or None."""
-    probe = ("import locale, sys\n"
-             "try:\n    locale.setlocale(locale.LC_ALL, '')\nexcept locale.Error:\n    sys.exit(3)\n"
-             "print(locale.localeconv()['decimal_point'])\n")
-    result = subprocess.run([sys.executable, "-c", probe], capture_output=True, env=env, timeout=30)
-    return result.stdout.decode().strip() if result.returncode == 0 else None
-
-
-def installed_de_locale():
-    try:
-        listed = subprocess.run(["locale", "-a"], capture_output=True, env=clean_env(), timeout=30)
-    except (OSError, subprocess.SubprocessError):
-        return None
-    for name in listed.stdout.decode("utf-8", "replace").split():
-        if name.lower().replace("utf-8", "utf8") == "de_de.utf8":
-            return name
-    return None
-
-
-def comma_locale(tmp, build):
-    """(environment overrides, description) of a comma-decimal locale; raises RuntimeError."""
-    problems = []
-    name = None if build else installed_de_locale()
-    if name:
-        env = {"LC_ALL": name, "LANG": name}
-        if decimal_point(clean_env(env)) == ",":
-            return env, "installed %s" % name
-        problems.append("the installed %s has no decimal comma" % name)
-    else:
-        problems.append("asked to build one (--build-locale)" if build else "no de_DE.UTF-8 in `locale -a`")
-    directory = os.path.join(tmp, "locales")
-    os.makedirs(directory, exist_ok=True)
-    localedef = shutil.which("localedef")
-    if localedef is None:
-        raise RuntimeError("; ".join(problems + ["no localedef on PATH to build one (Debian: package locales)"]))
-    built = subprocess.run([localedef, "-i", "de_DE", "-f", "UTF-8", os.path.join(directory, "de_DE.UTF-8")],
-                           capture_output=True, env=clean_env(), timeout=120)
-    env = {"LOCPATH": directory, "LC_ALL": "de_DE.UTF-8", "LANG": "de_DE.UTF-8"}
-    if built.returncode not in (0, 1):  # 1: warnings only, the locale is written
-        problems.append("localedef -i de_DE -f UTF-8 %s/de_DE.UTF-8 failed (exit %d): %s"
-                        % (directory, built.returncode, built.stderr.decode(errors="replace").strip()[:300]))
-    point = decimal_point(clean_env(env))
-    if point == ",":
-        return env, "de_DE.UTF-8 built with localedef under LOCPATH=%s" % directory
-    problems.append("the built locale gives decimal point %r, not ','" % point)
-    raise RuntimeError("; ".join(problems))
+clean_env = without_locale  # no locale or dutycycle variable, LC_ALL=C, plus the overrides given
 
 
 class Tools:

@@ -2,8 +2,9 @@
 """dutycycle-rt on the loopback interface (model.md §12), one case per run, each bounded in
 count and time:
 
-  protocol   the reply layout, stale and duplicate sequences, the rod input, IPv6, usage
-             errors, stopping by count, by time and by signal with the statistics file
+  protocol   the reply layout, stale and duplicate sequences, the rod input, usage errors,
+             stopping by count, by time and by signal with the statistics file
+  ipv6       [::1] answers (exit 77, CTest's "skipped", on a host without IPv6)
   load       10 000 requests at a 1 kHz pace (10 s) and a burst as fast as possible: no loss,
              the order kept
   bad_input  1 000 malformed datagrams mixed with 2 000 good ones: each counted by its reason,
@@ -28,6 +29,8 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cosim_support as cs  # noqa: E402
 
+SKIPPED = 77  # the exit status CTest reports as a skip (SKIP_RETURN_CODE in tests/CMakeLists.txt)
+
 
 def catalogs(src):
     return ["--soil", os.path.join(src, "soils/fertile-loam.json"), "--tractor",
@@ -45,11 +48,14 @@ def run_tool(o, args, timeout=30):
 
 
 def validate(check, o, stats_path, name):
+    document = json.load(open(stats_path))
     try:
         import jsonschema
-    except ImportError:  # python3-jsonschema is in quickstart's list; the counts are checked anyway
-        return json.load(open(stats_path))
-    document = json.load(open(stats_path))
+    except ImportError:  # a missing prerequisite fails, with its hint; the counts are checked anyway
+        check("%s: the statistics file is valid against its schema" % name, False,
+              "python3-jsonschema is not installed (apt install python3-jsonschema; share/quickstart.sh "
+              "installs it as root)")
+        return document
     schema = json.load(open(os.path.join(o.source_dir, "schemas/dutycycle-rt-stats.schema.json")))
     errors = list(jsonschema.Draft7Validator(schema).iter_errors(document))
     check("%s: the statistics file is valid against its schema" % name, not errors, [e.message for e in errors[:3]])
@@ -88,7 +94,6 @@ def case_protocol(o, check):
         moving = server.ask(cs.request(8, 0.001, -299.0))
         check("moving toward +u: valve A, bit 0x20 clear, valve B 0 bar",
               moving["p_A"] > 0 and moving["p_B"] == 0.0 and not moving["status"] & cs.VALVE_B, moving)
-        check("  compute_us is the model's time", 0.0 < moving["compute_us"] < 1e5, moving["compute_us"])
         again = server.ask(cs.request(8, 0.002, -100.0))
         check("a duplicate sequence: answered with 0x1, the outputs held",
               again["status"] == moving["status"] | cs.NOT_INTEGRATED and again["force"] == moving["force"]
@@ -110,6 +115,17 @@ def case_protocol(o, check):
               code == 0 and "8 in, 8 out" in err and "1 input errors" in err, err)
         doc = validate(check, o, stats, "SIGINT")
         d = doc["datagrams"]
+        # compute_us is the model's time: 0 where the model did not run (a duplicate or older
+        # sequence, an input error), above 0 where it ran (the same-time sample ran and refused),
+        # and the largest of those is the statistics' exact maximum.
+        timed = [first, moving, back, same_time, rod]
+        check("  compute_us: exactly 0 on the replies that did not run the model",
+              [r["compute_us"] for r in (again, older, beyond)] == [0.0, 0.0, 0.0],
+              [r["compute_us"] for r in (again, older, beyond)])
+        check("  compute_us: above 0 on the 5 that ran it, their largest the statistics' compute max",
+              all(r["compute_us"] > 0 for r in timed)
+              and max(r["compute_us"] for r in timed) == doc["latency_us"]["compute"]["max"],
+              ([r["compute_us"] for r in timed], doc["latency_us"]["compute"]))
         check("  counts: 8 in and out, 4 integrated, 3 stale, 1 input error, stopped by signal",
               (d["in"], d["out"], d["integrated"], d["stale"], d["input_errors"], doc["stopped_by"])
               == (8, 8, 4, 3, 1, "signal"), d)
@@ -124,32 +140,31 @@ def case_protocol(o, check):
         doc = json.load(open(stats))
         check("--max-datagrams 3 ends after the third, exit 0", code == 0 and doc["stopped_by"] == "max_datagrams"
               and doc["datagrams"]["in"] == 3, err)
-        start = time.monotonic()
         server = cs.Server(o.bin_dir, catalogs(src) + ["--duration-s", "0.5", "--stats", stats])
-        code, err = server.stop(sig=None)
-        elapsed = time.monotonic() - start
-        check("--duration-s 0.5 ends by itself", code == 0 and json.load(open(stats))["stopped_by"] == "duration"
-              and elapsed < 10, "%s %.1f s" % (err, elapsed))
+        code, err = server.stop(sig=None)  # (Server.stop waits 10 s at most, then kills)
+        doc = json.load(open(stats))
+        check("--duration-s 0.5 ends by itself, not before its 0.5 s", code == 0 and doc["stopped_by"] == "duration"
+              and doc["run_s"] >= 0.5, "%s %r" % (err, doc.get("run_s")))
         server = cs.Server(o.bin_dir, catalogs(src))
         server.ask(cs.request(1, 0.0, 0.0))
         code, err = server.stop(signal.SIGTERM)
         check("SIGTERM ends it cleanly too", code == 0 and "1 in, 1 out" in err, err)
 
-    # IPv6 on ::1, where the host has it.
+
+def case_ipv6(o, check):
+    """[::1] answers, where the host has IPv6; where it has not, the exit status tells CTest the
+    case was skipped (SKIP_RETURN_CODE, tests/CMakeLists.txt), and .ci/run fails on a skip."""
     try:
         probe = socket.socket(socket.AF_INET6, socket.SOCK_DGRAM)
         probe.bind(("::1", 0))
         probe.close()
-        has_v6 = True
-    except OSError:
-        has_v6 = False
-    if has_v6:
-        server = cs.Server(o.bin_dir, catalogs(src), listen="[::1]:0")
-        r = server.ask(cs.request(1, 0.0, 10.0))
-        code, err = server.stop()
-        check("IPv6: [::1] answers", server.family == socket.AF_INET6 and r is not None and code == 0, err)
-    else:
-        print("skip IPv6: no ::1 on this host")
+    except OSError as e:
+        print("SKIP IPv6: cannot bind a socket to ::1 on this host (%s)" % e)
+        sys.exit(SKIPPED)
+    server = cs.Server(o.bin_dir, catalogs(o.source_dir), listen="[::1]:0")
+    r = server.ask(cs.request(1, 0.0, 10.0))
+    code, err = server.stop()
+    check("IPv6: [::1] answers", server.family == socket.AF_INET6 and r is not None and code == 0, err)
 
 
 def case_load(o, check):
@@ -215,11 +230,12 @@ def case_load(o, check):
 
 
 def malformed_datagrams(rng):
-    """1 000 bad datagrams: (bytes, reason, answered)."""
+    """1 000 bad datagrams: (bytes, reason, answered); every reason the server counts, each
+    non-finite or out-of-range field (time, input, speed) on its own."""
     good = cs.request(1, 0.0, 0.0)
     bad = []
     for k in range(1000):
-        kind = k % 12
+        kind = k % 15
         if kind == 0:  # random bytes of a random length (never the right size)
             length = rng.choice([n for n in range(0, 120) if n != 40])
             bad.append((bytes(rng.getrandbits(8) for _ in range(length)), "wrong_size", False))
@@ -245,6 +261,13 @@ def malformed_datagrams(rng):
                         "out_of_range", True))  # (an old sequence too: an input error comes first)
         elif kind == 10:
             bad.append((cs.request(1, 1.0, 0.0, flags=rng.choice([2, 0x8000, 3])), "unknown_flags", True))
+        elif kind == 11:  # the speed alone not a number
+            bad.append((cs.request(1, 1.0, 0.0, v=rng.choice([math.nan, math.inf, -math.inf])), "not_finite", True))
+        elif kind == 12:  # the speed alone beyond its range (50 m/s, model.md §12), and a rod beyond the stops
+            bad.append((cs.request(1, 1.0, 0.0, v=rng.choice([50.5, -1e3])) if k % 2
+                        else cs.request(1, 1.0, rng.choice([0.2, -1.0]), rod=True), "out_of_range", True))
+        elif kind == 13:  # a wheel angle beyond its range
+            bad.append((cs.request(1, 1.0, rng.choice([36000.5, -1e5])), "out_of_range", True))
         else:
             bad.append((cs.request(1, 1.0, 0.0, reserved=rng.randrange(1, 2 ** 32)), "reserved_not_zero", True))
     return bad
@@ -284,6 +307,8 @@ def case_bad_input(o, check):
         got = dict(doc["malformed"], **doc["input_errors"])
         check("each bad datagram counted by its reason", all(got.get(r, 0) == c for r, c in counts.items()),
               "sent %r counted %r" % (counts, got))
+        check("  every reason the server counts was sent", set(got) - {"ok"} <= set(counts),
+              "never sent: %r" % sorted(set(got) - {"ok"} - set(counts)))
         check("  malformed + input errors = 1 000", doc["datagrams"]["malformed"] + doc["datagrams"]["input_errors"] == 1000,
               doc["datagrams"])
         check("  2 000 integrated", doc["datagrams"]["integrated"] == 2000, doc["datagrams"])
@@ -360,8 +385,10 @@ def case_replay(o, check):
         r = subprocess.run([sys.executable, replay, "--server", "%s:%d" % (host, port), "--input", log, "--output", out],
                            capture_output=True, text=True, env=cs.child_env(), timeout=60)
         elapsed = time.monotonic() - start
-        check("replay.py at the log's rate: exit 0, about its 0.8 s", r.returncode == 0 and 0.7 < elapsed < 10,
-              "%d %r %.2f s" % (r.returncode, r.stderr, elapsed))
+        # Each row is sent no sooner than its t_s after the first: the whole replay takes the log's
+        # 0.798 s at least (no upper bound here: that is the machine's speed, not the tool's).
+        check("replay.py at the log's rate: exit 0, not faster than the log", r.returncode == 0 and elapsed >= 0.798,
+              "%d %r %.3f s" % (r.returncode, r.stderr, elapsed))
         rows = open(out).read().splitlines()
         check("  one reply row per log row", len(rows) == 401 and rows[0].startswith("sequence,t_s,"), rows[:2])
         server.stop()
@@ -397,7 +424,7 @@ def case_replay(o, check):
 
 def main():
     o = cs.parse_args(__doc__.split("\n\n")[0], lambda p: p.add_argument(
-        "--case", required=True, choices=["protocol", "load", "bad_input", "watchdog", "replay"]))
+        "--case", required=True, choices=["protocol", "ipv6", "load", "bad_input", "watchdog", "replay"]))
     check = cs.Checks()
     globals()["case_" + o.case](o, check)
     return check.finish()

@@ -60,7 +60,7 @@ TEST_CASE("datagram: a reply encodes to the documented offsets", "[rt]") {
   CHECK(back.u_m == 0.095);
 }
 
-TEST_CASE("datagram: every malformed request is told apart; only readable headers are answered", "[rt]") {
+TEST_CASE("datagram: every malformed request is told apart, only readable headers are answered", "[rt]") {
   RequestDatagram r;
   const auto check = [&](std::vector<std::uint8_t> bytes) { return decode_request(bytes, r); };
   const std::vector<std::uint8_t> good(request_bytes.begin(), request_bytes.end());

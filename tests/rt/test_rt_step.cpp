@@ -288,7 +288,7 @@ TEST_CASE("rt step: bad input gives the fail-safe outputs and leaves the state a
   CHECK(edge.step({0.0, 36000.0, RtInputKind::wheel_angle_deg, 50.0}).status == rt_status::end_stop_clamp);
 }
 
-TEST_CASE("rt step: reset starts at rest; the speed passes through; runs are bit-identical", "[rt]") {
+TEST_CASE("rt step: reset starts at rest, the speed passes through, runs are bit-identical", "[rt]") {
   RtStep a(request(ModelPreset::extended)), b(request(ModelPreset::extended));
   const std::vector<RtInput> in = sweep(lock_deg(a));
   for (std::size_t i = 0; i < in.size(); ++i) {
@@ -349,7 +349,7 @@ TEST_CASE("rt step: the transient preset drives at the step's speed (model.md §
   CHECK(same_bits(moving.step(later), fresh2.step(later)));
 }
 
-TEST_CASE("rt options: the JSON keys map onto the request; every mistake names its key", "[rt]") {
+TEST_CASE("rt options: the JSON keys map onto the request, every mistake names its key", "[rt]") {
   const DutyCycleRequest defaults = rt_request(nullptr, nullptr, nullptr, nullptr);
   CHECK(defaults.soil == "fertile-loam");
   CHECK(defaults.tractor == "t4-75-4rm");

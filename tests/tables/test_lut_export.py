@@ -16,16 +16,16 @@ What is checked (share/doc/model.md section 8, README "lut-export", /work/shared
   * the tdms table equals the tsv table of the same inputs column by column (within half a unit
     of the tsv's last printed decimal), names, units, wf_start_offset/wf_increment = x0/dx and
     the provenance in the file property "dutycycle_metadata";
-  * byte-identical tables and sidecars for the same inputs, twice, and under de_DE.UTF-8 when
-    `locale -a` lists it (LOCPATH is passed through);
+  * byte-identical tables and sidecars for the same inputs, twice, and under de_DE.UTF-8 (from
+    `locale -a`, else built with localedef under the scratch directory; tests/support/comma_locale.py);
   * the tsv/csv layout, the json table and the sidecars against their schemas;
   * --check: accepts fresh tables, rejects each corruption with exit 65 and a one-line reason;
   * the bench's pressure limit, passive limiting, --points, --tolerance-N (against an
     interpolation written here), --from/--to coverage, --constant-pressure,
     --valve-calibration, and bad input with its exit status.
 
-Prints "ok NAME" or "FAIL NAME: reason" per check ("skip NAME: reason" when a check cannot
-run here), then "N passed, M failed"; exits 1 if anything failed.  Takes a few seconds.
+Prints "ok NAME" or "FAIL NAME: reason" per check (nothing is skipped: a missing prerequisite
+fails with its install hint), then "N passed, M failed"; exits 1 if anything failed.  Takes a few seconds.
 """
 import argparse
 import bisect
@@ -45,6 +45,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 import read_tdms  # noqa: E402  (the independent reader next to this file)
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "support"))
+from comma_locale import comma_locale  # noqa: E402
 
 try:
     from jsonschema import Draft7Validator
@@ -72,7 +74,7 @@ def require(condition, reason):
 
 class Suite:
     def __init__(self):
-        self.passed = self.failed = self.skipped = 0
+        self.passed = self.failed = 0
 
     def run(self, name, function, *args):
         """Runs one check: it passes unless it raises (Failure: its reason; else a traceback)."""
@@ -81,9 +83,6 @@ class Suite:
         except Failure as failure:
             self.failed += 1
             print("FAIL %s: %s" % (name, failure))
-        except Skip as skip:
-            self.skipped += 1
-            print("skip %s: %s" % (name, skip))
         except Exception:  # a bug in the test or a crash reading the output: a failure too
             self.failed += 1
             print("FAIL %s: %s" % (name, traceback.format_exc(limit=3).strip().replace("\n", " | ")))
@@ -91,10 +90,6 @@ class Suite:
             self.passed += 1
             print("ok %s" % name)
         sys.stdout.flush()
-
-
-class Skip(Exception):
-    pass
 
 
 # ---------------------------------------------------------------------------------------------
@@ -258,7 +253,8 @@ def load_schema(tools, name):
 
 def schema_errors(schema, document):
     if Draft7Validator is None:
-        raise Failure("python3-jsonschema is not installed")
+        raise Failure("python3-jsonschema is not installed (apt install python3-jsonschema; "
+                      "share/quickstart.sh installs it as root)")
     return ["%s: %s" % ("/" + "/".join(str(p) for p in error.absolute_path), error.message)
             for error in sorted(Draft7Validator(schema).iter_errors(document), key=str)]
 
@@ -571,17 +567,6 @@ def compare_tdms_with_tsv(fixture, key, dc, extra=()):
 # ---------------------------------------------------------------------------------------------
 # Determinism and layout
 
-def german_locale(tools):
-    """A de_DE UTF-8 locale name from `locale -a` (LOCPATH honoured), or None."""
-    try:
-        names = subprocess.run(["locale", "-a"], stdout=subprocess.PIPE, env=tools.env,
-                               universal_newlines=True).stdout.split()
-    except OSError:
-        return None
-    german = [name for name in names if name.lower().replace("-", "") == "de_de.utf8"]
-    return german[0] if german else None
-
-
 def write_twice(fixture, fmt, env=None):
     """The same table written into two fresh directories (the second with `env`)."""
     tools = fixture.tools
@@ -610,12 +595,22 @@ def test_deterministic(fixture, fmt):
     require(result.stdout == read_file(path), "stdout without -o differs from the -o file")
 
 
+_german = []
+
+
+def german_locale(tools):
+    """de_DE.UTF-8's environment, installed or built once under the scratch directory (a failure
+    with the install hint where neither works, never a skip)."""
+    if not _german:
+        try:
+            _german.append(comma_locale(tools.fresh_dir("locale"))[0])
+        except RuntimeError as e:
+            raise Failure(str(e))
+    return _german[0]
+
+
 def test_deterministic_locale(fixture, fmt):
-    german = german_locale(fixture.tools)
-    if not german:
-        raise Skip("`locale -a` lists no de_DE.UTF-8 (share/quickstart.sh makes one as root; "
-                   "or point LOCPATH at a localedef output)")
-    write_twice(fixture, fmt, env={"LC_ALL": german, "LANG": german})
+    write_twice(fixture, fmt, env=german_locale(fixture.tools))
 
 
 def test_text_layout(fixture, fmt):
@@ -1289,7 +1284,7 @@ def main():
             print("# kept %s" % work)
         else:
             shutil.rmtree(work, ignore_errors=True)
-    print("%d passed, %d failed" % (suite.passed, suite.failed) + (" (%d skipped)" % suite.skipped if suite.skipped else ""))
+    print("%d passed, %d failed" % (suite.passed, suite.failed))
     return 1 if suite.failed else 0
 
 

@@ -300,21 +300,69 @@ TEST_CASE("Bekker's criterion: above σ_max every number is the rigid one, just 
       check_terms(dutycycle::tyre_torque_terms(soil, tractor, c, o),
                   expected_flat_terms(soil, tractor, W, p_g, L, z0, o), o);
   }
-  SECTION("far below: patch and sinkage follow L_f = W/(b p_g) and z_0 = (p_g/k)^(1/n)") {
-    // Down to the pressure whose patch is 90 % of the tyre's diameter.
-    const double p_low = W / (b * 0.9 * 2 * tractor.tyre.radius_m);
-    if (p_low >= sigma_max / 2) return;  // no room below the switch for this case
-    for (const double p_g : {sigma_max / 2, std::sqrt(p_low * sigma_max / 2), p_low}) {
-      CAPTURE(p_g);
-      const TyreContact c = dutycycle::solve_tyre_contact(soil, tractor.tyre, ContactRequest{W, {}}, p_g);
-      REQUIRE(c.flat.has_value());
-      const ld L = ld(W) / (b * ld(p_g)), z0 = std::pow(ld(p_g) / k, 1 / ld(soil.n));
-      CHECK_REL(c.flat->length_m, L, 1e-15);
-      CHECK_REL(c.flat->sinkage_m, z0, 1e-14);
-      for (const TorqueOptions& o : all_options)
-        check_terms(dutycycle::tyre_torque_terms(soil, tractor, c, o),
-                    expected_flat_terms(soil, tractor, W, p_g, L, z0, o), o);
-    }
+}
+
+/// A case of the criterion's tests: a catalog soil, a catalog tractor, a share of its front-axle load.
+struct SwitchCase {
+  std::string soil, tractor;
+  double fraction;
+};
+
+/// The flat patch's lowest ground pressure here: the one whose patch is 90 % of the tyre's diameter.
+double lowest_ground_pressure(const SwitchCase& k) {
+  const Tractor tractor = tractor_named(k.tractor);
+  return k.fraction * tractor.front_axle_load_N / (tractor.tyre.width_m * 0.9 * 2 * tractor.tyre.radius_m);
+}
+
+double rigid_peak_pressure(const SwitchCase& k) {
+  const Tractor tractor = tractor_named(k.tractor);
+  return dutycycle::solve_contact(soil_named(k.soil), tractor.tyre,
+                                  ContactRequest{k.fraction * tractor.front_axle_load_N, {}})
+      .peak_pressure_Pa;
+}
+
+/// The cases with room below the switch: from σ_max/2 down to the lowest ground pressure.
+bool has_room_below(const SwitchCase& k) { return lowest_ground_pressure(k) < rigid_peak_pressure(k) / 2; }
+
+const std::vector<SwitchCase> switch_cases = {
+    {"standard-sandy-loam", "t4-75-4rm", 1.0}, {"standard-sandy-loam", "t4-75-4rm", 0.5},
+    {"standard-sandy-loam", "t6-180", 1.0},    {"standard-sandy-loam", "t6-180", 0.5},
+    {"fertile-loam", "t4-75-4rm", 1.0},        {"fertile-loam", "t4-75-4rm", 0.5},
+    {"fertile-loam", "t6-180", 1.0},           {"fertile-loam", "t6-180", 0.5},
+    {"moist-heavy-clay", "t4-75-4rm", 1.0},    {"moist-heavy-clay", "t4-75-4rm", 0.5},
+    {"moist-heavy-clay", "t6-180", 1.0},       {"moist-heavy-clay", "t6-180", 0.5}};
+
+TEST_CASE("Bekker's criterion: the cases far below the switch are the ones with room for it",
+          "[tyre][switch]") {
+  // The clay under the T6.180's whole load peaks at a pressure whose half is already below the
+  // 90 %-of-diameter patch's: no flat patch far below its switch fits under that tyre.
+  for (const SwitchCase& k : switch_cases) {
+    CAPTURE(k.soil, k.tractor, k.fraction);
+    CHECK(has_room_below(k) == !(k.soil == "moist-heavy-clay" && k.tractor == "t6-180" && k.fraction == 1.0));
+  }
+}
+
+TEST_CASE("Bekker's criterion far below: patch and sinkage follow L_f = W/(b p_g) and z_0 = (p_g/k)^(1/n)",
+          "[tyre][switch]") {
+  const SwitchCase k = GENERATE(filter(has_room_below, from_range(switch_cases)));
+  CAPTURE(k.soil, k.tractor, k.fraction);
+  const Soil soil = soil_named(k.soil);
+  const Tractor tractor = tractor_named(k.tractor);
+  const double W = k.fraction * tractor.front_axle_load_N;
+  const double b = tractor.tyre.width_m;
+  const double sigma_max = rigid_peak_pressure(k), p_low = lowest_ground_pressure(k);
+  const ld bekker = bekker_k(soil, tractor);
+  for (const double p_g : {sigma_max / 2, std::sqrt(p_low * sigma_max / 2), p_low}) {
+    CAPTURE(p_g);
+    const TyreContact c = dutycycle::solve_tyre_contact(soil, tractor.tyre, ContactRequest{W, {}}, p_g);
+    REQUIRE(c.flat.has_value());
+    const ld L = ld(W) / (b * ld(p_g)), z0 = std::pow(ld(p_g) / bekker, 1 / ld(soil.n));
+    // 1e-15: one division; 1e-14: one pow.
+    CHECK_REL(c.flat->length_m, L, 1e-15);
+    CHECK_REL(c.flat->sinkage_m, z0, 1e-14);
+    for (const TorqueOptions& o : all_options)
+      check_terms(dutycycle::tyre_torque_terms(soil, tractor, c, o),
+                  expected_flat_terms(soil, tractor, W, p_g, L, z0, o), o);
   }
 }
 
