@@ -59,6 +59,8 @@ TEST_CASE("hub-angle derivatives match finite differences over the stroke", "[ki
   const HubRates rates = hub_rates(st, 0.02, -0.3);
   // One product; a product and a difference of two O(1) terms: a few ulps.
   CHECK_THAT(rates.gamma_dot_R, WithinRel(st.dgamma_R_du * 0.02, 1e-15));
+  CHECK_THAT(rates.gamma_dot_L, WithinRel(st.dgamma_L_du * 0.02, 1e-15));
+  CHECK_THAT(rates.gamma_ddot_R, WithinRel(st.d2gamma_R_du2 * 0.0004 - st.dgamma_R_du * 0.3, 1e-14));
   CHECK_THAT(rates.gamma_ddot_L, WithinRel(st.d2gamma_L_du2 * 0.0004 - st.dgamma_L_du * 0.3, 1e-14));
 }
 

@@ -20,9 +20,13 @@ mutation's tests run (`ctest -R/-L ...` from its entry, with a timeout per test)
 restored. Before the first mutation the tests of every selection run once unmutated and
 must pass: a test that fails anyway would catch everything.
 
-Output: one line per mutation, "caught", "SURVIVED", "does not apply" or "does not build",
-with the failing tests; a summary; DIR/results.tsv. Exit status 0 when every mutation
-applied and was caught, 1 otherwise. Not part of CI (tens of minutes on two cores).
+An entry may say why it survives ("survives_because": an equivalent mutant, which no output
+can tell from the original, or the test that will catch it): it is then reported as
+"survived, known" with that reason, and still as "caught" once a test catches it.
+
+Output: one line per mutation, "caught", "SURVIVED", "survived, known", "does not apply" or
+"does not build", with the failing tests; a summary; DIR/results.tsv. Exit status 0 when
+every mutation applied and was caught or survived for its stated reason, 1 otherwise. Not part of CI (tens of minutes on two cores).
 """
 import argparse
 import json
@@ -50,6 +54,9 @@ def load(path):
         raise SystemExit("run_mutations: duplicate ids in %s: %s" % (path, ", ".join(duplicates)))
     for e in entries:
         missing = [k for k in ("id", "file", "find", "replace", "tests", "what") if k not in e]
+        unknown = sorted(set(e) - {"id", "file", "find", "replace", "tests", "what", "survives_because"})
+        if unknown:
+            raise SystemExit("run_mutations: entry %r: unknown keys %s" % (e.get("id"), ", ".join(unknown)))
         if missing or e["find"] == e["replace"]:
             raise SystemExit("run_mutations: entry %r: %s" % (e.get("id"), "missing " + ", ".join(missing)
                                                              if missing else "find and replace are the same"))
@@ -139,7 +146,9 @@ def main():
     src = os.path.join(scratch, "src")
     selections = sorted({tuple(e["tests"]) for e in entries})
     if all(len(sel) == 2 and sel[0] == "-R" for sel in selections):  # one run of their union
-        selections = [("-R", "|".join("(%s)" % sel[1] for sel in selections))]
+        # (CMake's regular expressions allow few groups: the alternatives joined flat, once each)
+        alternatives = sorted({a for sel in selections for a in sel[1].split("|")})
+        selections = [("-R", "|".join(alternatives))]
     for selection in selections:
         passed, failing, summary = run_tests(scratch, list(selection), o.jobs)
         if not passed:
@@ -166,8 +175,11 @@ def main():
                     results.append((e, "does not build", log.strip().splitlines()[-1] if log.strip() else ""))
                 else:
                     passed, failing, summary = run_tests(scratch, e["tests"], o.jobs)
-                    results.append((e, "SURVIVED" if passed else "caught",
-                                    summary if passed else "by " + "; ".join(failing)))
+                    if passed and e.get("survives_because"):  # an equivalent mutant, or a test still to come
+                        results.append((e, "survived, known", e["survives_because"]))
+                    else:
+                        results.append((e, "SURVIVED" if passed else "caught",
+                                        summary if passed else "by " + "; ".join(failing)))
             finally:
                 with open(path, "w", encoding="utf-8") as f:
                     f.write(original)
@@ -185,7 +197,7 @@ def main():
     print("# %d mutations: %s (%.0f min); results in %s" % (
         len(results), ", ".join("%d %s" % (n, v) for v, n in sorted(counts.items())),
         (time.monotonic() - started) / 60, os.path.join(scratch, "results.tsv")))
-    return 0 if counts.get("caught", 0) == len(results) else 1
+    return 0 if counts.get("caught", 0) + counts.get("survived, known", 0) == len(results) else 1
 
 
 if __name__ == "__main__":

@@ -138,6 +138,8 @@ TEST_CASE("rolling arc: θ_f from the one-sided load balance with Bekker's C", "
   CHECK_REL(arc.theta_f_rad, theta_f, 1e-10);
   CHECK_REL(arc.pressure_coefficient_Pa, C, 1e-14);  // one multiply and a pow
   CHECK_REL(arc.sinkage_m, wheel.r * (1 - std::cos(theta_f)), 1e-9);
+  // The patch 0 ≤ x ≤ r sin θ_f; 1e-10: θ_f's.
+  CHECK_REL(arc.arc_length_m, wheel.r * std::sin(theta_f), 1e-10);
   // The arc carries W: b·r·∫₀^θf σ_f cos θ dθ, the same reference integral at the library's θ_f.
   CHECK_REL(W, wheel.b * wheel.r * C * dutycycle_ref::load_integral(arc.theta_f_rad, s.n), 1e-9);
 }
