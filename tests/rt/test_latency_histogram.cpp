@@ -52,4 +52,14 @@ TEST_CASE("latency histogram: edge cases", "[rt]") {
   LatencyHistogram one;
   one.record(1e-4);  // exactly on a bin edge
   CHECK(one.quantile_s(0.5) == 1e-4);
+  // The rank rounds up (the order statistic ⌈q·n⌉): of three samples a decade apart, the median
+  // is the second (rank ⌈1.5⌉ = 2) and the 0.4 quantile the second too (⌈1.2⌉), never the first.
+  LatencyHistogram three;
+  for (const double s : {1e-5, 1e-4, 1e-3}) three.record(s);
+  const double bin = std::pow(10.0, 1.0 / LatencyHistogram::bins_per_decade);
+  for (const double q : {0.4, 0.5}) {
+    INFO("q = " << q);
+    CHECK(three.quantile_s(q) >= 1e-4);
+    CHECK(three.quantile_s(q) <= 1e-4 * bin);
+  }
 }
