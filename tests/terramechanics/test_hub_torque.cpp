@@ -300,7 +300,7 @@ TEST_CASE("compute_torque_terms: random soils (n from 0.1 to 1.3), with and with
   const auto uniform = [&](double a, double b) {
     return a + (b - a) * std::generate_canonical<double, 53>(rng);
   };
-  int kinks = 0;
+  int kinks = 0, forced_left_out = 0;
   for (int i = 0; i < 40; ++i) {
     auto soil = soil_named("moist-heavy-clay");
     soil.n = uniform(0.1, 1.3);
@@ -322,7 +322,10 @@ TEST_CASE("compute_torque_terms: random soils (n from 0.1 to 1.3), with and with
         dutycycle::solve_contact(soil, tractor.tyre, forced ? ContactRequest{W, zs} : ContactRequest{W, {}});
     const auto ref_contact = forced ? dutycycle_ref::solve_forced(to_ref(soil), to_ref(tractor), W, zs)
                                     : dutycycle_ref::solve_contact(to_ref(soil), to_ref(tractor), W);
-    if (forced && ref_contact.L < tractor.tyre.width_m) continue;  // the reference has no imprint for it
+    if (forced && ref_contact.L < tractor.tyre.width_m) {  // the reference has no imprint for it
+      ++forced_left_out;
+      continue;
+    }
     // 1e-12: model.md §8's target.
     CHECK_REL(c.theta_s_rad, ref_contact.theta_s, 1e-12);
     if (dutycycle_ref::kink_t(to_ref(soil), ref_contact) > 0) ++kinks;
@@ -333,6 +336,9 @@ TEST_CASE("compute_torque_terms: random soils (n from 0.1 to 1.3), with and with
   // The draw covers soils with and without the kink.
   CHECK(kinks >= 8);
   CHECK(kinks <= 32);
+  // Of the 10 forced sinkages, those shallower than the minimal imprint are left out (counted,
+  // not skipped in silence; 1 with this seed): the others are compared.
+  CHECK(forced_left_out <= 2);
 }
 
 TEST_CASE("compute_torque_terms: the kink swept from the contact edge to its centre",
