@@ -4,14 +4,16 @@ to this file) applied in turn to a scratch copy of the source, rebuilt increment
 tests it names run; prints whether a test caught it, and which.
 
 Usage: run_mutations.py [--source SRC] [--scratch DIR] [--jobs 2] [--only ID ...] [--list]
-                        [--prepare]
+                        [--prepare | --check]
 
 The scratch copy (DIR/src, default /tmp/dutycycle-mutation) is the source tree's files as git
 lists them (tracked and untracked, not ignored), kept in step with their times, so only
 what changed since the last run is rebuilt. Its build (DIR/build) is a file-by-file one
 (-DCMAKE_UNITY_BUILD=OFF: a mutation recompiles one file, not a batch), Release, no
 benchmarks, configured once and reused across mutations and runs. --prepare only makes and
-builds the copy (the first build is the long part).
+builds the copy (the first build is the long part); --check only checks, in seconds and
+without building, that every entry still applies to SRC and that every .cpp file of the
+physics folders has an entry.
 
 For each mutation: its file must contain the search text exactly once, else it "does not
 apply" (the code moved on: the entry must be updated, never silently counted as caught);
@@ -112,6 +114,30 @@ def run_tests(scratch, selection, jobs):
     return r.returncode == 0 and not failed, failed, ran.group(0)
 
 
+PHYSICS = ("terramechanics", "kinematics", "chain", "tables", "rt")  # lib/src/<folder>/*.cpp
+
+
+def check_list(source, entries):
+    """Every entry's text occurs once in its file; every physics source file has an entry."""
+    problems = []
+    for e in entries:
+        path = os.path.join(source, e["file"])
+        count = open(path, encoding="utf-8").read().count(e["find"]) if os.path.isfile(path) else -1
+        if count != 1:
+            problems.append("%s does not apply: %s" % (e["id"], "no file " + e["file"] if count < 0 else
+                                                       "its text occurs %d times in %s" % (count, e["file"])))
+    covered = {e["file"] for e in entries}
+    for folder in PHYSICS:
+        for name in sorted(os.listdir(os.path.join(source, "lib", "src", folder))):
+            rel = "lib/src/%s/%s" % (folder, name)
+            if name.endswith(".cpp") and rel not in covered:
+                problems.append("%s has no mutation" % rel)
+    for p in problems:
+        print("run_mutations: " + p)
+    print("# %d mutations, %d problems" % (len(entries), len(problems)))
+    return 1 if problems else 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--source", default=os.path.dirname(os.path.dirname(HERE)))
@@ -121,6 +147,9 @@ def main():
     parser.add_argument("--only", nargs="*", default=None, help="run these ids only")
     parser.add_argument("--list", action="store_true", help="list the mutations and exit")
     parser.add_argument("--prepare", action="store_true", help="only make and build the scratch copy")
+    parser.add_argument("--check", action="store_true",
+                        help="only check, without building, that every mutation applies to SRC and that "
+                             "every physics file has one")
     o = parser.parse_args()
     entries = load(o.mutations)
     if o.only:
@@ -133,6 +162,8 @@ def main():
             print("%-28s %-44s %s" % (e["id"], e["file"], e["what"]))
         print("%d mutations" % len(entries))
         return 0
+    if o.check:
+        return check_list(os.path.abspath(o.source), entries)
     scratch = os.path.abspath(o.scratch)
     started = time.monotonic()
     sync(os.path.abspath(o.source), scratch)
