@@ -22,7 +22,7 @@ using dutycycle::PlanVector;
 using dutycycle::test::data_dir;
 using dutycycle::test::deg;
 
-std::vector<PlanSegment> of(const std::vector<PlanSegment>& all, const std::string& element) {
+std::vector<PlanSegment> segments_named(const std::vector<PlanSegment>& all, const std::string& element) {
   std::vector<PlanSegment> out;
   for (const PlanSegment& s : all)
     if (s.element == element) out.push_back(s);
@@ -53,11 +53,11 @@ TEST_CASE(
     CHECK(count["track_rod"] == 1);
     CHECK(count["wheel_R"] == 4);
     CHECK(count["wheel_L"] == 4);
-    CHECK((of(all, "beam")[0].from - p.kingpin_L).norm() < tol);
-    CHECK((of(all, "beam")[0].to - p.kingpin_R).norm() < tol);
-    CHECK((of(all, "arm_R")[0].to - p.arm_R).norm() < tol);
-    CHECK((of(all, "arm_L")[0].to - p.arm_L).norm() < tol);
-    const PlanSegment rod = of(all, "track_rod")[0];
+    CHECK((segments_named(all, "beam")[0].from - p.kingpin_L).norm() < tol);
+    CHECK((segments_named(all, "beam")[0].to - p.kingpin_R).norm() < tol);
+    CHECK((segments_named(all, "arm_R")[0].to - p.arm_R).norm() < tol);
+    CHECK((segments_named(all, "arm_L")[0].to - p.arm_L).norm() < tol);
+    const PlanSegment rod = segments_named(all, "track_rod")[0];
     CHECK(std::abs((rod.to - rod.from).norm() - trapezoid.closure().track_rod_length()) < tol);
     // The arms keep their catalog length (O–A straight ahead).
     const dutycycle::SteeringTrapezoid& t =
@@ -69,7 +69,7 @@ TEST_CASE(
     CHECK(std::abs((p.arm_L - p.kingpin_L).norm() - length(t.arm_L, t.kingpin_L)) < tol);
     for (int i = 0; i < p.cylinder_count; ++i) {
       const std::string side = dutycycle::to_string(trapezoid.cylinder_sides()[i]);
-      const PlanSegment c = of(all, "cylinder_" + side)[0];
+      const PlanSegment c = segments_named(all, "cylinder_" + side)[0];
       CHECK((c.from - p.cylinder_base[i]).norm() < tol);
       CHECK((c.to - p.cylinder_rod_end[i]).norm() < tol);
       // The cylinder's drawn length is its length at this pose.
@@ -77,7 +77,7 @@ TEST_CASE(
                      trapezoid.cylinders()[i].at(side == "right" ? p.gamma_R_rad : p.gamma_L_rad).L) < tol);
     }
     for (const bool right : {true, false}) {
-      const std::vector<PlanSegment> w = of(all, right ? "wheel_R" : "wheel_L");
+      const std::vector<PlanSegment> w = segments_named(all, right ? "wheel_R" : "wheel_L");
       const double g = right ? p.gamma_R_rad : p.gamma_L_rad;
       const PlanVector kingpin = right ? p.kingpin_R : p.kingpin_L;
       // Heading (sin γ, cos γ): +y straight ahead, turned clockwise by γ (y forward, x right).
