@@ -14,8 +14,8 @@
 #include "dutycycle/core/version.hpp"
 #include "dutycycle/io/csv_reader.hpp"
 #include "dutycycle/io/output_file.hpp"
-#include "dutycycle/usecases/model_options.hpp"
 #include "dutycycle/io/text_input.hpp"
+#include "dutycycle/usecases/model_options.hpp"
 
 namespace dutycycle::apps {
 

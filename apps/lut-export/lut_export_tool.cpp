@@ -134,8 +134,8 @@ void check_options(const CLI::App& app, Options& o) {
         "--tractor gives a constant-pressure table the hub-angle range: it applies to --index hub-angle");
   const bool text = o.format == "tsv" || o.format == "csv";
   if (!o.sidecar.empty() && o.check.empty() && !text)
-    throw_usage(fmt::format(
-        "--sidecar: only tsv and csv tables have a sidecar (a {} table has none)", o.format));
+    throw_usage(
+        fmt::format("--sidecar: only tsv and csv tables have a sidecar (a {} table has none)", o.format));
   if (o.sidecar.empty() && app.count("--sidecar")) throw_usage("--sidecar: expected a path or 'none'");
   if (!o.check.empty() && o.sidecar == "none")
     throw_usage("--check --sidecar none: a table is checked against its sidecar; give its path");
@@ -178,9 +178,10 @@ int lut_export(const std::vector<std::string>& args, std::istream& in, std::ostr
       // A profile holds positions and loads only: its limited points are known to the table it
       // was made from (lut-export --strict at generation refuses them there).
       if (o.strict)
-        throw_usage(fmt::format("--check {} --strict: a VeriStand profile carries no limit flags; check the "
-                                "tsv table it was made from, or generate the profile with --strict",
-                                o.check));
+        throw_usage(
+            fmt::format("--check {} --strict: a VeriStand profile carries no limit flags; check the "
+                        "tsv table it was made from, or generate the profile with --strict",
+                        o.check));
       out << check_veristand_profile(o.check, bytes) << '\n';
       return 0;
     }

@@ -121,7 +121,9 @@ TEST_CASE("axle-kin --per-hub: the shares of force_N and d2gamma/du2, every axle
           std::vector<std::string>{"--per-hub", "--plan-view", "--tractor", "t6-180-trapezoid"}}) {
       const Result r = axle_kin(args);
       CHECK(r.code == 64);
-      CHECK_THAT(r.err, Catch::Contains("--per-hub adds the closed form's columns"));
+      // The multibody solver by its own reason; --compare and --plan-view by the mode table's.
+      CHECK_THAT(r.err, Catch::Contains("--per-hub adds the closed form's columns") ||
+                            Catch::Contains("--per-hub does not apply to"));
       CHECK(r.out.empty());
     }
   }

@@ -534,8 +534,8 @@ class Checks:
             # The limit K_s -> 0 at V = 0, locked: the manoeuvre's first monotone leg.
             m = maneuvers[i % len(maneuvers)]
             rows = run(self.bin, ["--tractor", tractor, "--soil", soil_with_ks(self.src, soil, 1e-9, self.tmp),
-                                  "--model", "transient", "--wheel", "locked", "--maneuver", m, "--input", log,
-                                  "--sample-rate-hz", "50"], self.tmp)
+                                  "--model", "transient", "--wheel", "locked", "--maneuver", m,
+                                  "--sample-rate-hz", "50"] + (["--input", log] if m == "file" else []), self.tmp)
             runs += 1
             leg, direction = [], 0
             for r in rows:
