@@ -79,6 +79,8 @@ if((DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ) AND NOT CMAKE_C_COMPILER_ID STREQUAL C
                       "C is ${CMAKE_C_COMPILER_ID}, C++ ${CMAKE_CXX_COMPILER_ID}; e.g. -DCMAKE_C_COMPILER=clang-14")
 endif()
 
+# DUTYCYCLE_PORTABLE_RT and dutycycle_make_portable(): the real-time targets for the controller.
+include(cmake/PortableRuntime.cmake)
 add_subdirectory(lib)
 add_subdirectory(apps)
 

@@ -25,3 +25,4 @@ target_link_libraries(lut-export PRIVATE dutycycle_apps)
 
 add_executable(dutycycle-rt dutycycle-rt/main.cpp)
 target_link_libraries(dutycycle-rt PRIVATE dutycycle_apps)
+dutycycle_make_portable(dutycycle-rt)  # it runs on the bench's controller too (cmake/PortableRuntime.cmake)

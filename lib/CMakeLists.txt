@@ -88,9 +88,21 @@ add_library(dutycycle STATIC
 target_include_directories(dutycycle PUBLIC include "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_compile_definitions(dutycycle PRIVATE
   DUTYCYCLE_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}")
+# The portable real-time targets (cmake/PortableRuntime.cmake) carry fmt and nettle inside:
+# fmt as Debian's header-only target, nettle's static archive (position-independent in Debian).
+# The tools link the same library, so they do too; their output is the same bytes.
+if(DUTYCYCLE_PORTABLE_RT)
+  set(DUTYCYCLE_FMT fmt::fmt-header-only)
+  find_library(DUTYCYCLE_NETTLE_STATIC NAMES libnettle.a HINTS ${NETTLE_LIBRARY_DIRS} REQUIRED)
+  set(DUTYCYCLE_NETTLE "${DUTYCYCLE_NETTLE_STATIC}")
+  target_include_directories(dutycycle PRIVATE ${NETTLE_INCLUDE_DIRS})
+else()
+  set(DUTYCYCLE_FMT fmt::fmt)
+  set(DUTYCYCLE_NETTLE PkgConfig::NETTLE)
+endif()
 target_link_libraries(dutycycle
-  PUBLIC nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen Boost::headers
-  PRIVATE valijson PkgConfig::NETTLE)
+  PUBLIC nlohmann_json::nlohmann_json ${DUTYCYCLE_FMT} Eigen3::Eigen Boost::headers
+  PRIVATE valijson ${DUTYCYCLE_NETTLE})
 # Position-independent, so that the shared C library below links it in; without semantic
 # interposition the compiler still inlines across the library's own functions as it does for
 # the tools (the code and its results are those of a non-PIC build).
@@ -112,9 +124,14 @@ set_target_properties(dutycycle_rt PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION 0
   C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden
   LINK_DEPENDS "${DUTYCYCLE_RT_VERSION_SCRIPT}"
-  # The library it needs (libfmt) may sit next to it on the DAQ (share/doc/cosim.md).
-  INSTALL_RPATH "$ORIGIN"
   PUBLIC_HEADER "${CMAKE_CURRENT_SOURCE_DIR}/include/dutycycle_rt.h")
+dutycycle_make_portable(dutycycle_rt)
+if(NOT DUTYCYCLE_PORTABLE_RT)
+  # The libraries it needs (libfmt) may sit next to it on the DAQ (share/doc/cosim.md). The same
+  # RUNPATH in the build tree: CMake pads a shorter one there with empty entries (`:::::::`,
+  # which search the current directory) to leave room for the installed one.
+  set_target_properties(dutycycle_rt PROPERTIES INSTALL_RPATH "$ORIGIN" BUILD_WITH_INSTALL_RPATH ON)
+endif()
 
 # The contact model's quadrature node loops (model.md §8) vectorise only where sqrt need not set
 # errno (the library never reads errno); the results are the same bits either way.

@@ -129,6 +129,13 @@ add_executable(rt_step_allocations rt/rt_step_allocations.cpp)
 target_link_libraries(rt_step_allocations PRIVATE dutycycle_rt)
 target_compile_definitions(rt_step_allocations PRIVATE DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME rt.step_allocates_nothing COMMAND rt_step_allocations)
+# Every output bit of dc_rt_step over three presets, for comparing two builds of the library
+# (tests/rt/compare_traces.py: the armel build's against this one, README "On the controller").
+add_executable(rt_step_trace rt/rt_step_trace.c)
+target_link_libraries(rt_step_trace PRIVATE dutycycle_rt m)
+if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
+  set_target_properties(rt_step_trace PROPERTIES LINKER_LANGUAGE CXX)
+endif()
 set(DUTYCYCLE_SANITIZER_RUNTIME "")
 if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -150,6 +157,44 @@ foreach(case protocol load bad_input watchdog replay)
            COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/rt/test_cosim_server.py" --case ${case}
                    ${rt_python_args})
 endforeach()
+# The binaries for the controller load on an older glibc (cmake/PortableRuntime.cmake: every
+# target passed to dutycycle_make_portable, the FMUs' too), and no target of the build searches
+# an empty or relative RUNPATH entry. At the end of the configuration, when every target exists.
+function(dutycycle_add_binary_tests)
+  set(checker "${DUTYCYCLE_SYSTEM_PYTHON3}" "${PROJECT_SOURCE_DIR}/tests/portable/check_portable.py"
+      --readelf "${DUTYCYCLE_READELF}")
+  if(DUTYCYCLE_PORTABLE_RT)
+    get_property(portable GLOBAL PROPERTY DUTYCYCLE_PORTABLE_TARGETS)
+    set(files "")
+    foreach(target IN LISTS portable)
+      list(APPEND files "$<TARGET_FILE:${target}>")
+    endforeach()
+    add_test(NAME portable.glibc_only COMMAND ${checker} --max-glibc "${DUTYCYCLE_GLIBC_MAX}" ${files})
+    # The check finds what it is for, in a tool that is not portable (libstdc++ beside it).
+    add_test(NAME portable.finds_a_dependency
+             COMMAND ${checker} --max-glibc "${DUTYCYCLE_GLIBC_MAX}" --expect-problem "NEEDED libstdc\\+\\+"
+                     --expect-problem "needs version GLIBCXX_" "$<TARGET_FILE:dutycycle-gen>")
+    set_tests_properties(portable.glibc_only portable.finds_a_dependency PROPERTIES LABELS portable)
+  endif()
+  set(files "")
+  set(directories "${PROJECT_SOURCE_DIR}")
+  while(directories)
+    list(POP_FRONT directories directory)
+    get_property(subdirectories DIRECTORY "${directory}" PROPERTY SUBDIRECTORIES)
+    list(APPEND directories ${subdirectories})
+    get_property(targets DIRECTORY "${directory}" PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(target IN LISTS targets)
+      get_target_property(type ${target} TYPE)
+      if(type MATCHES "^(EXECUTABLE|SHARED_LIBRARY|MODULE_LIBRARY)$")
+        list(APPEND files "$<TARGET_FILE:${target}>")
+      endif()
+    endforeach()
+  endwhile()
+  add_test(NAME portable.runpath_every_target COMMAND ${checker} --runpath-only ${files})
+  set_tests_properties(portable.runpath_every_target PROPERTIES LABELS portable)
+endfunction()
+cmake_language(DEFER DIRECTORY "${PROJECT_SOURCE_DIR}" CALL dutycycle_add_binary_tests)
+
 # Every tool dies quietly of SIGPIPE under pipefail (exit 141), and writes the same bytes under a
 # comma-decimal locale (de_DE.UTF-8, built with localedef into a temporary LOCPATH where none is
 # installed; the test fails, never skips, if neither works). Replaces run_cli_cases.py's

@@ -38,6 +38,11 @@ check "axle-kin finds the installed bench" "$prefix/bin/axle-kin" --points 3
 "$prefix/bin/soil-sinkage" --soil no-such-soil > /dev/null 2> "$work/unknown-id.txt"
 check "ids resolve in <prefix>/share/dutycycle" grep -qF "in $prefix/share/dutycycle/soils" "$work/unknown-id.txt"
 check "the C library and its header installed" test -s "$prefix/include/dutycycle_rt.h" -a -e "$prefix/lib/libdutycycle_rt.so"
+if [ -n "$source_dir" ]; then
+  # No installed binary searches the current directory or a relative path for its libraries.
+  check "no empty or relative RUNPATH entry in the installed binaries" \
+    python3 "$source_dir/tests/portable/check_portable.py" --runpath-only "$prefix"/bin/* "$prefix"/lib/libdutycycle_rt.so.*.*
+fi
 check "replay.py and the co-simulation guide installed" test -x "$prefix/share/dutycycle/cosim/replay.py" \
   -a -s "$prefix/share/doc/dutycycle/cosim.md"
 if [ -n "$source_dir" ]; then

@@ -1,5 +1,6 @@
 // dc_rt_step allocates nothing (model.md §12: no allocation in the real-time step). Every
-// operator new of the process, the library's included, goes through the counter below; the
+// malloc, calloc and realloc of the process, and so every operator new and every thrown
+// exception, the library's included, goes through the counter below; the
 // count over thousands of steps (moving, clamped, stale, bad input, reset, a NULL pointer)
 // must stay 0. A separate program, because it replaces the global allocation functions.
 #include <cmath>
@@ -11,12 +12,26 @@
 
 #include "dutycycle_rt.h"
 
+// The portable library carries its own operator new (libstdc++ linked in, cmake/PortableRuntime.cmake),
+// which the replacements below do not reach: it allocates through malloc, so malloc is counted
+// instead (glibc's own entry points underneath). Not under AddressSanitizer, which owns malloc.
+#if defined(__SANITIZE_ADDRESS__)
+#define DUTYCYCLE_COUNT_MALLOC 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DUTYCYCLE_COUNT_MALLOC 0
+#endif
+#endif
+#ifndef DUTYCYCLE_COUNT_MALLOC
+#define DUTYCYCLE_COUNT_MALLOC 1
+#endif
+
 namespace {
 bool counting = false;
 unsigned long allocations = 0;
 
 void* allocate(std::size_t size) {
-  if (counting) ++allocations;
+  if (counting && !DUTYCYCLE_COUNT_MALLOC) ++allocations;  // else malloc counts it
   if (void* p = std::malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
 }
@@ -25,13 +40,33 @@ void* allocate(std::size_t size) {
 void* operator new(std::size_t size) { return allocate(size); }
 void* operator new[](std::size_t size) { return allocate(size); }
 void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  if (counting) ++allocations;
+  if (counting && !DUTYCYCLE_COUNT_MALLOC) ++allocations;
   return std::malloc(size ? size : 1);
 }
 void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  if (counting) ++allocations;
+  if (counting && !DUTYCYCLE_COUNT_MALLOC) ++allocations;
   return std::malloc(size ? size : 1);
 }
+#if DUTYCYCLE_COUNT_MALLOC
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* malloc(std::size_t size) {
+  if (counting) ++allocations;
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t n, std::size_t size) {
+  if (counting) ++allocations;
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) {
+  if (counting) ++allocations;
+  return __libc_realloc(p, size);
+}
+}
+#endif
+
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }

@@ -1,8 +1,9 @@
 #include "dutycycle/io/catalog_path.hpp"
 
-#include <dlfcn.h>
+#include <link.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
@@ -27,6 +28,32 @@ std::string installed_data_beside(const std::filesystem::path& binary) {
   return {};
 }
 
+/// The path of the loaded object (executable or shared library) that holds `address`, as the
+/// dynamic loader opened it: "" for the main program. dl_iterate_phdr rather than dladdr: it has
+/// been in libc itself since glibc 2.2.4, where dladdr moved there from libdl only in 2.34 (the
+/// portable C library must load on an older glibc, share/doc/cosim.md).
+std::string object_holding(const void* address) {
+  struct Search {
+    std::uintptr_t address;
+    std::string path;
+  } search{reinterpret_cast<std::uintptr_t>(address), {}};
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void* data) {
+        auto* s = static_cast<Search*>(data);
+        for (int i = 0; i < info->dlpi_phnum; ++i) {
+          const auto& ph = info->dlpi_phdr[i];
+          const std::uintptr_t begin = info->dlpi_addr + ph.p_vaddr;
+          if (ph.p_type == PT_LOAD && s->address >= begin && s->address < begin + ph.p_memsz) {
+            s->path = info->dlpi_name ? info->dlpi_name : "";
+            return 1;
+          }
+        }
+        return 0;
+      },
+      &search);
+  return search.path;
+}
+
 }  // namespace
 
 std::string data_directory() {
@@ -35,10 +62,9 @@ std::string data_directory() {
   // Installed: the binary holding this code (a tool, or the C library loaded by another
   // program) finds <prefix>/share/dutycycle.
   std::error_code ec;
-  static const char here = 0;  // an object of this binary, for dladdr
-  Dl_info module{};
-  if (dladdr(&here, &module) != 0 && module.dli_fname && module.dli_fname[0] == '/') {
-    const std::string installed = installed_data_beside(fs::canonical(module.dli_fname, ec));
+  static const char here = 0;  // an object of this binary
+  if (const std::string module = object_holding(&here); module.starts_with('/')) {
+    const std::string installed = installed_data_beside(fs::canonical(module, ec));
     if (!ec && !installed.empty()) return installed;
   }
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
