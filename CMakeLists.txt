@@ -34,8 +34,14 @@ option(DUTYCYCLE_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 option(DUTYCYCLE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DUTYCYCLE_FUZZ "Build the libFuzzer targets (clang only; implies DUTYCYCLE_SANITIZE)" OFF)
 
+# A cross-build for the controller (cmake/toolchain-armel.cmake) makes the real-time library and
+# its tests only: the tools run on the bench PC.
+option(DUTYCYCLE_RT_ONLY "Build only the real-time library and its tests (tests/controller)" OFF)
+
 # Every dependency is a Debian package (see README, "Dependencies").
-find_package(CLI11 REQUIRED)            # libcli11-dev
+if(NOT DUTYCYCLE_RT_ONLY)
+  find_package(CLI11 REQUIRED)          # libcli11-dev
+endif()
 find_package(nlohmann_json 3.10 REQUIRED) # nlohmann-json3-dev
 find_package(Eigen3 3.3 REQUIRED NO_MODULE) # libeigen3-dev
 find_package(fmt REQUIRED)              # libfmt-dev
@@ -82,6 +88,14 @@ endif()
 # DUTYCYCLE_PORTABLE_RT and dutycycle_make_portable(): the real-time targets for the controller.
 include(cmake/PortableRuntime.cmake)
 add_subdirectory(lib)
+if(DUTYCYCLE_RT_ONLY)
+  if(DUTYCYCLE_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests/controller)
+  endif()
+  install(TARGETS dutycycle_rt LIBRARY DESTINATION lib PUBLIC_HEADER DESTINATION include)
+  return()
+endif()
 add_subdirectory(apps)
 
 if(DUTYCYCLE_BUILD_TESTS)

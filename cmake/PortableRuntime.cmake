@@ -15,7 +15,8 @@ set(DUTYCYCLE_PORTABLE_DIR "${CMAKE_CURRENT_LIST_DIR}")
 
 # The C library of the target (libc.so.6, libm.so.6): its version table decides the pins.
 function(dutycycle_target_libc_file name out)
-  execute_process(COMMAND ${CMAKE_C_COMPILER} ${CMAKE_C_FLAGS} -print-file-name=${name}
+  separate_arguments(flags UNIX_COMMAND "${CMAKE_C_FLAGS}")
+  execute_process(COMMAND ${CMAKE_C_COMPILER} ${flags} -print-file-name=${name}
                   OUTPUT_VARIABLE file OUTPUT_STRIP_TRAILING_WHITESPACE)
   if(NOT IS_ABSOLUTE "${file}" OR NOT EXISTS "${file}")
     message(FATAL_ERROR "DUTYCYCLE_PORTABLE_RT: the compiler does not find ${name} (got \"${file}\")")
@@ -26,20 +27,24 @@ endfunction()
 # readelf reads any architecture's ELF files (the cross builds' too).
 find_program(DUTYCYCLE_READELF NAMES readelf ${CMAKE_READELF} REQUIRED)
 if(DUTYCYCLE_PORTABLE_RT)
-  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  # Debian's python3, as the tests use (tests/CMakeLists.txt).
+  find_program(DUTYCYCLE_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(NOT DUTYCYCLE_SYSTEM_PYTHON3)
+    find_program(DUTYCYCLE_SYSTEM_PYTHON3 NAMES python3 REQUIRED)
+  endif()
   dutycycle_target_libc_file(libc.so.6 DUTYCYCLE_TARGET_LIBC)
   dutycycle_target_libc_file(libm.so.6 DUTYCYCLE_TARGET_LIBM)
   set(pins_header "${CMAKE_BINARY_DIR}/generated/portable/glibc_pins.h")
   set(pins_script "${DUTYCYCLE_PORTABLE_DIR}/glibc_pins.py")
   # The symbols glibc_compat.c calls at a pinned version (it says why each).
   set(pins_symbols "")
-  foreach(symbol exp exp2 log pow hypot __xstat __lxstat __fxstat64
+  foreach(symbol exp exp2 log pow hypot __xstat __lxstat __xstat64 __lxstat64 __fxstat64
                  pthread_once pthread_key_create pthread_getspecific pthread_setspecific)
     list(APPEND pins_symbols --symbol ${symbol})
   endforeach()
   add_custom_command(
     OUTPUT "${pins_header}"
-    COMMAND "${Python3_EXECUTABLE}" "${pins_script}" --readelf "${DUTYCYCLE_READELF}"
+    COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${pins_script}" --readelf "${DUTYCYCLE_READELF}"
             --max "${DUTYCYCLE_GLIBC_MAX}" --output "${pins_header}" ${pins_symbols}
             "${DUTYCYCLE_TARGET_LIBC}" "${DUTYCYCLE_TARGET_LIBM}"
     DEPENDS "${pins_script}" "${DUTYCYCLE_TARGET_LIBC}" "${DUTYCYCLE_TARGET_LIBM}"

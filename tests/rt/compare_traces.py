@@ -3,10 +3,11 @@
 presets and samples, the same status bits, each double equal to REL relative (or both within
 ABS of 0: a set-point that is 0 in one build is 0 in the other). Prints, per preset, how many
 samples agree bit for bit and the largest relative difference.
-Usage: compare_traces.py [--rel 1e-12] [--abs 1e-9] --a CMD... --b CMD...   (each run, stdout read)
+Usage: compare_traces.py [--rel 1e-12] [--abs 1e-9] --run-a "CMD ARGS" --run-b "CMD ARGS"  (run, stdout read)
        compare_traces.py [--rel 1e-12] A.txt B.txt
 Exit 0 when they agree, 1 otherwise."""
 import argparse
+import shlex
 import subprocess
 import sys
 
@@ -25,11 +26,14 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rel", type=float, default=1e-12)
     parser.add_argument("--abs", type=float, default=1e-9, help="N or bar: what counts as 0")
-    parser.add_argument("--a", nargs="+")
-    parser.add_argument("--b", nargs="+")
+    parser.add_argument("--run-a", help="a command line (words split as by a shell)")
+    parser.add_argument("--run-b")
     parser.add_argument("files", nargs="*")
     args = parser.parse_args()
-    a, b = (read(args.a), read(args.b)) if args.a else (read(args.files[0]), read(args.files[1]))
+    if args.run_a:
+        a, b = read(shlex.split(args.run_a)), read(shlex.split(args.run_b))
+    else:
+        a, b = read(args.files[0]), read(args.files[1])
     if len(a) != len(b) or not a:
         print(f"FAIL: {len(a)} against {len(b)} lines")
         return 1

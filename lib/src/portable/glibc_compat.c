@@ -12,6 +12,7 @@
 #include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/stat.h>
 
 #include "glibc_pins.h"
@@ -44,18 +45,26 @@ double hypot(double x, double y) { return dc_glibc_hypot(x, y); }
  * __xstat(_STAT_VER, p, b), which libc still exports. std::filesystem calls these. */
 #if defined(__x86_64__)
 #define DC_STAT_VER 1 /* _STAT_VER_LINUX of x86_64's <bits/stat.h> before 2.33 */
+#elif defined(__arm__)
+#define DC_STAT_VER 3 /* _STAT_VER_LINUX of ARM's (Linux's generic) <bits/stat.h> before 2.33 */
+#else
+#error "glibc_compat.c: _STAT_VER of this architecture before glibc 2.33 is not known here"
+#endif
 int dc_glibc_xstat(int, const char*, struct stat*);
 int dc_glibc_lxstat(int, const char*, struct stat*);
+int dc_glibc_xstat64(int, const char*, struct stat64*);
+int dc_glibc_lxstat64(int, const char*, struct stat64*);
 int dc_glibc_fxstat64(int, int, struct stat64*);
 DC_PINNED(__xstat, dc_glibc_xstat);
 DC_PINNED(__lxstat, dc_glibc_lxstat);
+DC_PINNED(__xstat64, dc_glibc_xstat64);
+DC_PINNED(__lxstat64, dc_glibc_lxstat64);
 DC_PINNED(__fxstat64, dc_glibc_fxstat64);
 int stat(const char* path, struct stat* buf) { return dc_glibc_xstat(DC_STAT_VER, path, buf); }
 int lstat(const char* path, struct stat* buf) { return dc_glibc_lxstat(DC_STAT_VER, path, buf); }
+int stat64(const char* path, struct stat64* buf) { return dc_glibc_xstat64(DC_STAT_VER, path, buf); }
+int lstat64(const char* path, struct stat64* buf) { return dc_glibc_lxstat64(DC_STAT_VER, path, buf); }
 int fstat64(int fd, struct stat64* buf) { return dc_glibc_fxstat64(DC_STAT_VER, fd, buf); }
-#else
-#error "glibc_compat.c: the stat calls of this architecture are not pinned yet"
-#endif
 
 /* --- threads: glibc 2.34 moved libpthread into libc and gave its functions new versions there;
  * the old ones are in libpthread.so.0 of an older glibc (a NEEDED entry of every portable binary,
@@ -138,10 +147,14 @@ __attribute__((destructor)) static void dc_run_this_threads_dtors(void) {
 }
 
 /* --- _dl_find_object (glibc 2.35): libgcc's unwinder asks it for the exception tables of the
- * object holding a code address. The same answer from dl_iterate_phdr (the object's PT_LOAD
- * extent, its PT_GNU_EH_FRAME), which the unwinder used before 2.35. Only thrown exceptions
- * come here: never dc_rt_step's normal path. */
-#if defined(DLFO_STRUCT_HAS_EH_DBASE)
+ * object holding a code address (x86_64: the PT_GNU_EH_FRAME segment; ARM: PT_ARM_EXIDX and its
+ * count of 8-byte entries). The same answer, as glibc computes it, from dl_iterate_phdr (which
+ * the unwinder used before 2.35). Only a thrown exception comes here, never dc_rt_step's normal
+ * path. */
+#if defined(DLFO_EH_SEGMENT_TYPE)
+#if DLFO_STRUCT_HAS_EH_DBASE
+#error "glibc_compat.c: _dl_find_object's dlfo_eh_dbase (i386, nios2) is not filled in here"
+#endif
 struct dc_find_request {
   uintptr_t pc;
   struct dl_find_object* result;
@@ -150,7 +163,8 @@ struct dc_find_request {
 
 static int dc_find_callback(struct dl_phdr_info* info, size_t size, void* data) {
   struct dc_find_request* request = (struct dc_find_request*)data;
-  uintptr_t start = UINTPTR_MAX, end = 0, eh_frame = 0;
+  uintptr_t start = UINTPTR_MAX, end = 0;
+  const ElfW(Phdr)* eh = NULL;
   int inside = 0;
   (void)size;
   for (int i = 0; i < info->dlpi_phnum; ++i) {
@@ -160,17 +174,19 @@ static int dc_find_callback(struct dl_phdr_info* info, size_t size, void* data) 
       if (begin < start) start = begin;
       if (begin + ph->p_memsz > end) end = begin + ph->p_memsz;
       if (request->pc >= begin && request->pc < begin + ph->p_memsz) inside = 1;
-    } else if (ph->p_type == PT_GNU_EH_FRAME) {
-      eh_frame = begin;
+    } else if (ph->p_type == DLFO_EH_SEGMENT_TYPE) {
+      eh = ph;
     }
   }
   if (!inside) return 0;
-  request->result->dlfo_flags = 0;
+  memset(request->result, 0, sizeof *request->result);
   request->result->dlfo_map_start = (void*)start;
   request->result->dlfo_map_end = (void*)end;
-  request->result->dlfo_link_map = NULL;
-  request->result->dlfo_eh_frame = (void*)eh_frame;
-  request->found = eh_frame != 0;
+  request->result->dlfo_eh_frame = eh ? (void*)(info->dlpi_addr + eh->p_vaddr) : NULL;
+#if DLFO_STRUCT_HAS_EH_COUNT
+  request->result->dlfo_eh_count = eh ? (int)(eh->p_memsz / 8) : 0;
+#endif
+  request->found = 1;
   return 1;
 }
 

@@ -1,0 +1,54 @@
+# The real-time library's tests in a cross-build for the controller (DUTYCYCLE_RT_ONLY,
+# cmake/toolchain-armel.cmake): each runs through CMAKE_CROSSCOMPILING_EMULATOR (qemu-arm-static).
+# The C test, the allocation test and the step's unit tests (tests/rt/test_rt_step.cpp, with
+# Catch2's header and a main of its own: Debian's compiled Catch2 main is the build machine's),
+# the portability check (readelf reads any architecture), and the step's every output against
+# the build machine's library (DUTYCYCLE_HOST_BUILD_DIR: a build of the same source for the
+# machine that runs the emulator).
+set(tests "${PROJECT_SOURCE_DIR}/tests")
+find_package(Threads REQUIRED)
+find_program(DUTYCYCLE_SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+
+add_executable(rt_c_api_test "${tests}/rt/c_api_test.c")
+target_link_libraries(rt_c_api_test PRIVATE dutycycle_rt Threads::Threads m)
+target_compile_definitions(rt_c_api_test PRIVATE DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}"
+                                                 DUTYCYCLE_VERSION="${PROJECT_VERSION}")
+add_test(NAME rt.c_api COMMAND rt_c_api_test)
+
+add_executable(rt_step_allocations "${tests}/rt/rt_step_allocations.cpp")
+target_link_libraries(rt_step_allocations PRIVATE dutycycle_rt)
+target_compile_definitions(rt_step_allocations PRIVATE DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME rt.step_allocates_nothing COMMAND rt_step_allocations)
+
+add_executable(rt_step_tests "${tests}/rt/test_rt_step.cpp" catch_main.cpp)
+target_link_libraries(rt_step_tests PRIVATE dutycycle)
+target_include_directories(rt_step_tests PRIVATE "${tests}")
+target_compile_definitions(rt_step_tests PRIVATE DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(rt_step_tests PROPERTIES UNITY_BUILD OFF)
+add_test(NAME rt.step COMMAND rt_step_tests)
+
+set(checker "${DUTYCYCLE_SYSTEM_PYTHON3}" "${tests}/portable/check_portable.py" --readelf "${DUTYCYCLE_READELF}")
+if(DUTYCYCLE_PORTABLE_RT)
+  add_test(NAME portable.glibc_only COMMAND ${checker} --max-glibc "${DUTYCYCLE_GLIBC_MAX}" "$<TARGET_FILE:dutycycle_rt>")
+  set_tests_properties(portable.glibc_only PROPERTIES LABELS portable)
+endif()
+add_test(NAME portable.runpath_every_target
+         COMMAND ${checker} --runpath-only "$<TARGET_FILE:dutycycle_rt>" "$<TARGET_FILE:rt_c_api_test>"
+                 "$<TARGET_FILE:rt_step_allocations>" "$<TARGET_FILE:rt_step_tests>" "$<TARGET_FILE:rt_step_trace>")
+set_tests_properties(portable.runpath_every_target PROPERTIES LABELS portable)
+
+add_executable(rt_step_trace "${tests}/rt/rt_step_trace.c")
+target_link_libraries(rt_step_trace PRIVATE dutycycle_rt m)
+set(DUTYCYCLE_HOST_BUILD_DIR "" CACHE PATH "A build of this source for the machine that runs the emulator (its tests/rt_step_trace)")
+if(NOT EXISTS "${DUTYCYCLE_HOST_BUILD_DIR}/tests/rt_step_trace")
+  message(FATAL_ERROR "tests/controller: DUTYCYCLE_HOST_BUILD_DIR=${DUTYCYCLE_HOST_BUILD_DIR} has no tests/rt_step_trace: "
+                      "build the source for this machine first (or -DDUTYCYCLE_BUILD_TESTS=OFF)")
+endif()
+# To 1e-12 relative: the same source and the same IEEE-754 doubles; where the builds differ is
+# the C library's libm (exp, log, pow, hypot, sin, atan2...), correctly rounded in neither (README,
+# "On the controller", says what the comparison measured).
+list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " emulator)
+add_test(NAME rt.equality_with_the_host_build
+         COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${tests}/rt/compare_traces.py" --rel 1e-12
+                 "--run-a=${emulator} $<TARGET_FILE:rt_step_trace> ${PROJECT_SOURCE_DIR}"
+                 "--run-b=${DUTYCYCLE_HOST_BUILD_DIR}/tests/rt_step_trace ${PROJECT_SOURCE_DIR}")
