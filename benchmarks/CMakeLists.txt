@@ -14,3 +14,8 @@ target_link_libraries(dutycycle_filter_floor PRIVATE dutycycle)
 # The co-simulation server's round trip at the DAQ's pace (run_benchmarks.py --rt-seconds).
 add_executable(rt_roundtrip rt_roundtrip.cpp)
 target_link_libraries(rt_roundtrip PRIVATE dutycycle)
+
+# dc_rt_step through the C library, per preset: CPU time, and instructions under callgrind
+# (run_benchmarks.py; the armel build's under qemu, tests/controller/CMakeLists.txt).
+add_executable(rt_step_cost rt_step_cost.c)
+target_link_libraries(rt_step_cost PRIVATE dutycycle_rt m)

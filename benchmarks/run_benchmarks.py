@@ -2,7 +2,7 @@
 """Runs the benchmarks and prints each figure next to its target and the accuracy reached.
 
 Usage: benchmarks/run_benchmarks.py [--build build] [--rows 300000] [--stream-samples 100000]
-                                    [--rt-seconds 60] [--only all|rt]
+                                    [--rt-seconds 60] [--only all|rt|controller] [--arm-build build-armv7]
 
 Measured in one run on this machine (issue "Performance at the limit"):
   * contact + all torque terms per case (Google Benchmark, in-process, CPU time), with the
@@ -23,7 +23,14 @@ Measured in one run on this machine (issue "Performance at the limit"):
   * a 10 s lock-to-lock cycle at 1 kHz: process time (user + system) of dutycycle-gen;
   * co-simulation (model.md §12): the step per sample (Google Benchmark, T6.180 on moist heavy
     clay, every preset), and the round trip through dutycycle-rt on loopback at 1 kHz for
-    --rt-seconds (60 by default: outside CI), one request per period, each reply awaited.
+    --rt-seconds (60 by default: outside CI), one request per period, each reply awaited;
+  * on the controller (README, "On the controller"): dc_rt_step through the portable C library
+    per sample (CPU time, benchmarks/rt_step_cost.c: T6.180 on moist heavy clay, paper, extended
+    rolling and transient driving at 1 m/s, both wheels), and its instructions per step:
+    x86_64 under valgrind --tool=callgrind (the difference of two runs, 1000 and 3000 steps:
+    creation and the first steps cancel), and, with --arm-build, the armel build's under
+    qemu-arm-static with one instruction per translation block and its execution log (-d exec),
+    counting the instructions between rt_step_cost's two markers (valgrind has no armel port).
 Speed is never asserted in the test suite; this script is where it is measured. The machine is
 shared: the load average is printed before and after, CPU times are the best of a few runs.
 """
@@ -93,7 +100,8 @@ def main():
     parser.add_argument("--rows", type=int, default=300000)
     parser.add_argument("--stream-samples", type=int, default=100000)
     parser.add_argument("--rt-seconds", type=float, default=60.0)
-    parser.add_argument("--only", choices=["all", "rt"], default="all")
+    parser.add_argument("--only", choices=["all", "rt", "controller"], default="all")
+    parser.add_argument("--arm-build", help="an armel build (cmake/toolchain-armel.cmake): its instruction counts")
     options = parser.parse_args()
     build = os.path.abspath(options.build)
     apps = os.path.join(build, "apps")
@@ -104,6 +112,8 @@ def main():
     row("figure", "target", "measured", "verdict", "accuracy")
     if options.only == "rt":
         return co_simulation(build, apps, env, options)
+    if options.only == "controller":
+        return controller(build, source, env, options)
 
     # 1. Contact + torque per case, in-process.
     out = subprocess.run([os.path.join(build, "benchmarks", "dutycycle_benchmarks"), "--benchmark_format=json",
@@ -242,6 +252,58 @@ def main():
             "process time; %.1f ms of it start-up" % start_ms)
     co_simulation(build, apps, env, options)
     print("load average %.1f at the end" % os.getloadavg()[0])
+    return 0
+
+
+CONTROLLER_PRESETS = ("paper", "extended-rolling", "transient")
+
+
+def callgrind_instructions(program, args, env):
+    """The instructions executed inside dc_rt_step (inclusive) in one run."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "callgrind.out")
+        subprocess.run(["valgrind", "--tool=callgrind", "--toggle-collect=dc_rt_step", "--callgrind-out-file=" + out,
+                        program, *args], capture_output=True, check=True, env=env)
+        for line in open(out):
+            if line.startswith("totals:"):
+                return int(line.split()[1])
+    raise RuntimeError("callgrind wrote no totals")
+
+
+def qemu_instructions(emulator, program, args):
+    """The guest instructions qemu executes between the program's two getppid() markers: one
+    instruction per translation block (-singlestep), each execution logged (-d exec,nochain),
+    the markers from -strace in the same log; awk counts, the log is never stored."""
+    command = " ".join([*emulator, "-singlestep", "-d", "exec,nochain", "-strace", "-D", "/dev/stderr", program, *args])
+    count = subprocess.run(["sh", "-c", command + " 2>&1 >/dev/null | awk '/getppid/ {m++; next} "
+                            "m == 1 && /^Trace/ {n++} END {print n + 0, m + 0}'"],
+                           capture_output=True, text=True, check=True).stdout.split()
+    if int(count[1]) < 2:
+        raise RuntimeError("qemu's log had %s of rt_step_cost's two markers" % count[1])
+    return int(count[0])
+
+
+def controller(build, source, env, options):
+    # 7. The portable C library on the controller: CPU time and instructions per step.
+    program = os.path.join(build, "benchmarks", "rt_step_cost")
+    for preset in CONTROLLER_PRESETS:
+        steps = 2000 if preset == "transient" else 100000
+        best = min(json.loads(subprocess.run([program, source, preset, str(steps)], capture_output=True, text=True,
+                                             check=True, env=env).stdout)["cpu_us_per_step"] for _ in range(3))
+        n1, n2 = (100, 300) if preset == "transient" else (1000, 3000)
+        ir = (callgrind_instructions(program, [source, preset, str(n2)], env) -
+              callgrind_instructions(program, [source, preset, str(n1)], env)) / (n2 - n1)
+        row("dc_rt_step per sample, %s (libdutycycle_rt.so)" % preset, "", "%.3f us" % best, "",
+            "x86_64: %.0f instructions per step (callgrind); T6.180, moist heavy clay" % ir)
+    if options.arm_build:
+        emulator = ["qemu-arm-static", "-L", "/usr/arm-linux-gnueabi", "-E", "LD_LIBRARY_PATH=/usr/arm-linux-gnueabi/lib"]
+        arm_program = os.path.join(options.arm_build, "tests", "controller", "rt_step_cost")
+        for preset in CONTROLLER_PRESETS:
+            steps, warmup = (20, 20) if preset == "transient" else (200, 100)
+            n = qemu_instructions(emulator, arm_program, [source, preset, str(steps), str(warmup)]) / steps
+            # A Cortex-A9 at 667 MHz retires at most about one instruction per cycle on such code.
+            row("dc_rt_step instructions, %s, armel (ARMv7-A, VFPv3)" % preset, "", "%.0f per step" % n, "",
+                "at 1 instruction per cycle, %.1f us on a 667 MHz Cortex-A9 (cRIO-906x)" % (n / 667.0))
     return 0
 
 

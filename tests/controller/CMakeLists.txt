@@ -52,3 +52,7 @@ add_test(NAME rt.equality_with_the_host_build
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${tests}/rt/compare_traces.py" --rel 1e-12
                  "--run-a=${emulator} $<TARGET_FILE:rt_step_trace> ${PROJECT_SOURCE_DIR}"
                  "--run-b=${DUTYCYCLE_HOST_BUILD_DIR}/tests/rt_step_trace ${PROJECT_SOURCE_DIR}")
+
+# Not a test: the step's cost on this architecture (benchmarks/run_benchmarks.py --arm-build).
+add_executable(rt_step_cost "${PROJECT_SOURCE_DIR}/benchmarks/rt_step_cost.c")
+target_link_libraries(rt_step_cost PRIVATE dutycycle_rt m)

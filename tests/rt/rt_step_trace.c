@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
       const double speed = p == 2 ? 2.0 * sin(pi * s) - (s > 0.8 ? 1.0 : 0.0) : 0.0;
       double force = 0, p_A = 0, p_B = 0;
       uint32_t status = 0;
-      if (dc_rt_step(h, t, angle, DC_RT_INPUT_WHEEL_ANGLE_DEG, speed, &force, &p_A, &p_B, &status) != DC_RT_OK)
+      if (dc_rt_step(h, t, angle, DC_RT_INPUT_WHEEL_ANGLE_DEG, speed, &force, &p_A, &p_B, &status) !=
+          DC_RT_OK)
         return fprintf(stderr, "rt_step_trace: %s, step %d: %s\n", presets[p][0], i, dc_rt_last_error(h)), 2;
       printf("%s %d %a %a %a %u\n", presets[p][0], i, force, p_A, p_B, (unsigned)status);
     }

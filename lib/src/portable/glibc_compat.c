@@ -91,7 +91,9 @@ int __pthread_key_create(pthread_key_t* key, void (*destructor)(void*)) {
   return dc_glibc_pthread_key_create(key, destructor);
 }
 void* pthread_getspecific(pthread_key_t key) { return dc_glibc_pthread_getspecific(key); }
-int pthread_setspecific(pthread_key_t key, const void* value) { return dc_glibc_pthread_setspecific(key, value); }
+int pthread_setspecific(pthread_key_t key, const void* value) {
+  return dc_glibc_pthread_setspecific(key, value);
+}
 
 /* glibc 2.32's flag that lets libstdc++ skip atomic reference counts while a process has one
  * thread. Never set here: the counts are always atomic, correct in any process. */
@@ -120,7 +122,9 @@ static void dc_run_thread_dtors(void* list) {
     e = next;
   }
 }
-static void dc_make_dtor_key(void) { dc_dtor_key_made = pthread_key_create(&dc_dtor_key, dc_run_thread_dtors) == 0; }
+static void dc_make_dtor_key(void) {
+  dc_dtor_key_made = pthread_key_create(&dc_dtor_key, dc_run_thread_dtors) == 0;
+}
 
 int __cxa_thread_atexit_impl(void (*destructor)(void*), void* object, void* dso_symbol);
 int __cxa_thread_atexit_impl(void (*destructor)(void*), void* object, void* dso_symbol) {
