@@ -19,3 +19,6 @@ target_link_libraries(rt_roundtrip PRIVATE dutycycle)
 # (run_benchmarks.py; the armel build's under qemu, tests/controller/CMakeLists.txt).
 add_executable(rt_step_cost rt_step_cost.c)
 target_link_libraries(rt_step_cost PRIVATE dutycycle_rt m)
+# The math functions it calls, every bit, to compare with the armel build's (README, "On the controller").
+add_executable(libm_values libm_values.c)
+target_link_libraries(libm_values PRIVATE m)

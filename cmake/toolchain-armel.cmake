@@ -13,7 +13,9 @@ set(CMAKE_C_COMPILER arm-linux-gnueabi-gcc)
 set(CMAKE_CXX_COMPILER arm-linux-gnueabi-g++)
 set(DUTYCYCLE_ARM_FLAGS "-march=armv7-a -mfpu=vfpv3 -mfloat-abi=softfp")
 set(CMAKE_C_FLAGS_INIT "${DUTYCYCLE_ARM_FLAGS}")
-set(CMAKE_CXX_FLAGS_INIT "${DUTYCYCLE_ARM_FLAGS}")
+# -Wno-psabi: GCC notes on every std::map iterator passed by value that its ARM calling
+# convention changed in GCC 7.1; only the C API crosses the library's boundary.
+set(CMAKE_CXX_FLAGS_INIT "${DUTYCYCLE_ARM_FLAGS} -Wno-psabi")
 # Debian's multiarch layout: the armel -dev packages' libraries, pkg-config files and CMake
 # packages under /usr/lib/arm-linux-gnueabi (the compiler finds its own glibc and libstdc++ under
 # /usr/arm-linux-gnueabi).

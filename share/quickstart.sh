@@ -8,6 +8,15 @@ packages=(cmake g++ ninja-build libcli11-dev nlohmann-json3-dev libeigen3-dev li
           libboost-math-dev libvalijson-dev nettle-dev pkgconf python3 python3-jsonschema locales
           make help2man gnuplot-nox librsvg2-bin libbenchmark-dev clang-14 libclang-rt-14-dev clang-format-14 parallel
           python3-scipy python3-numpy python3-mpmath)
+# The CompactRIO builds (README, "On the controller"): Debian's armel cross toolchain, qemu for
+# the ARM build's tests, valgrind for the step's instruction count (benchmarks), and the armel
+# multiarch -dev packages the library links (libc6:armel first: apt resolves the others against
+# it). The armel architecture is added once, as root.
+packages+=(g++-arm-linux-gnueabi qemu-user-static valgrind libc6:armel nettle-dev:armel libfmt-dev:armel)
+if ! dpkg --print-foreign-architectures | grep -qx armel && [ "$(id -u)" -eq 0 ]; then
+  echo "quickstart: adding the armel architecture (dpkg --add-architecture armel)"
+  dpkg --add-architecture armel
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -18,7 +18,8 @@ add_test(NAME rt.c_api COMMAND rt_c_api_test)
 add_executable(rt_step_allocations "${tests}/rt/rt_step_allocations.cpp")
 target_link_libraries(rt_step_allocations PRIVATE dutycycle_rt)
 target_compile_definitions(rt_step_allocations PRIVATE DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME rt.step_allocates_nothing COMMAND rt_step_allocations)
+# 4000 steps a preset instead of 20000: under the emulator the transient preset's take a minute each.
+add_test(NAME rt.step_allocates_nothing COMMAND rt_step_allocations 4000)
 
 add_executable(rt_step_tests "${tests}/rt/test_rt_step.cpp" catch_main.cpp)
 target_link_libraries(rt_step_tests PRIVATE dutycycle)
@@ -53,6 +54,9 @@ add_test(NAME rt.equality_with_the_host_build
                  "--run-a=${emulator} $<TARGET_FILE:rt_step_trace> ${PROJECT_SOURCE_DIR}"
                  "--run-b=${DUTYCYCLE_HOST_BUILD_DIR}/tests/rt_step_trace ${PROJECT_SOURCE_DIR}")
 
-# Not a test: the step's cost on this architecture (benchmarks/run_benchmarks.py --arm-build).
+# Not tests: the step's cost on this architecture (benchmarks/run_benchmarks.py --arm-build), and
+# the math functions' results (benchmarks/libm_values.c, README "On the controller").
 add_executable(rt_step_cost "${PROJECT_SOURCE_DIR}/benchmarks/rt_step_cost.c")
 target_link_libraries(rt_step_cost PRIVATE dutycycle_rt m)
+add_executable(libm_values "${PROJECT_SOURCE_DIR}/benchmarks/libm_values.c")
+target_link_libraries(libm_values PRIVATE m)

@@ -1,8 +1,9 @@
 // dc_rt_step allocates nothing (model.md §12: no allocation in the real-time step). Every
-// malloc, calloc and realloc of the process, and so every operator new and every thrown
-// exception, the library's included, goes through the counter below; the
-// count over thousands of steps (moving, clamped, stale, bad input, reset, a NULL pointer)
-// must stay 0. A separate program, because it replaces the global allocation functions.
+// malloc, calloc, realloc and aligned allocation of the process, and so every operator new and
+// every thrown exception, the library's included, goes through the counter below; the count
+// over thousands of steps (moving, clamped, stale, bad input, reset, a NULL pointer) must stay 0.
+// A separate program, because it replaces the global allocation functions.
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -64,6 +65,22 @@ void* realloc(void* p, std::size_t size) {
   if (counting) ++allocations;
   return __libc_realloc(p, size);
 }
+// The aligned ones too (libstdc++'s aligned operator new calls aligned_alloc).
+void* __libc_memalign(std::size_t, std::size_t);
+void* aligned_alloc(std::size_t alignment, std::size_t size) {
+  if (counting) ++allocations;
+  return __libc_memalign(alignment, size);
+}
+void* memalign(std::size_t alignment, std::size_t size) {
+  if (counting) ++allocations;
+  return __libc_memalign(alignment, size);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+  if (counting) ++allocations;
+  if (alignment < sizeof(void*) || (alignment & (alignment - 1)) != 0) return EINVAL;
+  *out = __libc_memalign(alignment, size);
+  return *out ? 0 : ENOMEM;
+}
 }
 #endif
 
@@ -72,7 +89,11 @@ void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
-int main() {
+int main(int argc, char** argv) {
+  // The sweep's length (20000 steps, then a quarter as many by rod position); fewer under an
+  // emulator (tests/controller), still past both locks (after about 850 steps), reset 4 times.
+  const int sweep = argc > 1 ? std::atoi(argv[1]) : 20000;
+  if (sweep < 2000) return std::printf("FAIL usage: rt_step_allocations [STEPS >= 2000]\n"), 2;
   int failed = 0, passed = 0;
   for (const char* options :
        {"{\"model\":\"paper\"}", "{\"model\":\"extended\",\"wheel\":\"locked\"}", "{\"model\":\"transient\"}",
@@ -92,7 +113,7 @@ int main() {
     double t = 0;
     // The transient preset drives (a locked wheel refuses each such sample: an input error).
     const double speed = std::strstr(options, "transient") ? 1.5 : 0.0;
-    for (int i = 0; i < 20000; ++i) {
+    for (int i = 0; i < sweep; ++i) {
       t += 1e-3;
       const double angle = 900.0 * std::sin(i * 1e-3);  // beyond the locks (679.6 deg) and back
       dc_rt_step(h, t, angle, DC_RT_INPUT_WHEEL_ANGLE_DEG, speed, &force, &p_A, &p_B, &status);
@@ -103,9 +124,9 @@ int main() {
         dc_rt_step(h, t + 1, 1.0, DC_RT_INPUT_ROD_POSITION_M, 0.0, &force, &p_A, &p_B, &status);
       if (i % 107 == 0) dc_rt_step(h, t + 1, 0.0, 7, 0.0, &force, &p_A, &p_B, &status);
       if (i % 109 == 0) dc_rt_step(h, t + 1, 0.0, 0, 0.0, nullptr, &p_A, &p_B, &status);
-      if (i % 5000 == 0) dc_rt_reset(h);
+      if (i % (sweep / 4) == 0) dc_rt_reset(h);
     }
-    for (int i = 0; i < 5000; ++i) {
+    for (int i = 0; i < sweep / 4; ++i) {
       t += 1e-3;
       dc_rt_step(h, t, 0.09 * std::sin(i * 2e-3), DC_RT_INPUT_ROD_POSITION_M, 1.0, &force, &p_A, &p_B,
                  &status);
@@ -113,10 +134,10 @@ int main() {
     counting = false;
     if (allocations == 0) {
       ++passed;
-      std::printf("ok no allocation in 25000 steps (%s)\n", options);
+      std::printf("ok no allocation in %d steps (%s)\n", sweep + sweep / 4, options);
     } else {
       ++failed;
-      std::printf("FAIL %lu allocations in 25000 steps (%s)\n", allocations, options);
+      std::printf("FAIL %lu allocations in %d steps (%s)\n", allocations, sweep + sweep / 4, options);
     }
     dc_rt_destroy(h);
   }
