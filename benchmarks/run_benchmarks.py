@@ -301,9 +301,11 @@ def controller(build, source, env, options):
         for preset in CONTROLLER_PRESETS:
             steps, warmup = (20, 20) if preset == "transient" else (200, 100)
             n = qemu_instructions(emulator, arm_program, [source, preset, str(steps), str(warmup)]) / steps
-            # A Cortex-A9 at 667 MHz retires at most about one instruction per cycle on such code.
+            # A Cortex-A9 (dual issue) retires 0.5 to 1 instruction per cycle on such code: an
+            # estimate of the time on a cRIO-906x at 667 MHz, not a measurement.
             row("dc_rt_step instructions, %s, armel (ARMv7-A, VFPv3)" % preset, "", "%.0f per step" % n, "",
-                "at 1 instruction per cycle, %.1f us on a 667 MHz Cortex-A9 (cRIO-906x)" % (n / 667.0))
+                "%.1f-%.1f us on a 667 MHz Cortex-A9 at 1-0.5 instructions per cycle (estimate)" %
+                (n / 667.0, n / 333.5))
     return 0
 
 

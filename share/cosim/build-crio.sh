@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds what goes onto a CompactRIO (share/doc/cosim.md, "Onto the controller"), into a folder:
+# Builds what goes onto a CompactRIO (share/doc/cosim.md, "Where it goes"), into a folder:
 #   x64    the cRIO-903x/904x/905x (NI Linux Real-Time x64): libdutycycle_rt.so.0 and
 #          dutycycle_rt.h, and the FMUs when the build has the `fmu` target;
 #   armv7  the cRIO-906x (Zynq, Cortex-A9): the same library cross-built for armel with
@@ -25,7 +25,8 @@ library=$(readlink -f "$build/lib/libdutycycle_rt.so.0")
 artefacts=("$library")
 # The FMUs (FMI 2.0 and 3.0 co-simulation), where this source has them.
 fmus=()
-if cmake --build "$build" --target help | grep -q '^fmu:'; then
+targets=$(cmake --build "$build" --target help)  # (not piped into grep -q: pipefail, SIGPIPE)
+if grep -q '^fmu:' <<< "$targets"; then
   cmake --build "$build" -j2 --target fmu
   mapfile -t fmus < <(find "$build/fmu" -maxdepth 1 -name '*.fmu' | sort)
   [ ${#fmus[@]} -gt 0 ] || { echo "build-crio.sh: the fmu target made no .fmu in $build/fmu" >&2; exit 1; }
@@ -40,7 +41,7 @@ for fmu in "${fmus[@]}"; do cp "$fmu" "$out/"; done
   echo "libdutycycle_rt.so.0: $(file -b "$library" | cut -d, -f1-2)"
   echo "needs: $(readelf -d "$library" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p' | tr '\n' ' ')"
   echo "newest glibc symbol version needed: $(objdump -T "$library" | grep -o 'GLIBC_[0-9.]*' | sort -uV | tail -1)"
-  echo "Install: share/doc/cosim.md, \"Onto the controller\"."
+  echo "Install: share/doc/cosim.md, \"Where it goes\"."
 } > "$out/BUILD-INFO.txt"
 echo "build-crio.sh: $target artefacts in $out:"
 ls -l "$out"
