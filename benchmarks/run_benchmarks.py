@@ -251,6 +251,7 @@ def main():
         row("dutycycle-gen lock-to-lock 10 s at 1 kHz", "<= 20 ms CPU", "%.1f ms" % cpu_ms, verdict(cpu_ms <= 20),
             "process time; %.1f ms of it start-up" % start_ms)
     co_simulation(build, apps, env, options)
+    controller(build, source, env, options)
     print("load average %.1f at the end" % os.getloadavg()[0])
     return 0
 
