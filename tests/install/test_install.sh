@@ -42,6 +42,11 @@ for fmi in 2 3; do
     "$prefix/share/dutycycle/fmu/dutycycle-fmi$fmi.fmu"
 done
 check "the C library and its header installed" test -s "$prefix/include/dutycycle_rt.h" -a -e "$prefix/lib/libdutycycle_rt.so"
+if [ -n "$source_dir" ]; then
+  # No installed binary searches the current directory or a relative path for its libraries.
+  check "no empty or relative RUNPATH entry in the installed binaries" \
+    python3 "$source_dir/tests/portable/check_portable.py" --runpath-only "$prefix"/bin/* "$prefix"/lib/libdutycycle_rt.so.*.*
+fi
 check "replay.py and the co-simulation guide installed" test -x "$prefix/share/dutycycle/cosim/replay.py" \
   -a -s "$prefix/share/doc/dutycycle/cosim.md"
 if [ -n "$source_dir" ]; then
