@@ -349,7 +349,7 @@ TEST_CASE(
     }
 }
 
-TEST_CASE("headland --to-lock: right by default, byte for byte; left to the -u stop; only for headland",
+TEST_CASE("headland --to-lock: right by default, byte for byte, left to the -u stop, only for headland",
           "[chain][maneuver][headland]") {
   // The manoeuvre itself: the left turn to −θ is the right turn to θ negated, sample by sample.
   auto right = dutycycle::headland(11.87, 25.1, 0.3, 1000.0),

@@ -143,7 +143,7 @@ TEST_CASE("fmu: parameters reach the library as its options, a bad one fails ini
   }
 }
 
-TEST_CASE("fmu: input_kind 1 takes the rod position; the wheel angle's rod positions give its forces again",
+TEST_CASE("fmu: input_kind 1 takes the rod position, and the wheel angle's rod positions give its forces again",
           "[fmu]") {
   Recorder log;
   fmu::Unit by_angle(data_dir, log), by_rod(data_dir, log);
