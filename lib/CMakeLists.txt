@@ -46,6 +46,12 @@ add_library(dutycycle STATIC
   src/terramechanics/rolling_arc.cpp
   src/terramechanics/transient_shear.cpp
   src/terramechanics/vehicle_motion.cpp
+  src/terramechanics/transient/normal_stress_resistance.cpp
+  src/terramechanics/transient/sinkage_memory.cpp
+  src/terramechanics/transient/soil_loading_law.cpp
+  src/terramechanics/transient/soil_trace.cpp
+  src/terramechanics/transient/vertical_balance.cpp
+  src/terramechanics/transient/wheel_sinkage.cpp
   src/kinematics/ackermann.cpp
   src/kinematics/axle_statics.cpp
   src/kinematics/axle_table.cpp

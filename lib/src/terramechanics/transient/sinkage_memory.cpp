@@ -1,0 +1,266 @@
+#include "dutycycle/terramechanics/transient/sinkage_memory.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "dutycycle/core/error.hpp"
+#include "dutycycle/terramechanics/transient/tread_depth.hpp"
+
+namespace dutycycle {
+namespace {
+
+constexpr double max_memory_cells = 1e6;
+/// The band, in cells, around the pressed region's edge over which the level set and the depth's
+/// extension are kept: the bilinear interpolation between two centres needs one, a second keeps
+/// a trace that moved by up to a cell since the last press inside it.
+constexpr double band_cells = 2.0;
+
+void check_grid_size(double value, const char* what) {
+  if (!(std::isfinite(value) && value > 0))
+    throw_data(fmt::format("sinkage field: {} {}: expected a positive, finite value", what, value));
+}
+
+double band(const SinkageMemoryGrid& g) { return band_cells * g.cell_m; }
+
+double centre_x(const SinkageMemoryGrid& g, int i) { return -g.half_length_m + (i + 0.5) * g.cell_m; }
+double centre_y(const SinkageMemoryGrid& g, int k) { return -g.half_width_m + (k + 0.5) * g.cell_m; }
+
+/// Bilinear between the four centres around (qx, qy) of the grid's frame; `outside` beyond them.
+double bilinear_at(const SinkageMemoryGrid& g, const std::vector<double>& field, double qx, double qy,
+                   double outside) {
+  const double u = (qx + g.half_length_m) / g.cell_m - 0.5, v = (qy + g.half_width_m) / g.cell_m - 0.5;
+  if (!(u > -1.0 && u < g.nx && v > -1.0 && v < g.ny)) return outside;
+  const int i0 = int(std::floor(u)), k0 = int(std::floor(v));
+  const double wu = u - i0, wv = v - k0;
+  const auto at = [&](int i, int k) {
+    return i < 0 || i >= g.nx || k < 0 || k >= g.ny ? outside : field[std::size_t(i) * g.ny + k];
+  };
+  return (1.0 - wu) * ((1.0 - wv) * at(i0, k0) + wv * at(i0, k0 + 1)) +
+         wu * ((1.0 - wv) * at(i0 + 1, k0) + wv * at(i0 + 1, k0 + 1));
+}
+
+/// The signed distance (positive inside) of wheel-frame point p from the edge of a contact
+/// footprint |x| ≤ x_c, |y| ≤ b/2, clipped to the band.
+double footprint_distance(const SinkageMemoryGrid& g, double x_c, double px, double py) {
+  return std::clamp(std::min(g.tread_half_width_m - std::abs(py), x_c - std::abs(px)), -band(g), band(g));
+}
+
+/// One node under or beside a tread s deep whose contact reaches x_c: the level set takes the
+/// union with the footprint (the max of the signed distances), the depth the deepest press inside
+/// the pressed region and, outside it, the tread's deepest extension.
+/// An element whose path over the step crossed under the axle (x_before and px on either side)
+/// was pressed deepest there, to the sinkage interpolated to the crossing (from s_before): a press
+/// at the sample's pose only would miss up to rise(VΔt/2) — 75 µm at 2 cm per sample, 15 kPa
+/// through K_e — in a pattern set by how the nodes fall between the samples. Elsewhere on the
+/// path the depth is monotone, and the ends are this press and the last.
+void press_node(const SinkageMemoryGrid& g, double s, double s_before, double x_c, double px, double py,
+                double x_before, bool crossings_only, double& depth, double& inside) {
+  if (std::abs(px) >= std::min(g.radius_m, x_c + band(g)) || std::abs(py) > g.tread_half_width_m + band(g))
+    return;
+  const bool crossed = (px > 0.0) != (x_before > 0.0) && px != x_before;
+  if (crossings_only && !crossed) return;
+  double zt = tread_depth_m(s, tread_rise_m(g.radius_m, px));
+  if (crossed) zt = std::max(zt, s_before + (s - s_before) * x_before / (x_before - px));
+  const double d = footprint_distance(g, x_c, px, py);
+  // Undisturbed soil holds exactly 0 until the band first reaches it; after that the deepest
+  // extension, like the pressed soil (so that unloading at rest leaves the rim as it was).
+  const bool pressed = inside > 0.0, unset = !pressed && depth == 0.0;
+  if (unset || (pressed ? d > 0.0 : true)) depth = unset ? zt : std::max(depth, zt);
+  inside = std::max(inside, d);
+}
+
+}  // namespace
+
+SinkageMemoryGrid make_sinkage_memory_grid(double r, double b, double x_f, double margin_along,
+                                           double margin_across, int cells_across) {
+  check_grid_size(r, "tyre radius (m)");
+  check_grid_size(b, "tyre width (m)");
+  check_grid_size(x_f, "footprint half-length (m)");
+  check_grid_size(margin_along, "margin along the heading (m)");
+  check_grid_size(margin_across, "margin across the tyre (m)");
+  if (cells_across < 1 || cells_across > 1000)
+    throw_data(fmt::format("sinkage field: {} cells across the tyre: expected [1, 1000]", cells_across));
+  SinkageMemoryGrid g;
+  g.cell_m = b / cells_across;
+  g.radius_m = r;
+  g.tread_half_width_m = b / 2.0;
+  g.footprint_half_length_m = x_f;
+  // the reach, the band beyond it and the margin: a contact at the reach is covered on a fresh grid
+  const double half_cells_x = std::ceil((x_f + margin_along) / g.cell_m - 1e-9) + band_cells;
+  const double side_cells = std::ceil(margin_across / g.cell_m - 1e-9);
+  if (!(2.0 * half_cells_x * (cells_across + 2.0 * side_cells) <= max_memory_cells))
+    throw_data(fmt::format("sinkage field: a grid of {:.0f} x {:.0f} cells: expected at most {:.0f} cells",
+                           2.0 * half_cells_x, cells_across + 2.0 * side_cells, max_memory_cells));
+  g.nx = 2 * int(half_cells_x);
+  g.ny = cells_across + 2 * int(side_cells);
+  g.half_length_m = half_cells_x * g.cell_m;
+  g.half_width_m = g.ny * g.cell_m / 2.0;
+  g.margin_along_m = margin_along;
+  g.margin_across_m = margin_across;
+  return g;
+}
+
+SinkageMemory make_sinkage_memory(const SinkageMemoryGrid& g) {
+  SinkageMemory m;
+  const std::size_t cells = std::size_t(g.nx) * std::size_t(g.ny);
+  m.depth_m.assign(cells, 0.0);
+  m.inside_m.assign(cells, -band(g));
+  m.next_depth.assign(cells, 0.0);
+  m.next_inside.assign(cells, 0.0);
+  return m;
+}
+
+void start_in_pit(const SinkageMemoryGrid& g, SinkageMemory& m, double zs, double x_s) {
+  m.wheel_to_grid = {};
+  m.last_trace = {};
+  std::fill(m.depth_m.begin(), m.depth_m.end(), 0.0);
+  std::fill(m.inside_m.begin(), m.inside_m.end(), -band(g));
+  for (int i = 0; i < g.nx; ++i)
+    for (int k = 0; k < g.ny; ++k) {
+      const std::size_t c = std::size_t(i) * g.ny + k;
+      press_node(g, zs, zs, x_s, centre_x(g, i), centre_y(g, k), centre_x(g, i), false, m.depth_m[c],
+                 m.inside_m[c]);
+    }
+}
+
+namespace {
+
+/// The depth at wheel-frame point (x, y), whose place in the grid is (qx, qy): G = depth +
+/// rise(x_n) interpolated, x_n each centre's place along the wheel's heading now, less rise(x);
+/// G quadratic along the grid's x through the nearest centre and its two neighbours, linear
+/// between the two rows. Why both: where the soil holds the tread's profile pressed at the tread's
+/// present place (a pit at rest, the ground under a rolling tread) G is flat; where it holds a
+/// flat rut (behind a rolling tread's lowest point) the depth is, and G follows the circle. A
+/// quadratic carries both to third order; linear interpolation of the depth would lie h²/(8r)
+/// below a pressed profile (75 µm on 2 cm cells, which the unloading law turns into K_e·75 µm =
+/// 15 kPa: a fifth of the elastic rebound of a pit unloaded to half its load), and of G above a
+/// flat rut by as much; and a wheel at rest finds its pit exactly as it left it (z_t = z_p), where
+/// any interpolation that exceeded the profile in places would make it creep down sample after
+/// sample.
+double profile_depth(const SinkageMemoryGrid& g, const std::vector<double>& field, const RigidMap& map,
+                     double x, double qx, double qy) {
+  const double u = (qx + g.half_length_m) / g.cell_m - 0.5, v = (qy + g.half_width_m) / g.cell_m - 0.5;
+  if (!(u > -1.0 && u < g.nx && v > -1.0 && v < g.ny)) return 0.0;
+  const int ic = int(std::lround(u)), k0 = int(std::floor(v));
+  const double t = u - ic, wv = v - k0;
+  const auto G = [&](int i, int k) {  // undisturbed (0) beyond the grid
+    const double cx = centre_x(g, i), cy = centre_y(g, k);
+    const bool in = i >= 0 && i < g.nx && k >= 0 && k < g.ny;
+    return (in ? field[std::size_t(i) * g.ny + k] : 0.0) + tread_rise_m(g.radius_m, map.inverse_x(cx, cy));
+  };
+  const auto E = [&](int i, int k) {
+    return i >= 0 && i < g.nx && k >= 0 && k < g.ny ? field[std::size_t(i) * g.ny + k] : 0.0;
+  };
+  const auto quadratic = [&](double a, double b, double c, bool concave_only) {
+    const double d2 = c - 2.0 * b + a;
+    return b + 0.5 * t * (c - a) + (concave_only && d2 > 0.0 ? 0.0 : 0.5 * t * t * d2);
+  };
+  const auto row_G = [&](int k) { return quadratic(G(ic - 1, k), G(ic, k), G(ic + 1, k), false); };
+  const auto row_E = [&](int k) { return quadratic(E(ic - 1, k), E(ic, k), E(ic + 1, k), true); };
+  const double via_G = (1.0 - wv) * row_G(k0) + wv * row_G(k0 + 1) - tread_rise_m(g.radius_m, x);
+  const double via_E = (1.0 - wv) * row_E(k0) + wv * row_E(k0 + 1);
+  return std::min(via_G, via_E);
+}
+
+}  // namespace
+
+double memory_value_at(const SinkageMemoryGrid& g, const SinkageMemory& m, double x, double y) {
+  const double qx = m.wheel_to_grid.x(x, y), qy = m.wheel_to_grid.y(x, y);
+  const double depth = profile_depth(g, m.depth_m, m.wheel_to_grid, x, qx, qy);
+  return bilinear_at(g, m.inside_m, qx, qy, -band(g)) > 0.0 ? depth : std::min(depth, 0.0);
+}
+
+double plastic_sinkage_at(const SinkageMemoryGrid& g, const SinkageMemory& m, double x, double y) {
+  return std::max(0.0, memory_value_at(g, m, x, y));
+}
+
+namespace {
+
+/// True while the contact (half-length x_c, plus the band) lies inside the grid with at least half
+/// of each margin to spare.
+bool covered(const SinkageMemoryGrid& g, const RigidMap& map, double x_c) {
+  const double ax = g.half_length_m - g.margin_along_m / 2.0, ay = g.half_width_m - g.margin_across_m / 2.0;
+  const double x = std::min(g.radius_m, x_c + band(g)), y = g.tread_half_width_m;
+  for (const double sx : {-x, x})
+    for (const double sy : {-y, y})
+      if (!(std::abs(map.x(sx, sy)) <= ax && std::abs(map.y(sx, sy)) <= ay)) return false;
+  return true;
+}
+
+}  // namespace
+
+bool follow_wheel(const SinkageMemoryGrid& g, SinkageMemory& m, const SoilMotion& motion, double dt,
+                  double sinkage_m) {
+  // A wheel-frame point now was at trace(p) in the previous wheel frame, which the old map takes
+  // into the grid.
+  m.last_trace = soil_trace_back(motion, dt);
+  m.wheel_to_grid = compose(m.wheel_to_grid, m.last_trace);
+  const double x_c = tread_half_length_m(g.radius_m, sinkage_m);
+  if (covered(g, m.wheel_to_grid, x_c)) return false;
+  ++m.remaps;
+  // First a shift by whole cells that brings C back to the grid's centre: a copy, exact.
+  const double fi = std::round(m.wheel_to_grid.tx / g.cell_m), fk = std::round(m.wheel_to_grid.ty / g.cell_m);
+  RigidMap shifted = m.wheel_to_grid;
+  shifted.tx -= fi * g.cell_m;
+  shifted.ty -= fk * g.cell_m;
+  if (covered(g, shifted, x_c) && std::abs(fi) < g.nx && std::abs(fk) < g.ny) {
+    const int di = int(fi), dk = int(fk);
+    for (int i = 0; i < g.nx; ++i)
+      for (int k = 0; k < g.ny; ++k) {
+        const int oi = i + di, ok = k + dk;
+        const bool in = oi >= 0 && oi < g.nx && ok >= 0 && ok < g.ny;
+        const std::size_t c = std::size_t(i) * g.ny + k, o = in ? std::size_t(oi) * g.ny + ok : 0;
+        m.next_depth[c] = in ? m.depth_m[o] : 0.0;
+        m.next_inside[c] = in ? m.inside_m[o] : -band(g);
+      }
+    m.wheel_to_grid = shifted;
+  } else {
+    // The wheel has turned too far in the grid: re-map onto its frame now, each new centre taking
+    // the old fields where it lies (bilinear: it smears the fields' creases, so only here).
+    for (int i = 0; i < g.nx; ++i)
+      for (int k = 0; k < g.ny; ++k) {
+        const double x = centre_x(g, i), y = centre_y(g, k);
+        const double qx = m.wheel_to_grid.x(x, y), qy = m.wheel_to_grid.y(x, y);
+        const std::size_t c = std::size_t(i) * g.ny + k;
+        m.next_depth[c] = profile_depth(g, m.depth_m, m.wheel_to_grid, x, qx, qy);
+        m.next_inside[c] = bilinear_at(g, m.inside_m, qx, qy, -band(g));
+      }
+    m.wheel_to_grid = {};
+    ++m.rotations;
+  }
+  m.depth_m.swap(m.next_depth);
+  m.inside_m.swap(m.next_inside);
+  return true;
+}
+
+void press(const SinkageMemoryGrid& g, SinkageMemory& m, double s, double s_before, bool crossings_only) {
+  const double x_c = tread_half_length_m(g.radius_m, s);
+  const double reach_x = std::min(g.radius_m, x_c + band(g)), reach_y = g.tread_half_width_m + band(g);
+  // The nodes inside the band's bounding box in the grid's frame.
+  double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+  for (const double sx : {-reach_x, reach_x})
+    for (const double sy : {-reach_y, reach_y}) {
+      const double qx = m.wheel_to_grid.x(sx, sy), qy = m.wheel_to_grid.y(sx, sy);
+      lo_x = std::min(lo_x, qx), hi_x = std::max(hi_x, qx), lo_y = std::min(lo_y, qy),
+      hi_y = std::max(hi_y, qy);
+    }
+  const auto index = [&](double q, double half, int n, bool up) {
+    const double u = (q + half) / g.cell_m - 0.5;
+    return int(std::clamp(up ? std::ceil(u) : std::floor(u), 0.0, double(n - 1)));
+  };
+  const int i_lo = index(lo_x, g.half_length_m, g.nx, false), i_hi = index(hi_x, g.half_length_m, g.nx, true);
+  const int k_lo = index(lo_y, g.half_width_m, g.ny, false), k_hi = index(hi_y, g.half_width_m, g.ny, true);
+  const RigidMap& w = m.wheel_to_grid;
+  for (int i = i_lo; i <= i_hi; ++i)
+    for (int k = k_lo; k <= k_hi; ++k) {
+      const double qx = centre_x(g, i), qy = centre_y(g, k);
+      const std::size_t c = std::size_t(i) * g.ny + k;
+      const double px = w.inverse_x(qx, qy), py = w.inverse_y(qx, qy);
+      press_node(g, s, s_before, x_c, px, py, m.last_trace.x(px, py), crossings_only, m.depth_m[c],
+                 m.inside_m[c]);
+    }
+}
+
+}  // namespace dutycycle
