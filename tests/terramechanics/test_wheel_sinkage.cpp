@@ -9,11 +9,13 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dutycycle/core/error.hpp"
 #include "dutycycle/terramechanics/contact.hpp"
 #include "dutycycle/terramechanics/rolling_arc.hpp"
+#include "dutycycle/terramechanics/transient/sinkage_memory.hpp"
 #include "dutycycle/terramechanics/transient/soil_loading_law.hpp"
 #include "dutycycle/terramechanics/transient/soil_trace.hpp"
 #include "dutycycle/terramechanics/transient/tread_depth.hpp"
@@ -165,6 +167,53 @@ TEST_CASE("sinkage field: the soil's motion through the wheel frame against RK4"
   CHECK(back.inverse_y(back.x(px, py), back.y(px, py)) == Approx(py).margin(1e-15));
 }
 
+TEST_CASE("sinkage field: the memory follows the ground through a changing motion", "[sinkage][kinematics]") {
+  // Marks pressed at the grid's centres (§5's pit) are carried through a roll, a pivot about an
+  // offset kingpin and a turn at speed, one after the other (maps of motions that differ do not
+  // commute, so the order in which a step's trace joins the map matters). Their wheel-frame
+  // positions now by RK4 of ṗ = −v_C − ψ̇ ẑ × p through the same phases; the memory must hold
+  // each mark's depth exactly there (a mark at a centre needs no interpolation).
+  const SinkageMemoryGrid g = make_sinkage_memory_grid(0.67, 0.48, 0.3, 0.6, 0.6, 24);
+  SinkageMemory m = make_sinkage_memory(g);
+  start_in_pit(g, m, 0.04, 0.2);
+  struct Mark {
+    double x, y, depth;
+  };
+  std::vector<Mark> marks;
+  for (const double x : {-0.15, -0.05, 0.09, 0.17})
+    for (const double y : {-0.21, -0.03, 0.13}) {
+      const double cx = -g.half_length_m + (std::floor((x + g.half_length_m) / g.cell_m) + 0.5) * g.cell_m;
+      const double cy = -g.half_width_m + (std::floor((y + g.half_width_m) / g.cell_m) + 0.5) * g.cell_m;
+      marks.push_back({cx, cy, plastic_sinkage_at(g, m, cx, cy)});
+    }
+  const std::vector<std::pair<SoilMotion, int>> phases{
+      {{0.5, 0.0, 0.0}, 20}, {{5.0 * deg * -0.30, 0.0, 5.0 * deg}, 30}, {{1.0, 0.05, -0.2}, 15}};
+  const double dt = 0.01;
+  for (const auto& [motion, n] : phases)
+    for (int i = 0; i < n; ++i) {
+      REQUIRE_FALSE(follow_wheel(g, m, motion, dt, 0.04));  // no re-map: the map alone carries them
+      for (Mark& k : marks) {                               // RK4 forward over dt
+        const auto f = [&](double a, double b, double& fa, double& fb) {
+          fa = -motion.centre_velocity_x_m_per_s + motion.yaw_rate_rad_per_s * b;
+          fb = -motion.centre_velocity_y_m_per_s - motion.yaw_rate_rad_per_s * a;
+        };
+        double k1x, k1y, k2x, k2y, k3x, k3y, k4x, k4y;
+        f(k.x, k.y, k1x, k1y);
+        f(k.x + dt / 2 * k1x, k.y + dt / 2 * k1y, k2x, k2y);
+        f(k.x + dt / 2 * k2x, k.y + dt / 2 * k2y, k3x, k3y);
+        f(k.x + dt * k3x, k.y + dt * k3y, k4x, k4y);
+        k.x += dt / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
+        k.y += dt / 6 * (k1y + 2 * k2y + 2 * k3y + k4y);
+      }
+    }
+  for (const Mark& k : marks) {
+    CAPTURE(k.x, k.y);
+    REQUIRE(k.depth > 0.0);
+    // 1e-9 m: RK4's error over 65 steps (1e-13 m of position) times the depth's slope
+    CHECK(plastic_sinkage_at(g, m, k.x, k.y) == Approx(k.depth).margin(1e-9));
+  }
+}
+
 TEST_CASE("sinkage field: the first sample is §5's wheel in its pit", "[sinkage][limits]") {
   const char* soil_id = GENERATE("standard-sandy-loam", "fertile-loam", "moist-heavy-clay");
   const double share = GENERATE(0.5, 1.0);
@@ -216,7 +265,7 @@ TEST_CASE("sinkage field: unloaded and reloaded at rest, the wheel returns to it
     (carried(mid) > 0.5L * ld(w.W) ? lo : hi) = mid;
   }
   // 5 %: the grid's memory of the pit's rim, where the stress falls to 0 within K_eΔ of the
-  // edge's σ and the rim's depth is interpolated between centres (measured 3.2 %, both soils).
+  // edge's σ and the rim's depth is interpolated between centres (measured 3.3 % loam, 2.1 % clay).
   CHECK_REL(s0 - s_half, (lo + hi) / 2, 5e-2);
 }
 
@@ -241,15 +290,15 @@ TEST_CASE("sinkage field: a straight roll reaches the steady balance and Bekker'
                                      m.radius_m, m.width_m, w.W);
   // The lattice's second-order quadrature and the grid's memory of the elastic zone behind the
   // axle, k s^n/K_e ≈ 1.3 mm of rise (4 cm, two cells), where the rut's flat bottom meets the
-  // tread's profile in a crease that the interpolation between centres rounds (measured: s 6e-4,
-  // R 2.2e-3 on fertile loam).
+  // tread's profile in a crease that the interpolation between centres rounds (measured: s 1.6e-3,
+  // R 3.5e-3 on fertile loam, 1.5e-3 and 2.7e-3 on standard sandy loam).
   CHECK_REL(out.sinkage_m, ref.sinkage, 2e-3);
   CHECK_REL(out.rolling_resistance_N, ref.resistance, 5e-3);
   // Bekker's closed form at the field's own sinkage, minus the elastic rebound behind the axle.
   const ld s = out.sinkage_m, k = m.law.modulus, n = m.law.exponent_n;
   const ld bekker = m.width_m * k * std::pow(s, n + 1) / (n + 1);
   const ld rebound = m.width_m * std::pow(k * std::pow(s, n), 2) / (2 * ld(scm_Ke));
-  CHECK_REL(out.rolling_resistance_N, bekker - rebound, 3e-3);  // the crease above (measured 1.4e-3)
+  CHECK_REL(out.rolling_resistance_N, bekker - rebound, 3e-3);  // measured 3e-4, 1e-4
   // No lateral asymmetry: R's moment about C's line vanishes.
   CHECK(std::abs(out.rolling_resistance_y_moment_Nm) < 1e-9 * w.W);
 }
@@ -335,8 +384,14 @@ struct ReferenceGap {
   double sinkage = 0.0, resistance = 0.0, first_s = 0.0, final_s = 0.0, final_R = 0.0, ref_s = 0.0,
          ref_R = 0.0;
 };
-ReferenceGap against_lagrangian(const std::string& soil, double V, double yaw_rate, double Ky, double dt,
-                                int samples, double box_x1, double box_y0, double box_y1) {
+/// One phase of a motion: C's forward speed V over ground (the kingpin's, for a pivot about
+/// K = (0, Ky), V = 0) and the yaw rate, held over `samples` samples of dt.
+struct Phase {
+  double V = 0.0, yaw_rate = 0.0, Ky = 0.0, dt = 0.0;
+  int samples = 0;
+};
+ReferenceGap against_lagrangian(const std::string& soil, const std::vector<Phase>& phases, ld box_x1,
+                                ld box_y0, ld box_y1) {
   SinkageWheel w = sinkage_wheel(soil);
   const dutycycle_ref::Contact c = dutycycle_ref::solve_contact(to_ref(w.soil), to_ref(w.tractor), w.W);
   const dutycycle_ref::Wheel wheel = to_ref(w.tractor);
@@ -356,31 +411,33 @@ ReferenceGap against_lagrangian(const std::string& soil, double V, double yaw_ra
   ref.step({0, 0, 0});
   gap.first_s = step_sinkage(w.model, w.state, {}, w.W, 0.0).sinkage_m;
   std::vector<double> s_lib, s_ref, R_lib, R_ref;
-  // The reference, too, solves its balance at poses no more than one of its quadrature intervals
-  // apart (the tread's continuous motion, as the library's sub-steps do).
-  const int sub = std::max(
-      1, int(std::ceil(dt * (std::abs(V) + std::abs(yaw_rate * Ky) + std::abs(yaw_rate) * 0.4) / 0.004)));
-  const auto pose = [&](ld t) {
-    const ld psi = ld(yaw_rate) * t;
-    sinkage_ref::Pose p;
-    p.psi = psi;
-    if (V == 0.0) {  // about K
-      p.cx = ld(Ky) * std::sin(psi);
-      p.cy = ld(Ky) * (1 - std::cos(psi));
-    } else if (yaw_rate == 0.0) {
-      p.cx = ld(V) * t;
-    } else {
-      p.cx = ld(V) / ld(yaw_rate) * std::sin(psi);
-      p.cy = ld(V) / ld(yaw_rate) * (1 - std::cos(psi));
+  sinkage_ref::Pose start;  // the pose at the phase's start, on the ground
+  for (const Phase& ph : phases) {
+    const ld vx =
+        ld(ph.V) + ld(ph.yaw_rate) * ld(ph.Ky);  // C's velocity in the wheel frame, v_K + ψ̇ ẑ × (C − K)
+    // The pose after τ of the phase: ψ = ψ0 + ψ̇τ, C = C0 + R(ψ0)·τ·[[sinc, −cosc], [cosc, sinc]]·(vx, 0).
+    const auto pose = [&](ld tau) {
+      const ld a = ld(ph.yaw_rate) * tau;
+      const ld sinc = a == 0 ? 1 : std::sin(a) / a, cosc = a == 0 ? 0 : (1 - std::cos(a)) / a;
+      const ld dx = tau * sinc * vx, dy = tau * cosc * vx;
+      sinkage_ref::Pose p;
+      p.psi = start.psi + a;
+      p.cx = start.cx + std::cos(start.psi) * dx - std::sin(start.psi) * dy;
+      p.cy = start.cy + std::sin(start.psi) * dx + std::cos(start.psi) * dy;
+      return p;
+    };
+    // The reference, too, solves its balance at poses no more than one of its quadrature
+    // intervals apart (the tread's continuous motion, as the library's sub-steps do).
+    const int sub =
+        std::max(1, int(std::ceil(ph.dt * double(std::abs(vx) + std::abs(ph.yaw_rate) * 0.4L) / 0.004)));
+    for (int i = 1; i <= ph.samples; ++i) {
+      sinkage_ref::Result r;
+      for (int j = 1; j <= sub; ++j) r = ref.step(pose((i - 1 + ld(j) / sub) * ld(ph.dt)));
+      const SinkageOutputs o = step_sinkage(w.model, w.state, {double(vx), 0.0, ph.yaw_rate}, w.W, ph.dt);
+      s_lib.push_back(o.sinkage_m), s_ref.push_back(double(r.sinkage));
+      R_lib.push_back(o.rolling_resistance_N), R_ref.push_back(double(r.resistance));
     }
-    return p;
-  };
-  for (int i = 1; i <= samples; ++i) {
-    sinkage_ref::Result r;
-    for (int j = 1; j <= sub; ++j) r = ref.step(pose((i - 1 + ld(j) / sub) * ld(dt)));
-    const SinkageOutputs o = step_sinkage(w.model, w.state, {V + yaw_rate * Ky, 0.0, yaw_rate}, w.W, dt);
-    s_lib.push_back(o.sinkage_m), s_ref.push_back(double(r.sinkage));
-    R_lib.push_back(o.rolling_resistance_N), R_ref.push_back(double(r.resistance));
+    start = pose(ph.samples * ld(ph.dt));
   }
   double R_scale = 1.0;
   for (const double R : R_ref) R_scale = std::max(R_scale, std::abs(R));
@@ -401,9 +458,9 @@ TEST_CASE("sinkage field: against a Lagrangian reference of material points", "[
   constexpr double rate = 5.0 * deg;  // the SCM runs' 5°/s
   SECTION("pivot about the contact centre, 30° in 1° samples") {
     for (const char* soil : {"fertile-loam", "moist-heavy-clay"}) {
-      const ReferenceGap g = against_lagrangian(soil, 0.0, rate, 0.0, 0.2, 30, 0.8L, -0.8L, 0.8L);
+      const ReferenceGap g = against_lagrangian(soil, {{0.0, rate, 0.0, 0.2, 30}}, 0.8L, -0.8L, 0.8L);
       CHECK(g.final_s > 1.15 * g.first_s);  // it digs in: progressive sinkage, nothing added for it
-      // 0.6 %: measured 0.23 % (loam) and 0.34 % (clay) on the default 2 cm grid, the library
+      // 0.6 %: measured 0.26 % (loam) and 0.53 % (clay) on the default 2 cm grid, the library
       // deeper (the creases a turning tread leaves in the pit, rounded between centres)
       CHECK(g.sinkage < 6e-3);
       CHECK(g.resistance * std::max(1.0, std::abs(g.ref_R)) < 1.0);  // both 0 by symmetry (a re-map: 3 mN)
@@ -411,23 +468,24 @@ TEST_CASE("sinkage field: against a Lagrangian reference of material points", "[
   }
   SECTION("a wheel 0.30 m from the pivot (it rolls back 0.16 m over 30°)") {
     for (const char* soil : {"fertile-loam", "moist-heavy-clay"}) {
-      const ReferenceGap g = against_lagrangian(soil, 0.0, rate, -0.30, 0.2, 30, 0.8L, -1.0L, 0.8L);
-      // 0.6 % and 1.5 % of the largest R: measured 0.10 % and 0.47 % (loam), 0.32 % and 0.65 %
+      const ReferenceGap g = against_lagrangian(soil, {{0.0, rate, -0.30, 0.2, 30}}, 0.8L, -1.0L, 0.8L);
+      // 0.6 % and 1.5 % of the largest R: measured 0.07 % and 0.29 % (loam), 0.31 % and 0.94 %
       // (clay)
       CHECK(g.sinkage < 6e-3);
       CHECK(g.resistance < 1.5e-2);
     }
   }
   SECTION("a short roll out of the pit, 0.5 m at 0.25 m/s") {
-    const ReferenceGap g = against_lagrangian("fertile-loam", 0.25, 0.0, 0.0, 0.04, 50, 1.3L, -0.4L, 0.4L);
-    // measured 0.07 % and 0.16 %
+    const ReferenceGap g =
+        against_lagrangian("fertile-loam", {{0.25, 0.0, 0.0, 0.04, 50}}, 1.3L, -0.4L, 0.4L);
+    // measured 0.08 % and 0.19 %
     CHECK(g.sinkage < 3e-3);
     CHECK(g.resistance < 6e-3);
   }
   SECTION("turning at 10°/s while rolling at 2 m/s, 0.6 m") {
     const ReferenceGap g =
-        against_lagrangian("fertile-loam", 2.0, 2 * rate, 0.0, 0.01, 30, 1.4L, -0.5L, 0.6L);
-    // measured 0.30 % and 1.4 % of R while it builds up (0.15 % and 0.57 % at the end)
+        against_lagrangian("fertile-loam", {{2.0, 2 * rate, 0.0, 0.01, 30}}, 1.4L, -0.5L, 0.6L);
+    // measured 0.27 % and 1.3 % of the peak R while it builds up
     CHECK(g.sinkage < 6e-3);
     CHECK(g.resistance < 2.5e-2);
   }
