@@ -189,8 +189,9 @@ TEST_CASE("sinkage field: the memory follows the ground through a changing motio
   const std::vector<std::pair<SoilMotion, int>> phases{
       {{0.5, 0.0, 0.0}, 20}, {{5.0 * deg * -0.30, 0.0, 5.0 * deg}, 30}, {{1.0, 0.05, -0.2}, 15}};
   const double dt = 0.01;
-  for (const auto& [motion, n] : phases)
-    for (int i = 0; i < n; ++i) {
+  for (const auto& phase : phases)
+    for (int i = 0; i < phase.second; ++i) {
+      const SoilMotion& motion = phase.first;  // (a lambda may not capture a structured binding in C++20)
       REQUIRE_FALSE(follow_wheel(g, m, motion, dt, 0.04));  // no re-map: the map alone carries them
       for (Mark& k : marks) {                               // RK4 forward over dt
         const auto f = [&](double a, double b, double& fa, double& fb) {
