@@ -38,8 +38,8 @@ if(DUTYCYCLE_PORTABLE_RT)
   set(pins_script "${DUTYCYCLE_PORTABLE_DIR}/glibc_pins.py")
   # The symbols glibc_compat.c calls at a pinned version (it says why each).
   set(pins_symbols "")
-  foreach(symbol exp exp2 log pow hypot __xstat __lxstat __xstat64 __lxstat64 __fxstat64
-                 pthread_once pthread_key_create pthread_getspecific pthread_setspecific)
+  foreach(symbol exp exp2 log pow hypot __xstat __lxstat __fxstat __xstat64 __lxstat64 __fxstat64
+                 pthread_once pthread_key_create pthread_getspecific pthread_setspecific pthread_sigmask)
     list(APPEND pins_symbols --symbol ${symbol})
   endforeach()
   add_custom_command(

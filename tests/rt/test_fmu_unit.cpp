@@ -143,8 +143,40 @@ TEST_CASE("fmu: parameters reach the library as its options, a bad one fails ini
   }
 }
 
-TEST_CASE("fmu: input_kind 1 takes the rod position, and the wheel angle's rod positions give its forces again",
-          "[fmu]") {
+TEST_CASE("fmu: transient_grid reaches the library's option of that name", "[fmu]") {
+  Recorder log;
+  // The force after a short steer at 2 m/s with the grid given ("" = the library's default).
+  const auto force = [&](const char* grid) {
+    fmu::Unit unit(data_dir, log);
+    unit.set_string(vr_of("model"), "transient");
+    unit.set_string(vr_of("transient_grid"), grid);
+    unit.set_real(vr_of("v_m_per_s"), 2.0);
+    unit.set_real(vr_of("input"), 0.0);
+    unit.enter_initialization(0.0);
+    REQUIRE(unit.exit_initialization() == fmu::Status::ok);
+    for (int k = 0; k < 200; ++k) {
+      unit.set_real(vr_of("input"), 1.0 * (k + 1));  // 1000 deg/s at the steering wheel
+      REQUIRE(unit.do_step(1e-3 * k, 1e-3) == fmu::Status::ok);
+    }
+    double f = 0;
+    unit.get_real(vr_of("force_N"), f);
+    return f;
+  };
+  const double by_default = force(""), named_default = force("32x16"), coarse = force("8x4");
+  CHECK(same_bits(by_default, named_default));  // "" leaves the library's 32x16 (model.md §10)
+  CHECK(coarse != by_default);                  // another grid is another discretisation
+  CHECK(std::isfinite(coarse));
+  fmu::Unit bad(data_dir, log);
+  bad.set_string(vr_of("model"), "transient");
+  bad.set_string(vr_of("transient_grid"), "3x2");  // NX must be even
+  bad.enter_initialization(0.0);
+  CHECK(bad.exit_initialization() == fmu::Status::error);
+  CHECK(log.last.find("transient_grid") != std::string::npos);
+}
+
+TEST_CASE(
+    "fmu: input_kind 1 takes the rod position, and the wheel angle's rod positions give its forces again",
+    "[fmu]") {
   Recorder log;
   fmu::Unit by_angle(data_dir, log), by_rod(data_dir, log);
   REQUIRE(by_rod.set_integer(vr_of("input_kind"), 1) == fmu::Status::ok);

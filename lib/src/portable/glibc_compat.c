@@ -10,6 +10,7 @@
 #include <link.h>
 #include <math.h>
 #include <pthread.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -52,16 +53,19 @@ double hypot(double x, double y) { return dc_glibc_hypot(x, y); }
 #endif
 int dc_glibc_xstat(int, const char*, struct stat*);
 int dc_glibc_lxstat(int, const char*, struct stat*);
+int dc_glibc_fxstat(int, int, struct stat*);
 int dc_glibc_xstat64(int, const char*, struct stat64*);
 int dc_glibc_lxstat64(int, const char*, struct stat64*);
 int dc_glibc_fxstat64(int, int, struct stat64*);
 DC_PINNED(__xstat, dc_glibc_xstat);
 DC_PINNED(__lxstat, dc_glibc_lxstat);
+DC_PINNED(__fxstat, dc_glibc_fxstat);
 DC_PINNED(__xstat64, dc_glibc_xstat64);
 DC_PINNED(__lxstat64, dc_glibc_lxstat64);
 DC_PINNED(__fxstat64, dc_glibc_fxstat64);
 int stat(const char* path, struct stat* buf) { return dc_glibc_xstat(DC_STAT_VER, path, buf); }
 int lstat(const char* path, struct stat* buf) { return dc_glibc_lxstat(DC_STAT_VER, path, buf); }
+int fstat(int fd, struct stat* buf) { return dc_glibc_fxstat(DC_STAT_VER, fd, buf); }
 int stat64(const char* path, struct stat64* buf) { return dc_glibc_xstat64(DC_STAT_VER, path, buf); }
 int lstat64(const char* path, struct stat64* buf) { return dc_glibc_lxstat64(DC_STAT_VER, path, buf); }
 int fstat64(int fd, struct stat64* buf) { return dc_glibc_fxstat64(DC_STAT_VER, fd, buf); }
@@ -93,6 +97,15 @@ int __pthread_key_create(pthread_key_t* key, void (*destructor)(void*)) {
 void* pthread_getspecific(pthread_key_t key) { return dc_glibc_pthread_getspecific(key); }
 int pthread_setspecific(pthread_key_t key, const void* value) {
   return dc_glibc_pthread_setspecific(key, value);
+}
+
+/* glibc 2.32 moved pthread_sigmask into libc under a new version; the old one (libpthread's,
+ * still answered by libc) is the same function. The output files hold the stop signals across
+ * their renames with it (io/output_file.cpp). */
+int dc_glibc_pthread_sigmask(int, const sigset_t*, sigset_t*);
+DC_PINNED(pthread_sigmask, dc_glibc_pthread_sigmask);
+int pthread_sigmask(int how, const sigset_t* set, sigset_t* old) {
+  return dc_glibc_pthread_sigmask(how, set, old);
 }
 
 /* glibc 2.32's flag that lets libstdc++ skip atomic reference counts while a process has one

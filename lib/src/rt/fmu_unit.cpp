@@ -65,6 +65,9 @@ constexpr std::array<Variable, variable_count> table{{
     {"gamma_R_deg", Type::real, O, nullptr, "deg", nullptr, "right wheel's steer angle"},
     {"gamma_L_deg", Type::real, O, nullptr, "deg", nullptr, "left wheel's steer angle"},
     {"status", Type::integer, O, nullptr, "", nullptr, "DC_RT_STATUS_* bits of dutycycle_rt.h"},
+    // Added after the outputs, so that the value references above stay what they were.
+    {"transient_grid", Type::string, P, "transient_grid", "", "",
+     "transient: the shear field's cells, NXxNY; empty: the library's"},
 }};
 
 /// The value references the unit's code reads (positions in the table above).

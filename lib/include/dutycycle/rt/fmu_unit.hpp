@@ -31,7 +31,7 @@ struct Variable {
 };
 
 /// The variables in value-reference order: the value reference of variables()[i] is i.
-inline constexpr std::size_t variable_count = 24;
+inline constexpr std::size_t variable_count = 25;
 std::span<const Variable> variables();
 
 /// The units the variables use (name, and the SI base-unit exponents as FMI writes them).
@@ -65,6 +65,10 @@ class Log {
 /// (FMI allows SetFMUstate and DeSerializeFMUstate right after instantiation: an importer
 /// restoring a saved run), makes it the unit the state was got from.
 struct Snapshot {
+  /// The first word: odd, so never a state's address, and never 0. A state passed where its
+  /// address is due (FreeFMUstate(c, state) for FreeFMUstate(c, &state), as fmusim up to v0.0.39
+  /// does) is read as this word and refused with a message, whatever the state holds.
+  std::uintptr_t tag = 0x64634655u;  // "dcFU"
   RtStepState step;
   std::array<double, variable_count> reals{};
   std::array<std::int32_t, variable_count> integers{};
