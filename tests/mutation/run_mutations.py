@@ -13,7 +13,7 @@ what changed since the last run is rebuilt. Its build (DIR/build) is a file-by-f
 benchmarks, configured once and reused across mutations and runs. --prepare only makes and
 builds the copy (the first build is the long part); --check only checks, in seconds and
 without building, that every entry still applies to SRC and that every .cpp file of the
-physics folders has an entry.
+physics folders and their subfolders has an entry.
 
 For each mutation: its file must contain the search text exactly once, else it "does not
 apply" (the code moved on: the entry must be updated, never silently counted as caught);
@@ -114,7 +114,18 @@ def run_tests(scratch, selection, jobs):
     return r.returncode == 0 and not failed, failed, ran.group(0)
 
 
-PHYSICS = ("terramechanics", "kinematics", "chain", "tables", "rt")  # lib/src/<folder>/*.cpp
+PHYSICS = ("terramechanics", "kinematics", "chain", "tables", "rt")  # lib/src/<folder>/**/*.cpp
+
+
+def physics_files(source):
+    """Every .cpp file of the physics folders, their subfolders (terramechanics/transient/) too."""
+    found = []
+    for folder in PHYSICS:
+        top = os.path.join(source, "lib", "src", folder)
+        for root, dirs, names in os.walk(top):
+            dirs.sort()
+            found += [os.path.relpath(os.path.join(root, n), source) for n in sorted(names) if n.endswith(".cpp")]
+    return found
 
 
 def check_list(source, entries):
@@ -127,11 +138,9 @@ def check_list(source, entries):
             problems.append("%s does not apply: %s" % (e["id"], "no file " + e["file"] if count < 0 else
                                                        "its text occurs %d times in %s" % (count, e["file"])))
     covered = {e["file"] for e in entries}
-    for folder in PHYSICS:
-        for name in sorted(os.listdir(os.path.join(source, "lib", "src", folder))):
-            rel = "lib/src/%s/%s" % (folder, name)
-            if name.endswith(".cpp") and rel not in covered:
-                problems.append("%s has no mutation" % rel)
+    for rel in physics_files(source):
+        if rel not in covered:
+            problems.append("%s has no mutation" % rel)
     for p in problems:
         print("run_mutations: " + p)
     print("# %d mutations, %d problems" % (len(entries), len(problems)))
