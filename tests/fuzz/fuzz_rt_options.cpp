@@ -20,7 +20,10 @@ DUTYCYCLE_FUZZ_TARGET(rt_options) {
     if (e.code() != ExitCode::usage) std::abort();  // options are usage errors only
     const std::string message = e.what();
     // Our messages quote bounded excerpts: a few hundred bytes, whatever the input's size.
-    if (message.size() > 600 || message.find("json.exception") != std::string::npos) std::abort();
+    // (An excerpt of the input may itself hold the library's marker: only an unquoted one leaks.)
+    const bool leaked = message.find("json.exception") != std::string::npos &&
+                        text.find("json.exception") == std::string::npos;
+    if (message.size() > 600 || leaked) std::abort();
     for (const char c : message)
       if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) std::abort();
     if (const auto* p = dynamic_cast<const ParameterError*>(&e)) {

@@ -72,6 +72,7 @@ struct Reader {
   void raw(void* into, std::size_t n, const char* what) {
     if (n > left)
       throw Error(ExitCode::data, fmt::format("FMU state: {} bytes short of the {}", n - left, what));
+    if (n == 0) return;  // an empty field: its data() may be null, which memcpy must not get
     std::memcpy(into, p, n);
     p += n;
     left -= n;
