@@ -12,6 +12,7 @@
 #include <boost/math/tools/roots.hpp>
 
 #include "dutycycle/core/error.hpp"
+#include "dutycycle/terramechanics/transient/soil_trace.hpp"
 
 namespace dutycycle {
 namespace {
@@ -95,36 +96,6 @@ void check_positive(double value, const std::string& what, const std::string& wh
   if (!(std::isfinite(value) && value > 0))
     throw_data(fmt::format("{}{} {}: expected a positive, finite value", message_prefix(where), what, value));
 }
-
-/// sin α/α and (1 − cos α)/α without cancellation at α → 0.
-void rotation_factors(double alpha, double& sinc, double& cosc) {
-  if (std::abs(alpha) < 1e-4) {
-    const double a2 = alpha * alpha;
-    sinc = 1.0 - a2 / 6.0;
-    cosc = alpha / 2.0 * (1.0 - a2 / 12.0);
-  } else {
-    sinc = std::sin(alpha) / alpha;
-    const double h = std::sin(alpha / 2.0);
-    cosc = 2.0 * h * h / alpha;
-  }
-}
-
-/// The trace of a soil element through the wheel frame over time τ back: ṗ = −v_C − ψ̇ ẑ × p
-/// integrated exactly for constant inputs, p(−τ) = R(ψ̇τ)·p + τ·M(ψ̇τ)·v_C.
-struct Trace {
-  double c = 1.0, s = 0.0, dx = 0.0, dy = 0.0;
-  Trace(double yaw_rate, double vcx, double vcy, double tau) {
-    const double alpha = yaw_rate * tau;
-    c = std::cos(alpha);
-    s = std::sin(alpha);
-    double sinc, cosc;
-    rotation_factors(alpha, sinc, cosc);
-    dx = tau * (sinc * vcx - cosc * vcy);
-    dy = tau * (cosc * vcx + sinc * vcy);
-  }
-  double x(double px, double py) const { return c * px - s * py + dx; }
-  double y(double px, double py) const { return s * px + c * py + dy; }
-};
 
 /// G(q) = (1 − e^{−q/K})/q (so that g·ĵ = G·j) and dG/dq, with the series where q ≪ K.
 inline void mobilisation(double q, double inv_K, double& G, double& dG) {
@@ -681,7 +652,9 @@ TransientOutputs substep(const TransientModel& m, TransientState& st, const Whee
   const bool at_rest = yaw_rate == 0.0 && vkx == 0.0 && vky == 0.0;
 
   columns_at(m, st, st.patch_blend);
-  const Trace back(yaw_rate, vcx, vcy, dt), half(yaw_rate, vcx, vcy, dt / 2.0);
+  // Where the soil now at p was dt (and dt/2) ago: the exact trace of transient/soil_trace.hpp.
+  const SoilMotion soil{vcx, vcy, yaw_rate};
+  const RigidMap back = soil_trace_back(soil, dt), half = soil_trace_back(soil, dt / 2.0);
   // Field components rotate by −ψ̇dt into the new frame; the source v_s·dt from mid-step by −ψ̇dt/2.
   const double c1 = back.c, s1 = back.s, ch = half.c, sh = half.s;
   curvatures(m, st);
