@@ -25,6 +25,10 @@ struct Soil {
   /// K_s, the Janosi–Hanamoto shear-deformation modulus (model.md §10; on a rigid surface the
   /// tread's own tangential compliance); optional in a catalog, needed by the transient preset.
   std::optional<double> shear_deformation_modulus_m;
+
+  /// K_e, the elastic unloading modulus of SCM's loading/unloading law (model.md §14): optional in
+  /// a catalog, needed by the transient preset on a deformable soil.
+  std::optional<double> elastic_unloading_modulus_Pa_per_m;
 };
 
 /// Sane range of K_s: Wong's values run from a few millimetres (compacted clay) to a few

@@ -18,6 +18,7 @@
 #include "dutycycle/terramechanics/contact.hpp"
 #include "dutycycle/terramechanics/hub_torque.hpp"
 #include "dutycycle/terramechanics/rolling_arc.hpp"
+#include "dutycycle/terramechanics/transient/contact_conventions.hpp"
 #include "dutycycle/terramechanics/vehicle_motion.hpp"
 
 namespace dutycycle {
@@ -39,6 +40,8 @@ struct TransientOptions {
   double omega_eps_rad_per_s = 0.0;
   /// d, the kingpin's ground point's distance from C; by default Eq. 3.17's e + (r − zs)·tan δ.
   std::optional<double> kingpin_ground_offset_m;
+  /// The comparison conventions of model.md §14 (paper by default).
+  ContactConventions conventions = ContactConventions::paper;
 };
 
 /// Everything step() reads and never writes.
@@ -131,6 +134,7 @@ struct TransientOutputs {
   double bulldozing_Nm = 0.0;         ///< M_bu
   double lift_Nm = 0.0;               ///< M_lift (extended's exact form)
   double rolling_resistance_N = 0.0;  ///< R_c of the current patch
+  double sinkage_m = 0.0;             ///< s, the tread's lowest point below the undisturbed surface
   /// Fraction of the available shear that is mobilised: Σ T·(1 − e^{−|j|/K_s}) / Σ T.
   double mobilised_fraction = 0.0;
   double wheel_speed_rad_per_s = 0.0;  ///< ω (0 when locked)
