@@ -22,3 +22,9 @@ target_link_libraries(rt_step_cost PRIVATE dutycycle_rt m)
 # The math functions it calls, every bit, to compare with the armel build's (README, "On the controller").
 add_executable(libm_values libm_values.c)
 target_link_libraries(libm_values PRIVATE m)
+
+# The transient preset in the runs of the Chrono SCM comparison (model.md §14's tables).
+add_executable(scm_comparison scm_comparison.cpp)
+target_link_libraries(scm_comparison PRIVATE dutycycle)
+target_include_directories(scm_comparison PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+target_compile_definitions(scm_comparison PRIVATE DUTYCYCLE_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}")
