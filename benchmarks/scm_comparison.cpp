@@ -38,7 +38,8 @@ struct Setup {
 };
 
 Setup setup(const std::string& soil_id) {
-  Setup s{load_soil(data_dir + "/soils/" + soil_id + ".json"), load_tractor(data_dir + "/tractors/t6-180.json"),
+  Setup s{load_soil(data_dir + "/soils/" + soil_id + ".json"),
+          load_tractor(data_dir + "/tractors/t6-180.json"),
           {}};
   s.contact = solve_contact(s.soil, s.tractor.tyre, {s.tractor.front_axle_load_N, std::nullopt});
   return s;
@@ -78,7 +79,8 @@ void pivot_row(const Setup& s, const char* label, WheelFreedom wheel, double off
     sinkage += cell;
   }
   std::printf("| %s | %s | torque N·m |%s\n", s.soil.id.c_str(), label, torque.c_str());
-  std::printf("| %s | %s | sinkage cm (start %.2f) |%s\n", s.soil.id.c_str(), label, 100.0 * s0, sinkage.c_str());
+  std::printf("| %s | %s | sinkage cm (start %.2f) |%s\n", s.soil.id.c_str(), label, 100.0 * s0,
+              sinkage.c_str());
   std::fflush(stdout);
 }
 
@@ -98,7 +100,8 @@ void towed_row(const Setup& s, double speed, ContactConventions c, double rate_h
     const long until = std::lround(x / speed * rate_hz);
     for (; n < until; ++n) out = step(m, st, motion, dt);
     char cell[64];
-    std::snprintf(cell, sizeof cell, " %.2f / %.2f |", 100.0 * out.sinkage_m, 1e-3 * out.rolling_resistance_N);
+    std::snprintf(cell, sizeof cell, " %.2f / %.2f |", 100.0 * out.sinkage_m,
+                  1e-3 * out.rolling_resistance_N);
     cells += cell;
   }
   std::printf("| %s | %.2f m/s |%s\n", s.soil.id.c_str(), speed, cells.c_str());
@@ -127,7 +130,8 @@ int main(int argc, char** argv) try {
   }
   std::printf("Conventions %s, %.0f Hz, W = front-axle load of t6-180 on one wheel\n\n",
               std::string(conventions_name(conventions)).c_str(), rate_hz);
-  std::printf("| soil | case | quantity | 1° | 2° | 5° | 10° | 20° | 30° |\n|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| soil | case | quantity | 1° | 2° | 5° | 10° | 20° | 30° |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const char* id : soils) {
     const Setup s = setup(id);
     pivot_row(s, "pivot about the contact centre", WheelFreedom::rolling, 0.0, conventions, rate_hz);
@@ -135,7 +139,8 @@ int main(int argc, char** argv) try {
     pivot_row(s, "rolling, 0.30 m from the pivot", WheelFreedom::rolling, 0.30, conventions, rate_hz);
   }
   std::printf("\nTowed wheel, straight: sinkage cm / rolling resistance kN after\n\n");
-  std::printf("| soil | speed | 0.25 m | 0.5 m | 1 m | 2 m | 4 m | 8 m |\n|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| soil | speed | 0.25 m | 0.5 m | 1 m | 2 m | 4 m | 8 m |\n|---|---|---|---|---|---|---|---|\n");
   for (const char* id : soils)
     for (const double v : {0.25, 0.5, 1.0}) towed_row(setup(id), v, conventions, rate_hz);
   return 0;
