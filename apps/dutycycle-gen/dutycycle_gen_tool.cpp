@@ -41,9 +41,14 @@ constexpr const char* description =
     "Steering while driving (--model transient, share/doc/model.md section 10): each wheel's shear\n"
     "builds up with the soil's shear displacement on a contact that rolls, sample by sample, at the\n"
     "tractor's speed: --speed-m-per-s for the analytic manoeuvres, or a v_m_per_s column in a file\n"
-    "manoeuvre or the --stream input. It needs --soil (the soil's shear-deformation modulus and the\n"
-    "tractor's wheelbase and track come from the catalogs) and adds the columns v_m_per_s,\n"
-    "M_sh_R_Nm, M_sh_L_Nm, mobilised_R, mobilised_L. A locked wheel (--wheel locked) cannot drive.\n\n"
+    "manoeuvre or the --stream input. It needs --soil (the soil's shear-deformation modulus, on a\n"
+    "deformable soil its elastic unloading modulus, and the tractor's wheelbase and track come from\n"
+    "the catalogs) and adds the columns v_m_per_s, M_sh_R_Nm, M_sh_L_Nm, mobilised_R, mobilised_L,\n"
+    "sinkage_R_m, sinkage_L_m, M_roll_R_Nm, M_roll_L_Nm, M_bu_R_Nm, M_bu_L_Nm (section 14: each\n"
+    "wheel's sinkage, and its rolling-resistance and bulldozing moments about the kingpin's ground\n"
+    "point; M = cos(delta) (M_sh + M_roll + M_bu) + M_lift). A locked wheel (--wheel locked) cannot\n"
+    "drive. --conventions scm switches to Chrono SCM's contact conventions, for validation against\n"
+    "Chrono SCM only.\n\n"
     "Exit status: 0 ok, 64 usage, 65 bad data, 66 unreadable input, 73 cannot create output,\n"
     "74 write error, 70 internal error.";
 
@@ -51,6 +56,7 @@ struct Options {
   DutyCycleRequest request;
   std::optional<double> speed_m_per_s;
   std::string transient_grid;
+  std::string conventions;
   std::string contact;
   ContactCliOptions contact_options;
   std::string from_lock = "left";
@@ -69,6 +75,14 @@ const ModeOptionTable maneuver_modes = {
     {"--maneuver headland", {"--to-lock", "--wheel-rate-deg-per-s", "--hold-s", "--sample-rate-hz"}},
     {"--maneuver file", {"--input", "--time-unit", "--sample-rate-hz"}},
     {"--stream", {}},  // its samples come as they are: no rate, no shape
+};
+
+/// The options only a preset takes (README, "Options that do not apply"); --speed-m-per-s and
+/// --transient-grid have messages of their own first.
+const ModeOptionTable preset_modes = {
+    {"--model paper", {}},
+    {"--model extended", {}},
+    {"--model transient", {"--speed-m-per-s", "--transient-grid", "--conventions"}},
 };
 
 void add_options(CLI::App& app, Options& o) {
@@ -109,6 +123,11 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--transient-grid", o.transient_grid,
                  "transient: the shear field's cells NXxNY along the heading (even) and across the tyre "
                  "(default 32x16, share/doc/model.md section 10)");
+  app.add_option("--conventions", o.conventions,
+                 "transient: 'paper' (default: the paper's and section 6's contact) or 'scm' (Chrono SCM's "
+                 "shear limit c + sigma tan(phi), vertical normal stress, k_c/b_eff, no minimal imprint, no "
+                 "bulldozing; share/doc/model.md section 14): for validation against Chrono SCM only")
+      ->check(CLI::IsMember({"paper", "scm"}));
   app.add_option("--input", o.input, "file: the log to read (default stdin)")->capture_default_str();
   app.add_option("--time-unit", o.time_unit,
                  "file: the unit of the log's t_s column, s (confirms seconds where t_s looks like "
@@ -141,6 +160,7 @@ void check_options(const CLI::App& app, const Options& o) {
         fmt::format("--wheel locked with --speed-m-per-s {}: a locked wheel cannot drive (it only "
                     "steers standing, model.md section 10)",
                     *o.speed_m_per_s));
+  refuse_options_outside(app, preset_modes, "--model " + o.contact_options.model);
   refuse_options_outside(app, maneuver_modes, r.stream ? "--stream" : "--maneuver " + r.maneuver.kind);
   if (r.stream && app.count("--maneuver"))
     throw_usage("--stream reads its samples on stdin: it takes no --maneuver");
@@ -190,10 +210,12 @@ DutyCycleRequest request_of(Options& o, std::istream& in) {
   if (!o.time_unit.empty())
     r.maneuver.time_unit = o.time_unit == "ms" ? LogTimeUnit::milliseconds : LogTimeUnit::seconds;
   r.maneuver.speed_m_per_s = o.speed_m_per_s;
-  if (o.contact_options.model == "transient")
-    r.transient = TransientRequest{o.transient_grid.empty()
-                                       ? TransientGrid{}
-                                       : transient_grid_of(o.transient_grid, OptionDoor::command_line)};
+  if (o.contact_options.model == "transient") {
+    r.transient = TransientRequest{};
+    if (!o.transient_grid.empty())
+      r.transient->grid = transient_grid_of(o.transient_grid, OptionDoor::command_line);
+    if (!o.conventions.empty()) r.transient->conventions = *parse_conventions(o.conventions);
+  }
   r.maneuver.from_right = o.from_lock == "right";
   r.maneuver.to_left = o.to_lock == "left";
   r.log_name = o.input == "-" ? "<stdin>" : o.input;

@@ -102,6 +102,7 @@ typedef struct dc_rt dc_rt; /* opaque */
  * | tyre | text | rigid, flexible | rigid |
  * | inflation_bar | number | (0, 10] bar | the tractor catalog's |
  * | transient_grid | text | NXxNY, NX even in [2, 4096], NY in [1, 4096] | 32x16 |
+ * | conventions | text | paper, scm | paper |
  * | omega_eps_deg_per_s | number | > 0 deg/s | 0.5 |
  * | sample_rate_hz | number | (0, 1e6] Hz | 1000 |
  * | contact | text | a file | solved from the soil |

@@ -228,6 +228,60 @@ def bench_misuse(run, check, one_error, tool, tmp, src):
         ok, detail = one_error(r, 64, "dutycycle-gen")
         check("dutycycle-gen %s is refused (64), naming what %s takes" % (" ".join(args), mode),
               ok and ("does not apply to %s, which takes" % mode).encode() in r.stderr and r.stdout == b"", detail)
+    # The same rule for the options only a preset takes: --conventions is the transient preset's.
+    for args, mode in ((["--conventions", "scm"], "--model paper"),
+                       (["--model", "extended", "--conventions", "paper"], "--model extended")):
+        r = run([gen] + args)
+        ok, detail = one_error(r, 64, "dutycycle-gen")
+        check("dutycycle-gen %s is refused (64), naming %s" % (" ".join(args), mode),
+              ok and ("--conventions does not apply to %s, which takes" % mode).encode() in r.stderr
+              and r.stdout == b"", detail)
+    r = run([gen, "--soil", "fertile-loam", "--model", "transient", "--conventions", "chrono"])
+    ok, detail = one_error(r, 64, "dutycycle-gen")
+    check("dutycycle-gen --conventions chrono is refused (64), naming the values", ok and b"--conventions" in r.stderr
+          and b"paper" in r.stderr and b"scm" in r.stderr and r.stdout == b"", detail)
+    r = run([tool("dutycycle-rt"), "--model", "transient", "--conventions", "chrono", "--duration-s", "0.01"])
+    ok, detail = one_error(r, 64, "dutycycle-rt")
+    check("dutycycle-rt --conventions chrono is refused (64), naming the values",
+          ok and b'--conventions chrono: expected "paper" or "scm"' in r.stderr, detail)
+    r = run([tool("dutycycle-rt"), "--model", "extended", "--conventions", "scm", "--duration-s", "0.01"])
+    ok, detail = one_error(r, 64, "dutycycle-rt")
+    check("dutycycle-rt --conventions with --model extended is refused (64)",
+          ok and b"--conventions applies to --model transient only" in r.stderr, detail)
+
+    # The soil's K_e (model.md section 14): missing on a deformable soil (the transient preset
+    # needs it, the static presets do not), out of range, or on a rigid surface.
+    loam = json.load(open(os.path.join(src, "soils", "fertile-loam.json")))
+    asphalt = json.load(open(os.path.join(src, "soils", "asphalt.json")))
+    no_ke = {k: v for k, v in loam.items() if not k.startswith("elastic_unloading")}
+    variants = {"no-ke": no_ke, "negative-ke": dict(loam, elastic_unloading_modulus_Pa_per_m=-2e8),
+                "rigid-ke": dict(asphalt, elastic_unloading_modulus_Pa_per_m=2e8,
+                                 elastic_unloading_representative=True, elastic_unloading_source="x")}
+    paths = {}
+    for name, value in variants.items():
+        paths[name] = os.path.join(tmp, name + ".json")
+        json.dump(value, open(paths[name], "w"), indent=2)
+    for label, args, code, message in (
+            ("a deformable soil without K_e under --model transient", [gen, "--soil", paths["no-ke"], "--model",
+                                                                       "transient"], 65,
+             paths["no-ke"] + ": /elastic_unloading_modulus_Pa_per_m: missing; the transient preset needs a "
+             "deformable soil's elastic unloading modulus K_e"),
+            ("the same soil in the co-simulation server", [tool("dutycycle-rt"), "--soil", paths["no-ke"], "--model",
+                                                           "transient", "--duration-s", "0.01"], 65,
+             paths["no-ke"] + ": /elastic_unloading_modulus_Pa_per_m: missing"),
+            ("a negative K_e", [gen, "--soil", paths["negative-ke"], "--model", "transient"], 65,
+             paths["negative-ke"] + ": /elastic_unloading_modulus_Pa_per_m: value -200000000"),
+            ("a negative K_e, static preset too", [gen, "--soil", paths["negative-ke"]], 65,
+             "/elastic_unloading_modulus_Pa_per_m: value -200000000"),
+            ("a rigid surface with K_e", [gen, "--soil", paths["rigid-ke"], "--model", "transient"], 65,
+             paths["rigid-ke"] + ": /elastic_unloading_modulus_Pa_per_m: a rigid surface does not sink")):
+        r = run(args)
+        ok, detail = empty_out(r, code, os.path.basename(args[0]))
+        check("%s is refused (%d), the file and the key named" % (label, code), ok and message.encode() in r.stderr,
+              detail)
+    r = run([gen, "--soil", paths["no-ke"], "--model", "extended", "--sample-rate-hz", "50"])
+    check("a deformable soil without K_e still serves the static presets", r.returncode == 0, r.stderr[:200])
+
     for args, mode in ((["--from", "u_m", "--points", "5"], "--from"), (["--plan-view", "--solver", "multibody"],
                                                                          "--plan-view"),
                        (["--compare", "--solver", "multibody"], "--compare")):

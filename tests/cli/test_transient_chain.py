@@ -21,6 +21,9 @@ terms; the pivot integral below for the shear):
              delta p) the static reference's.
   assembly   M_R - cos(delta) M_sh_R is the static terms (bulldozing with the direction sign,
              the exact lift) for a locked pivot, and the force is the virtual work of M_R, M_L.
+  columns    Each wheel's M_sh, M_roll, M_bu add up to its hub torque with the exact lift; a
+             rigid surface neither sinks nor bulldozes and rolls with -s d f_r W about K; a
+             locked wheel has no rolling moment.
   K_s large  At the schema's largest K_s (1 m) the law is linear in j to O(j/K_s): the pivot
              integral's first-order term.
   V -> 0     A rolling pivot at V tends to the standing one as V -> 0, linearly, while the hub
@@ -346,6 +349,58 @@ class Checks:
         if misses:
             raise Failure("%d of %d off: %s" % (len(misses), compared, "; ".join(misses[:6])))
 
+    def check_columns(self, soil, wheel):
+        """The per-term columns (model.md sections 10, 14) mean what their names say. On every
+        row: M = cos(delta) (M_sh + M_roll + M_bu) + M_lift, with M_lift = (W d / 2) sin(2 delta)
+        sin(gamma) the reference's exact lift at the linkage's gamma of the printed u (so each
+        wheel's three terms add up to its own hub torque). A rigid surface does not sink and
+        bulldozes nothing (sinkage and M_bu exactly 0); its rolling resistance f_r W at C has the
+        moment -s d f_r W about K for a wheel rolling forward (tanh(omega r / (omega_eps d)) = 1
+        to 1e-300 at 2 m/s), the right wheel's negative, the left's positive. A locked wheel has
+        no rolling moment; a soil's wheel bulldozes."""
+        locked = wheel == "locked"
+        motion = ["--maneuver", "ramp-hold", "--target-deg", "200", "--hold-s", "0.2"] if locked else \
+            ["--maneuver", "headland", "--hold-s", "0.5", "--speed-m-per-s", "2"]
+        rows = run(self.bin, ["--soil", soil, "--model", "transient", "--wheel", wheel, "--sample-rate-hz", "50"]
+                   + motion, self.tmp)
+        case = self.ref.duty_case(soil, "t4-75-4rm", preset="extended", wheel=wheel)
+        k, t = case.contact, case.torques
+        rigid = self.ref.soil(soil).rigid
+        misses, compared = [], 0
+        for row in rows:
+            st = case.axle.state(float(row["u_m"]))
+            for side, sign in (("R", 1), ("L", -1)):
+                terms = [float(row["M_%s_%s_Nm" % (term, side)]) for term in ("sh", "roll", "bu")]
+                lift = t.lift_amplitude * math.sin(getattr(st, "gamma_%s" % side))
+                expected = math.cos(k.delta) * sum(terms) + lift
+                got = float(row["M_%s_Nm" % side])
+                compared += 1
+                # The half units of the four printed torques (0.5e-6 N m each), the printed u's
+                # half unit (5e-10 m) through dgamma/du (< 20 rad/m) into the lift, and 1e-10 of
+                # the terms for the reference's contact.
+                tol = 2e-6 + 1e-8 * abs(t.lift_amplitude) + 1e-10 * (sum(abs(x) for x in terms) + abs(lift))
+                if not abs(got - expected) <= tol:
+                    misses.append("M_%s at t=%s: %s, cos(delta)(M_sh + M_roll + M_bu) + M_lift %.6f"
+                                  % (side, row["t_s"], row["M_%s_Nm" % side], expected))
+                roll, bu = terms[1], terms[2]
+                sinkage = float(row["sinkage_%s_m" % side])
+                if rigid and (sinkage != 0.0 or bu != 0.0):
+                    misses.append("%s on a rigid surface at t=%s: sinkage %s, M_bu %s"
+                                  % (side, row["t_s"], row["sinkage_%s_m" % side], row["M_bu_%s_Nm" % side]))
+                if locked and roll != 0.0:
+                    misses.append("M_roll_%s of a locked wheel at t=%s: %s" % (side, row["t_s"], row["M_roll_%s_Nm" % side]))
+                if rigid and not locked and row is not rows[0]:
+                    # Printed to 1e-6 N m; the reference's f_r W d to 1e-10.
+                    if not abs(roll + sign * k.d * t.rolling_resistance) <= 1e-6 + 1e-10 * abs(roll):
+                        misses.append("M_roll_%s at t=%s: %s, -s d f_r W = %.6f"
+                                      % (side, row["t_s"], row["M_roll_%s_Nm" % side],
+                                         -sign * k.d * t.rolling_resistance))
+        if not rigid and not any(float(r["M_bu_%s_Nm" % side]) != 0.0 for r in rows for side in "RL"):
+            misses.append("no bulldozing on a soil")
+        if misses:
+            raise Failure("%d of %d off: %s" % (len(misses), compared, "; ".join(misses[:6])))
+        return "%d rows, both wheels" % len(rows)
+
     def check_large_ks(self, soil):
         """K_s = 1 m: M_sh = (first-order pivot integral) * (1 + O(j/K_s))."""
         rows = self.pivot_rows(soil_with_ks(self.src, soil, 1.0, self.tmp))
@@ -523,7 +578,7 @@ class Checks:
                            + log_option + ["--speed-m-per-s", v, "--sample-rate-hz", "50"], self.tmp)
                 runs += 1
                 for r in rows:
-                    if len(r) != 21 or r["v_m_per_s"] != "%.6f" % float(v):
+                    if len(r) != 27 or r["v_m_per_s"] != "%.6f" % float(v):
                         raise Failure("%s %s %s at %s m/s: row %r" % (tractor, soil, m, v, r))
                     for key, value in r.items():
                         if key != "valve" and not math.isfinite(float(value)):
@@ -575,6 +630,11 @@ def main():
             ("K_s -> 0: fertile loam, extended locked's shear and rows", lambda: c.check_ks_to_zero("fertile-loam")),
             ("K_s -> 0: asphalt, extended locked's shear and rows", lambda: c.check_ks_to_zero("asphalt")),
             ("assembly: moist heavy clay, M = cos(delta) M_sh + static terms", lambda: c.check_assembly("moist-heavy-clay")),
+            ("columns: fertile loam at 2 m/s, M = cos(delta)(M_sh + M_roll + M_bu) + M_lift",
+             lambda: c.check_columns("fertile-loam", "rolling")),
+            ("columns: asphalt at 2 m/s, no sinkage, no bulldozing, M_roll = -s d f_r W",
+             lambda: c.check_columns("asphalt", "rolling")),
+            ("columns: moist heavy clay, locked pivot, no rolling moment", lambda: c.check_columns("moist-heavy-clay", "locked")),
             ("K_s = 1 m: standard sandy loam, the linear law to O(j/K_s)", lambda: c.check_large_ks("standard-sandy-loam")),
             ("V -> 0: a rolling pivot tends to the standing one, linearly", c.check_speed_to_zero),
             ("speed: the headland's shear at the lock falls from 0 to 3 m/s", c.check_speed_trend),

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <regex>
 
@@ -76,6 +77,9 @@ TEST_CASE("shipped soils load in SI units", "[catalog][soil]") {
   CHECK(asphalt.rigid);
   CHECK(asphalt.friction_coefficient == 0.75);
   CHECK(asphalt.rolling_resistance_coefficient == 0.02);
+  // K_e (model.md §14): every deformable soil's representative 2e8 Pa/m, none on asphalt.
+  for (const Soil* s : {&fl, &mhc, &ssl}) CHECK(s->elastic_unloading_modulus_Pa_per_m == 2e8);
+  CHECK_FALSE(asphalt.elastic_unloading_modulus_Pa_per_m);
 }
 
 TEST_CASE("shipped tractors and bench load", "[catalog][tractor][bench]") {
@@ -170,6 +174,19 @@ TEST_CASE("bad soil catalogs name the file and the JSON pointer", "[catalog][err
   CHECK_THAT(error_of([&] { load_soil(rigid_k); }, ExitCode::data),
              Catch::Contains("/k_c: a rigid surface has no soil parameters"));
 
+  const auto rigid_ke =
+      scratch("rigid-ke.json",
+              replaced(asphalt, "\"friction_coefficient\": 0.75",
+                       "\"friction_coefficient\": 0.75, \"elastic_unloading_modulus_Pa_per_m\": 2e8"));
+  CHECK_THAT(
+      error_of([&] { load_soil(rigid_ke); }, ExitCode::data),
+      Catch::Contains("rigid-ke.json: /elastic_unloading_modulus_Pa_per_m: a rigid surface does not sink"));
+  const auto negative_ke =
+      scratch("negative-ke.json", replaced(fl, "\"elastic_unloading_modulus_Pa_per_m\": 2e8",
+                                           "\"elastic_unloading_modulus_Pa_per_m\": -2e8"));
+  CHECK_THAT(error_of([&] { load_soil(negative_ke); }, ExitCode::data),
+             Catch::Contains("negative-ke.json: /elastic_unloading_modulus_Pa_per_m: value -200000000"));
+
   const auto missing = scratch("missing.json", replaced(fl, "\"k_phi\": 5880000,", ""));
   CHECK_THAT(error_of([&] { load_soil(missing); }, ExitCode::data), Catch::Contains("/k_phi: missing"));
 
@@ -210,6 +227,27 @@ TEST_CASE("bad tractors are rejected with the reason", "[catalog][errors]") {
       scratch("short.json", replaced(t4, "\"tie_rod_length_m\": 0.400", "\"tie_rod_length_m\": 0.1"));
   CHECK_THAT(error_of([&] { load_tractor(short_rod); }, ExitCode::data),
              Catch::Contains("cannot reach the cylinder axis straight ahead"));
+}
+
+TEST_CASE("a soil's K_e is checked beyond the schema, with the reason (model.md §14)", "[catalog][soil]") {
+  Soil soil = load_soil(data_dir + "/soils/fertile-loam.json");
+  CHECK_NOTHROW(check_soil(soil, "loam"));
+  // The range's ends are accepted, just beyond them and non-finite values are not.
+  for (const double K : {min_elastic_unloading_modulus_Pa_per_m, max_elastic_unloading_modulus_Pa_per_m}) {
+    soil.elastic_unloading_modulus_Pa_per_m = K;
+    CHECK_NOTHROW(check_soil(soil, "loam"));
+  }
+  for (const double K : {-2e8, 0.0, 0.99e5, 1.01e15, std::numeric_limits<double>::infinity(),
+                         std::numeric_limits<double>::quiet_NaN()}) {
+    soil.elastic_unloading_modulus_Pa_per_m = K;
+    CHECK_THAT(error_of([&] { check_soil(soil, "loam"); }, ExitCode::data),
+               Catch::Contains("loam: elastic_unloading_modulus_Pa_per_m = ") &&
+                   Catch::Contains("expected an elastic unloading modulus K_e in [1e5, 1e15] Pa/m"));
+  }
+  Soil asphalt = load_soil(data_dir + "/soils/asphalt.json");
+  asphalt.elastic_unloading_modulus_Pa_per_m = 2e8;
+  CHECK_THAT(error_of([&] { check_soil(asphalt, "asphalt"); }, ExitCode::data),
+             Catch::Contains("a rigid surface does not sink"));
 }
 
 TEST_CASE("filter-mode soil parameters are range-checked like catalog values", "[catalog][soil]") {

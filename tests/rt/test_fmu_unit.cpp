@@ -174,6 +174,28 @@ TEST_CASE("fmu: transient_grid reaches the library's option of that name", "[fmu
   CHECK(log.last.find("transient_grid") != std::string::npos);
 }
 
+TEST_CASE("fmu: conventions reaches the library's option of that name, a bad value fails initialisation",
+          "[fmu]") {
+  Recorder log;
+  for (const char* conventions : {"", "paper", "scm"}) {
+    INFO(conventions);
+    fmu::Unit unit(data_dir, log);
+    unit.set_string(vr_of("model"), "transient");
+    unit.set_string(vr_of("conventions"), conventions);
+    unit.enter_initialization(0.0);
+    CHECK(unit.exit_initialization() == fmu::Status::ok);
+  }
+  for (const char* model : {"transient", "extended"}) {
+    INFO(model);
+    fmu::Unit bad(data_dir, log);
+    bad.set_string(vr_of("model"), model);
+    bad.set_string(vr_of("conventions"), std::string(model) == "transient" ? "chrono" : "scm");
+    bad.enter_initialization(0.0);
+    CHECK(bad.exit_initialization() == fmu::Status::error);
+    CHECK(log.last.find("conventions") != std::string::npos);
+  }
+}
+
 TEST_CASE(
     "fmu: input_kind 1 takes the rod position, and the wheel angle's rod positions give its forces again",
     "[fmu]") {

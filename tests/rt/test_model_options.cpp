@@ -74,6 +74,7 @@ std::pair<std::string, std::string> in_and_out(const ModelOption& o) {
   if (k == "wheel") return {"\"rolling\"", "\"skidding\""};
   if (k == "tyre") return {"\"flexible\"", "\"pneumatic\""};
   if (k == "transient_grid") return {"\"32x16\"", "\"31x16\""};
+  if (k == "conventions") return {"\"scm\"", "\"chrono\""};
   if (k == "contact") return {"", ""};  // a file: read, see the contact test
   if (k == "wheel_load_fraction") return {"0.5", "1.5"};
   if (k == "inflation_bar") return {"1.6", "10.5"};
@@ -96,10 +97,12 @@ TEST_CASE("model options: every option by its name at both doors, the same value
     const auto [good, bad] = in_and_out(o);
     if (good.empty()) continue;
     const std::string key(o.key);
-    // transient_grid applies to the transient preset only; wheel needs a preset that has it.
-    const std::string with = key == "transient_grid" ? ",\"model\":\"transient\""
-                             : key == "wheel"        ? ",\"model\":\"extended\""
-                                                     : "";
+    // transient_grid and conventions apply to the transient preset only; wheel needs a preset
+    // that has it.
+    const bool transient = key == "transient_grid" || key == "conventions";
+    const std::string with = transient        ? ",\"model\":\"transient\""
+                             : key == "wheel" ? ",\"model\":\"extended\""
+                                              : "";
     INFO(key);
     CHECK_NOTHROW(
         rt_request(soil.c_str(), nullptr, nullptr, ("{\"" + key + "\":" + good + with + "}").c_str()));
@@ -113,7 +116,7 @@ TEST_CASE("model options: every option by its name at both doors, the same value
     // The command line: the same value refused, named by the option, with the same range.
     std::vector<std::string> args = {"--soil", soil, std::string(o.flag),
                                      bad.front() == '"' ? bad.substr(1, bad.size() - 2) : bad};
-    if (key == "transient_grid") args.insert(args.end(), {"--model", "transient"});
+    if (transient) args.insert(args.end(), {"--model", "transient"});
     if (key == "wheel") args.insert(args.end(), {"--model", "extended"});
     std::istringstream in;
     std::ostringstream out, err;
@@ -129,4 +132,29 @@ TEST_CASE("model options: dutycycle-rt's --help lists every option of the table"
   REQUIRE(run_tool("dutycycle-rt", apps::dutycycle_rt, {"--help"}, in, out, err) == 0);
   for (const ModelOption& o : model_options())
     CHECK(out.str().find(std::string(o.flag)) != std::string::npos);
+}
+
+TEST_CASE("model options: conventions reaches the transient request, and only the transient preset takes it",
+          "[rt][options]") {
+  const std::string soil = data_dir + "/soils/fertile-loam.json";
+  const auto request = [&](const char* options) {
+    return rt_request(soil.c_str(), nullptr, nullptr, options);
+  };
+  const DutyCycleRequest by_default = request(R"({"model":"transient"})");
+  REQUIRE(by_default.transient);
+  CHECK(by_default.transient->conventions == ContactConventions::paper);
+  CHECK(request(R"({"model":"transient","conventions":"paper"})").transient->conventions ==
+        ContactConventions::paper);
+  CHECK(request(R"({"model":"transient","conventions":"scm"})").transient->conventions ==
+        ContactConventions::scm);
+  for (const char* model : {"paper", "extended"}) {
+    INFO(model);
+    try {
+      request(("{\"model\":\"" + std::string(model) + "\",\"conventions\":\"scm\"}").c_str());
+      FAIL("accepted conventions with model " << model);
+    } catch (const ParameterError& e) {
+      CHECK(e.parameter() == "conventions");
+      CHECK(std::string(e.what()).find("conventions applies to model transient only") != std::string::npos);
+    }
+  }
 }

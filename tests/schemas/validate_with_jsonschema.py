@@ -351,6 +351,26 @@ def check_broken_documents(results, schemas, source_dir):
     must_reject(results, schemas, "a soil whose $schema names the tractor schema", soil,
                 edit(loam, **{"$schema": "tractor.schema.json"}), "/$schema")
     must_reject(results, schemas, "a soil id with capitals", soil, edit(loam, id="Fertile-Loam"), "/id")
+    # K_e (share/doc/model.md section 14): a deformable soil's, with its flag and source; never a rigid surface's.
+    must_reject(results, schemas, "a soil with a negative K_e", soil,
+                edit(loam, elastic_unloading_modulus_Pa_per_m=-2e8), "/elastic_unloading_modulus_Pa_per_m")
+    must_reject(results, schemas, "a soil with K_e = 0", soil,
+                edit(loam, elastic_unloading_modulus_Pa_per_m=0), "/elastic_unloading_modulus_Pa_per_m")
+    must_reject(results, schemas, "a soil with K_e above 1e15 Pa/m", soil,
+                edit(loam, elastic_unloading_modulus_Pa_per_m=2e15), "/elastic_unloading_modulus_Pa_per_m")
+    must_reject(results, schemas, "a soil with K_e as a string", soil,
+                edit(loam, elastic_unloading_modulus_Pa_per_m="2e8"), "/elastic_unloading_modulus_Pa_per_m")
+    must_reject(results, schemas, "a soil's K_e without its source", soil, edit(loam, elastic_unloading_source=None))
+    must_reject(results, schemas, "a soil's K_e without its representative flag", soil,
+                edit(loam, elastic_unloading_representative=None))
+    must_reject(results, schemas, "asphalt with a K_e", soil,
+                edit(asphalt, elastic_unloading_modulus_Pa_per_m=2e8, elastic_unloading_representative=True,
+                     elastic_unloading_source="x"), "/elastic_unloading_modulus_Pa_per_m")
+    must_accept(results, schemas, "a soil without K_e (the static presets do not need it)", soil,
+                edit(loam, elastic_unloading_modulus_Pa_per_m=None, elastic_unloading_representative=None,
+                     elastic_unloading_source=None))
+    must_accept(results, schemas, "a soil with K_e at 1e15 Pa/m (the K_e -> infinity limit)", soil,
+                edit(loam, elastic_unloading_modulus_Pa_per_m=1e15))
     must_accept(results, schemas, "asphalt without the optional moisture_percent", soil,
                 edit(asphalt, moisture_percent=None))
     must_accept(results, schemas, "a soil with notes", soil, edit(loam, notes="a note"))

@@ -104,17 +104,23 @@ TransientDutyCycleSample TransientDutyCycle::at_rod(double t, double wheel_angle
 std::string transient_duty_cycle_csv_header() {
   std::string header = duty_cycle_csv_header();
   header.pop_back();  // the newline
-  return header + ",v_m_per_s,M_sh_R_Nm,M_sh_L_Nm,mobilised_R,mobilised_L\n";
+  return header +
+         ",v_m_per_s,M_sh_R_Nm,M_sh_L_Nm,mobilised_R,mobilised_L,sinkage_R_m,sinkage_L_m,M_roll_R_Nm,M_roll_"
+         "L_Nm,"
+         "M_bu_R_Nm,M_bu_L_Nm\n";
 }
 
 std::string transient_duty_cycle_csv_row(const TransientDutyCycleSample& s) {
   std::string row = duty_cycle_csv_row(s.sample);
   row.pop_back();  // the newline
-  // 1 µm/s, 1e-6 N·m as the other torques, 1e-9 of the available shear.
-  return row + fmt::format(",{},{},{},{},{}\n", format_fixed(s.v_m_per_s, 6),
+  // 1 µm/s, 1e-6 N·m as the other torques, 1e-9 of the available shear, 1 nm of sinkage (as u_m).
+  return row + fmt::format(",{},{},{},{},{},{},{},{},{},{},{}\n", format_fixed(s.v_m_per_s, 6),
                            format_fixed(s.right.shear_Nm, 6), format_fixed(s.left.shear_Nm, 6),
                            format_fixed(s.right.mobilised_fraction, 9),
-                           format_fixed(s.left.mobilised_fraction, 9));
+                           format_fixed(s.left.mobilised_fraction, 9), format_fixed(s.right.sinkage_m, 9),
+                           format_fixed(s.left.sinkage_m, 9), format_fixed(s.right.rolling_Nm, 6),
+                           format_fixed(s.left.rolling_Nm, 6), format_fixed(s.right.bulldozing_Nm, 6),
+                           format_fixed(s.left.bulldozing_Nm, 6));
 }
 
 }  // namespace dutycycle

@@ -28,6 +28,14 @@ void check_surface_keys(const nlohmann::json& value, const std::string& source) 
                       "cohesion_Pa, friction_angle_deg and unit_weight_N_per_m3",
                       source, key));
   }
+  // K_e is a soil's: a surface that does not sink has nothing to unload (model.md §14).
+  for (const char* key :
+       {"elastic_unloading_modulus_Pa_per_m", "elastic_unloading_representative", "elastic_unloading_source"})
+    if (rigid && value.contains(key))
+      throw_data(
+          fmt::format("{}: /{}: a rigid surface does not sink, so it has no elastic unloading modulus K_e "
+                      "(remove \"{}\"; share/doc/model.md section 14)",
+                      source, key, key));
   if (!rigid && value.contains("rolling_resistance_coefficient"))
     throw_data(
         fmt::format("{}: /rolling_resistance_coefficient: only a rigid surface has one "
@@ -150,6 +158,8 @@ Soil soil_from_catalog(const JsonDocument& document) {
   }
   if (v.contains("shear_deformation_modulus_m"))
     soil.shear_deformation_modulus_m = v.at("shear_deformation_modulus_m").get<double>();
+  if (v.contains("elastic_unloading_modulus_Pa_per_m"))
+    soil.elastic_unloading_modulus_Pa_per_m = v.at("elastic_unloading_modulus_Pa_per_m").get<double>();
   check_soil(soil, document.source);
   return soil;
 }

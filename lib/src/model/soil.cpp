@@ -53,6 +53,20 @@ void check_soil(const Soil& soil, const std::string& where) {
     require(finite(K) && K > 0 && K <= max_shear_deformation_modulus_m, where, "shear_deformation_modulus_m",
             K, "a shear-deformation modulus K_s in (0, 1] m (millimetres to centimetres for real soils)");
   }
+  if (soil.elastic_unloading_modulus_Pa_per_m) {
+    const double K = *soil.elastic_unloading_modulus_Pa_per_m;
+    // A rigid surface does not sink: there is nothing to unload (the reader names the key first).
+    if (soil.rigid)
+      throw_data(
+          fmt::format("{}: elastic_unloading_modulus_Pa_per_m = {}: a rigid surface does not sink, so it "
+                      "has no elastic unloading modulus (remove the key)",
+                      where, K));
+    require(finite(K) && K >= min_elastic_unloading_modulus_Pa_per_m &&
+                K <= max_elastic_unloading_modulus_Pa_per_m,
+            where, "elastic_unloading_modulus_Pa_per_m", K,
+            "an elastic unloading modulus K_e in [1e5, 1e15] Pa/m (below, 100 kPa would rebound a metre; "
+            "Chrono SCM's examples use 4e7 to 4e8)");
+  }
   require(
       finite(soil.friction_coefficient) && soil.friction_coefficient >= 0 && soil.friction_coefficient <= 2,
       where, "friction_coefficient", soil.friction_coefficient, "a number in [0, 2]");

@@ -68,6 +68,9 @@ constexpr std::array<Variable, variable_count> table{{
     // Added after the outputs, so that the value references above stay what they were.
     {"transient_grid", Type::string, P, "transient_grid", "", "",
      "transient: the shear field's cells, NXxNY; empty: the library's"},
+    {"conventions", Type::string, P, "conventions", "", "",
+     "transient: paper or scm (Chrono SCM's contact conventions, for validation against Chrono SCM only, "
+     "model.md section 14); empty: the library's paper"},
 }};
 
 /// The value references the unit's code reads (positions in the table above).

@@ -18,14 +18,21 @@ namespace {
 
 using oj = nlohmann::ordered_json;
 
-/// The transient preset's wheels (model.md §10) on the contact of `c`: K_s from the soil's catalog,
-/// wheelbase and track from the tractor's, which are optional there and needed here.
+/// The transient preset's wheels (model.md §10, §14) on the contact of `c`: K_s (and on a
+/// deformable soil K_e) from the soil's catalog, wheelbase and track from the tractor's, which are
+/// optional there and needed here.
 TransientWheels transient_wheels(const ContactCase& c, const TransientRequest& t, double omega_eps,
                                  const std::string& soil_source) {
   if (!c.soil.shear_deformation_modulus_m)
     throw_data(
         fmt::format("{}: /shear_deformation_modulus_m: missing; the transient preset needs the soil's "
                     "shear-deformation modulus K_s (share/doc/model.md section 10)",
+                    soil_source));
+  // The sinkage field's loading/unloading law needs K_e; a rigid surface keeps its static patch.
+  if (!c.soil.rigid && !c.soil.elastic_unloading_modulus_Pa_per_m)
+    throw_data(
+        fmt::format("{}: /elastic_unloading_modulus_Pa_per_m: missing; the transient preset needs a "
+                    "deformable soil's elastic unloading modulus K_e (share/doc/model.md section 14)",
                     soil_source));
   for (const auto& [key, value] :
        {std::pair{"wheelbase_m", c.tractor.wheelbase_m}, std::pair{"front_track_m", c.tractor.front_track_m}})
@@ -43,9 +50,12 @@ TransientWheels transient_wheels(const ContactCase& c, const TransientRequest& t
   o.shear_deformation_modulus_m = *c.soil.shear_deformation_modulus_m;
   o.grid = t.grid;
   o.omega_eps_rad_per_s = omega_eps;
+  o.conventions = t.conventions;
   return {make_transient_model(c.soil, c.tractor, c.contact, WheelSide::right, o, c.tractor_source),
           make_transient_model(c.soil, c.tractor, c.contact, WheelSide::left, o, c.tractor_source),
-          {*c.tractor.wheelbase_m, *c.tractor.front_track_m}};
+          {*c.tractor.wheelbase_m, *c.tractor.front_track_m},
+          t.conventions,
+          c.soil.elastic_unloading_modulus_Pa_per_m};
 }
 
 /// The contact from soil-sinkage's document, or solved here by the same code soil-sinkage runs;
@@ -118,6 +128,10 @@ DutyCycleRun::DutyCycleRun(const DutyCycleRequest& r)
         {"model", "transient"},
         {"wheel", to_string(m.wheel)},
         {"shear_deformation_modulus_m", m.shear_modulus_m},
+        {"elastic_unloading_modulus_Pa_per_m", transient_->elastic_unloading_modulus_Pa_per_m
+                                                   ? oj(*transient_->elastic_unloading_modulus_Pa_per_m)
+                                                   : oj(nullptr)},
+        {"conventions", conventions_name(transient_->conventions)},
         {"grid", fmt::format("{}x{}", m.nx, m.ny)},
         {"wheelbase_m", transient_->vehicle.wheelbase_m},
         {"front_track_m", transient_->vehicle.front_track_m},

@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -10,6 +11,7 @@
 #include "dutycycle/core/units.hpp"
 #include "dutycycle/io/text_input.hpp"
 #include "dutycycle/model/tractor.hpp"
+#include "dutycycle/terramechanics/transient/contact_conventions.hpp"
 
 namespace dutycycle {
 namespace {
@@ -19,7 +21,7 @@ static_assert(max_inflation_pressure_Pa == 10e5, "the table's inflation_bar rang
 
 bool positive(double v) { return v > 0; }
 
-const std::array<ModelOption, 11> table{{
+const std::array<ModelOption, 12> table{{
     {"model", "--model", OptionType::text, "`paper`, `extended`, `transient`", "paper",
      "the preset: the equations as printed, physically corrected (model.md section 6), or steering while "
      "driving (section 10: the step drives at its speed; needs the soil)",
@@ -42,6 +44,11 @@ const std::array<ModelOption, 11> table{{
      "32x16",
      "transient: the shear field's cells along the heading and across the tyre (model.md section 10)",
      "NXxNY with NX even in [2, 4096] and NY in [1, 4096] (e.g. 32x16)"},
+    {"conventions", "--conventions", OptionType::text, "`paper`, `scm`", "paper",
+     "transient: the contact's conventions, the paper's and model.md section 6's, or Chrono SCM's (its shear "
+     "limit, vertical normal stress, k_c/b_eff; no minimal imprint, no bulldozing; section 14), for "
+     "validation against Chrono SCM only",
+     "\"paper\" or \"scm\""},
     {"omega_eps_deg_per_s", "--omega-eps-deg-per-s", OptionType::number, "> 0 deg/s", "0.5",
      "the hub rate that regularises the direction sign tanh(gamma_dot/omega_eps)",
      "a positive rate in deg/s"},
@@ -64,6 +71,7 @@ bool text_ok(std::string_view key, std::string_view v) {
   if (key == "model") return v == "paper" || v == "extended" || v == "transient";
   if (key == "wheel") return v == "rolling" || v == "locked";
   if (key == "tyre") return v == "rigid" || v == "flexible";
+  if (key == "conventions") return parse_conventions(v).has_value();
   if (key == "transient_grid") {
     TransientGrid grid;
     return parse_transient_grid(v, grid);
@@ -116,6 +124,7 @@ std::optional<std::string>* ModelOptionValues::text(std::string_view key) {
   if (key == "wheel") return &wheel;
   if (key == "tyre") return &tyre;
   if (key == "transient_grid") return &transient_grid;
+  if (key == "conventions") return &conventions;
   if (key == "contact") return &contact;
   return nullptr;
 }
@@ -191,14 +200,18 @@ DutyCycleRequest stream_request(const ModelOptionValues& v, const std::string& s
                        fmt::format("{} implies {} flexible; it cannot be combined with {} rigid",
                                    name("inflation_bar", door), name("tyre", door), name("tyre", door)),
                        door);
-  if (model == "transient")
-    r.transient =
-        TransientRequest{v.transient_grid ? transient_grid_of(*v.transient_grid, door) : TransientGrid{}};
-  else if (v.transient_grid)
-    refuse_combination(
-        "transient_grid",
-        fmt::format("{} applies to {} transient only", name("transient_grid", door), name("model", door)),
-        door);
+  if (model == "transient") {
+    r.transient = TransientRequest{};
+    if (v.transient_grid) r.transient->grid = transient_grid_of(*v.transient_grid, door);
+    if (v.conventions)
+      r.transient->conventions = *parse_conventions(checked_text("conventions", v.conventions, door));
+  } else {
+    for (const auto& [key, given] : {std::pair{"transient_grid", v.transient_grid.has_value()},
+                                     std::pair{"conventions", v.conventions.has_value()}})
+      if (given)
+        refuse_combination(
+            key, fmt::format("{} applies to {} transient only", name(key, door), name("model", door)), door);
+  }
   if (v.contact) {
     const std::string& path = checked_text("contact", v.contact, door);
     if (!soil.empty())

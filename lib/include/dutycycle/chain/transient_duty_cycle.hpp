@@ -2,17 +2,22 @@
 // The duty-cycle chain with the transient contact (model.md §0, §10): the rod, hubs, actuator
 // force and load generator of DutyCycleChain, each hub torque from its wheel's shear-displacement
 // field, advanced sample by sample while the tractor drives at V.
+#include <optional>
 #include <string>
 
 #include "dutycycle/chain/duty_cycle.hpp"
+#include "dutycycle/terramechanics/transient/contact_conventions.hpp"
 #include "dutycycle/terramechanics/transient_shear.hpp"
 
 namespace dutycycle {
 
-/// Both front wheels' models and the vehicle that carries them.
+/// Both front wheels' models and the vehicle that carries them; the conventions and the soil's K_e
+/// they were built with (model.md §14; no K_e on a rigid surface), for the provenance.
 struct TransientWheels {
   TransientModel right, left;
   VehicleGeometry vehicle;
+  ContactConventions conventions = ContactConventions::paper;
+  std::optional<double> elastic_unloading_modulus_Pa_per_m;
 };
 
 struct TransientDutyCycleSample {
@@ -67,7 +72,8 @@ class TransientDutyCycle {
 };
 
 /// duty_cycle_csv_header()'s columns followed by the transient preset's: the speed, each wheel's
-/// shear moment and mobilised fraction; and a row of them.
+/// shear moment and mobilised fraction, sinkage s, rolling-resistance moment and bulldozing moment
+/// (model.md §10, §14: M = cos δ·(M_sh + M_roll + M_bu) + M_lift); and a row of them.
 std::string transient_duty_cycle_csv_header();
 std::string transient_duty_cycle_csv_row(const TransientDutyCycleSample& sample);
 

@@ -35,6 +35,12 @@ struct Soil {
 /// centimetres (loose sand); a metre is a unit slip (mm for m), not a soil.
 inline constexpr double max_shear_deformation_modulus_m = 1.0;
 
+/// Sane range of K_e (model.md §14): below 1e5 Pa/m a tyre's 100 kPa would rebound a metre, no
+/// soil; above 1e15 Pa/m the rebound is below 1e-10 m, rigid in every respect (the K_e → ∞ limit
+/// is tested at 1e14). Chrono SCM's examples use 4e7 to 4e8 Pa/m.
+inline constexpr double min_elastic_unloading_modulus_Pa_per_m = 1e5;
+inline constexpr double max_elastic_unloading_modulus_Pa_per_m = 1e15;
+
 /// The catalog keys of the deformable-soil parameters, in catalog order. Filter mode accepts
 /// exactly these as column names.
 inline constexpr const char* soil_parameter_keys[] = {

@@ -31,7 +31,7 @@ struct Variable {
 };
 
 /// The variables in value-reference order: the value reference of variables()[i] is i.
-inline constexpr std::size_t variable_count = 25;
+inline constexpr std::size_t variable_count = 26;
 std::span<const Variable> variables();
 
 /// The units the variables use (name, and the SI base-unit exponents as FMI writes them).

@@ -14,6 +14,7 @@
 #include "dutycycle/chain/transient_duty_cycle.hpp"
 #include "dutycycle/io/json_document.hpp"
 #include "dutycycle/io/text_sink.hpp"
+#include "dutycycle/terramechanics/transient/contact_conventions.hpp"
 #include "dutycycle/usecases/contact_case.hpp"
 #include "dutycycle/usecases/contact_report.hpp"
 
@@ -25,9 +26,11 @@ struct ContactDocumentText {
   std::string source;
 };
 
-/// The transient preset's own parameters (model.md §10); its contact is the extended preset's.
+/// The transient preset's own parameters (model.md §10, §14); its contact is the extended preset's.
 struct TransientRequest {
   TransientGrid grid;
+  /// `scm` for a like-for-like comparison with Chrono SCM only (model.md §14).
+  ContactConventions conventions = ContactConventions::paper;
 };
 
 struct DutyCycleRequest {

@@ -39,7 +39,7 @@ const ModelOption* find_model_option(std::string_view key);
 
 /// The options as given at either door (absent: the default).
 struct ModelOptionValues {
-  std::optional<std::string> model, wheel, tyre, transient_grid, contact;
+  std::optional<std::string> model, wheel, tyre, transient_grid, conventions, contact;
   std::optional<double> wheel_load_N, wheel_load_fraction, sinkage_m, inflation_bar, omega_eps_deg_per_s,
       sample_rate_hz;
   /// The value of `key`'s slot (`key` from the table; null for none).
