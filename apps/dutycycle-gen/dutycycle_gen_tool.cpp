@@ -56,7 +56,7 @@ struct Options {
   DutyCycleRequest request;
   std::optional<double> speed_m_per_s;
   std::string transient_grid;
-  std::string conventions;
+  std::optional<std::string> conventions;  ///< checked by the options table (model_options.hpp)
   std::string contact;
   ContactCliOptions contact_options;
   std::string from_lock = "left";
@@ -123,11 +123,11 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--transient-grid", o.transient_grid,
                  "transient: the shear field's cells NXxNY along the heading (even) and across the tyre "
                  "(default 32x16, share/doc/model.md section 10)");
-  app.add_option("--conventions", o.conventions,
-                 "transient: 'paper' (default: the paper's and section 6's contact) or 'scm' (Chrono SCM's "
-                 "shear limit c + sigma tan(phi), vertical normal stress, k_c/b_eff, no minimal imprint, no "
-                 "bulldozing; share/doc/model.md section 14): for validation against Chrono SCM only")
-      ->check(CLI::IsMember({"paper", "scm"}));
+  app.add_option_function<std::string>(
+      "--conventions", [&o](const std::string& text) { o.conventions = text; },
+      "transient: 'paper' (default: the paper's and section 6's contact) or 'scm' (Chrono SCM's "
+      "shear limit c + sigma tan(phi), vertical normal stress, k_c/b_eff, no minimal imprint, no "
+      "bulldozing; share/doc/model.md section 14): for validation against Chrono SCM only");
   app.add_option("--input", o.input, "file: the log to read (default stdin)")->capture_default_str();
   app.add_option("--time-unit", o.time_unit,
                  "file: the unit of the log's t_s column, s (confirms seconds where t_s looks like "
@@ -214,7 +214,7 @@ DutyCycleRequest request_of(Options& o, std::istream& in) {
     r.transient = TransientRequest{};
     if (!o.transient_grid.empty())
       r.transient->grid = transient_grid_of(o.transient_grid, OptionDoor::command_line);
-    if (!o.conventions.empty()) r.transient->conventions = *parse_conventions(o.conventions);
+    if (o.conventions) r.transient->conventions = conventions_of(*o.conventions, OptionDoor::command_line);
   }
   r.maneuver.from_right = o.from_lock == "right";
   r.maneuver.to_left = o.to_lock == "left";

@@ -238,8 +238,8 @@ def bench_misuse(run, check, one_error, tool, tmp, src):
               and r.stdout == b"", detail)
     r = run([gen, "--soil", "fertile-loam", "--model", "transient", "--conventions", "chrono"])
     ok, detail = one_error(r, 64, "dutycycle-gen")
-    check("dutycycle-gen --conventions chrono is refused (64), naming the values", ok and b"--conventions" in r.stderr
-          and b"paper" in r.stderr and b"scm" in r.stderr and r.stdout == b"", detail)
+    check("dutycycle-gen --conventions chrono is refused (64), naming the values (the options table's message)",
+          ok and b'--conventions chrono: expected "paper" or "scm"' in r.stderr and r.stdout == b"", detail)
     r = run([tool("dutycycle-rt"), "--model", "transient", "--conventions", "chrono", "--duration-s", "0.01"])
     ok, detail = one_error(r, 64, "dutycycle-rt")
     check("dutycycle-rt --conventions chrono is refused (64), naming the values",

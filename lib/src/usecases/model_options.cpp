@@ -169,6 +169,15 @@ TransientGrid transient_grid_of(std::string_view text, OptionDoor door) {
   return g;
 }
 
+ContactConventions conventions_of(std::string_view text, OptionDoor door) {
+  const std::optional<ContactConventions> c = parse_conventions(text);
+  if (!c)
+    refuse_option(
+        option("conventions"),
+        door == OptionDoor::options_json ? "\"" + bounded_excerpt(text) + "\"" : bounded_excerpt(text), door);
+  return *c;
+}
+
 DutyCycleRequest stream_request(const ModelOptionValues& v, const std::string& soil,
                                 const std::string& tractor, const std::string& bench, OptionDoor door) {
   DutyCycleRequest r;
@@ -203,8 +212,7 @@ DutyCycleRequest stream_request(const ModelOptionValues& v, const std::string& s
   if (model == "transient") {
     r.transient = TransientRequest{};
     if (v.transient_grid) r.transient->grid = transient_grid_of(*v.transient_grid, door);
-    if (v.conventions)
-      r.transient->conventions = *parse_conventions(checked_text("conventions", v.conventions, door));
+    if (v.conventions) r.transient->conventions = conventions_of(*v.conventions, door);
   } else {
     for (const auto& [key, given] : {std::pair{"transient_grid", v.transient_grid.has_value()},
                                      std::pair{"conventions", v.conventions.has_value()}})

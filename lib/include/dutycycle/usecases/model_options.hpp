@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "dutycycle/terramechanics/transient/contact_conventions.hpp"
 #include "dutycycle/terramechanics/transient_shear.hpp"
 #include "dutycycle/usecases/duty_cycle_run.hpp"
 
@@ -56,6 +57,10 @@ void check_option_number(std::string_view key, double value, OptionDoor door);
 bool parse_transient_grid(std::string_view text, TransientGrid& grid);
 /// The grid of `text`, or refuse_option naming transient_grid.
 TransientGrid transient_grid_of(std::string_view text, OptionDoor door);
+
+/// The conventions `text` names ("paper" or "scm", model.md §14), or refuse_option naming
+/// conventions.
+ContactConventions conventions_of(std::string_view text, OptionDoor door);
 
 /// The co-simulation's request (the stream: rates by backward difference) from the options and
 /// the catalogs (file or id; empty: the defaults fertile-loam, t4-75-4rm, paper-platform).
