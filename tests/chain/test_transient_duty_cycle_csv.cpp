@@ -44,7 +44,6 @@ TEST_CASE("transient CSV: each named column is its wheel's output, at its printe
     o.sinkage_m = base * 1e-3 + 0.012345678;
     o.mobilised_fraction = base * 1e-3 + 0.123456789;
     o.wheel_speed_rad_per_s = base + 0.7;
-    o.patch_blend = base * 1e-3 + 0.5;
   };
   fill(s.right, 100.0);
   fill(s.left, 200.0);

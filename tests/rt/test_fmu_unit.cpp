@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "dutycycle/rt/rt_options.hpp"
 #include "dutycycle/rt/rt_state_bytes.hpp"
 #include "dutycycle/rt/rt_step.hpp"
+#include "support/scratch_dir.hpp"
 #include "support/test_support.hpp"
 
 using namespace dutycycle;
@@ -193,6 +196,30 @@ TEST_CASE("fmu: conventions reaches the library's option of that name, a bad val
     bad.enter_initialization(0.0);
     CHECK(bad.exit_initialization() == fmu::Status::error);
     CHECK(log.last.find("conventions") != std::string::npos);
+  }
+}
+
+TEST_CASE("fmu: the transient preset on a soil without K_e fails initialisation naming the key", "[fmu]") {
+  // The loam's catalog without its K_e block (model.md §14): the static presets take it, the
+  // transient preset refuses it with the file and the JSON pointer, as dutycycle-gen does.
+  std::ifstream in(data_dir + "/soils/fertile-loam.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t from = text.find(",\n  \"elastic_unloading_modulus_Pa_per_m\"");
+  REQUIRE(from != std::string::npos);
+  text = text.substr(0, from) + "\n}\n";
+  const std::string path = (test::scratch_dir("dutycycle-test-fmu-no-ke") / "no-ke.json").string();
+  std::ofstream(path) << text;
+  Recorder log;
+  for (const char* model : {"extended", "transient"}) {
+    INFO(model);
+    fmu::Unit unit(data_dir, log);
+    unit.set_string(vr_of("soil"), path.c_str());
+    unit.set_string(vr_of("model"), model);
+    unit.enter_initialization(0.0);
+    const bool transient = std::string(model) == "transient";
+    CHECK(unit.exit_initialization() == (transient ? fmu::Status::error : fmu::Status::ok));
+    if (transient)
+      CHECK(log.last.find("no-ke.json: /elastic_unloading_modulus_Pa_per_m: missing") != std::string::npos);
   }
 }
 
