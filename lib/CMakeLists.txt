@@ -47,6 +47,8 @@ add_library(dutycycle STATIC
   src/terramechanics/transient_shear.cpp
   src/terramechanics/vehicle_motion.cpp
   src/terramechanics/transient/normal_stress_resistance.cpp
+  src/terramechanics/transient/shear_capacity.cpp
+  src/terramechanics/transient/tread_bulldozing.cpp
   src/terramechanics/transient/sinkage_memory.cpp
   src/terramechanics/transient/soil_loading_law.cpp
   src/terramechanics/transient/soil_trace.cpp

@@ -1,8 +1,9 @@
-// The transient shear-displacement contact (model.md §10) against independent references: the
-// static presets' torque terms in their limits (themselves checked against the long-double
-// reference model), a closed form derived for a uniform square patch, long-double quadratures of
-// the leading arc, a finite-difference check of the vehicle kinematics, symmetry, energy and the
-// grid's own convergence.
+// The transient shear-displacement contact (model.md §10) on the plastic sinkage field (§14)
+// against independent references: the static presets' torque terms in their limits at the first
+// sample, where the wheel sits in §5's pit (themselves checked against the long-double reference
+// model), a closed form derived for a uniform square patch, a finite-difference check of the
+// vehicle kinematics, the sinkage field's own outputs reaching the torque, symmetry, energy and
+// the grid's own convergence.
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -34,6 +35,9 @@ using reference_adapters::tractor_named;
 using ld = long double;
 
 constexpr double omega_eps = 0.5 * deg;  // model.md §6's default
+/// K_e, SCM's default order (model.md §14), set on the soil here: the catalogs' key is read by
+/// the use case, not by these tests.
+constexpr double unloading_modulus = 2e8;
 
 /// model.md §10's representative shear-deformation moduli.
 double representative_Ks(const std::string& soil) {
@@ -57,6 +61,7 @@ Wheel make_wheel(const std::string& soil, const std::string& tractor, WheelFreed
                  std::optional<double> Ks = std::nullopt, TransientGrid grid = {},
                  std::optional<double> d = std::nullopt, WheelSide side = WheelSide::right) {
   Wheel w{soil_named(soil), tractor_named(tractor), {}, {}, {}};
+  if (!w.soil.rigid) w.soil.elastic_unloading_modulus_Pa_per_m = unloading_modulus;
   w.contact = solve_contact(w.soil, w.tractor.tyre, {0.5 * w.tractor.front_axle_load_N, std::nullopt});
   TransientOptions o;
   o.wheel = wheel;
@@ -196,96 +201,211 @@ TEST_CASE("transient: a wheel at rest carries no shear", "[transient][limits]") 
   const WheelFreedom wheel = GENERATE(WheelFreedom::rolling, WheelFreedom::locked);
   CAPTURE(soil_id, to_string(wheel));
   Wheel w = make_wheel(soil_id, "t6-180", wheel);
-  for (int s = 0; s < 50; ++s) {
+  const double W = w.contact.wheel_load_N, r = w.model.radius_m;
+  for (int s = 0; s < 20; ++s) {
     const TransientOutputs out = step(w.model, w.state, WheelMotion{}, 1e-3);
     // Exactly zero: no motion adds no slip, and a zero field has no stress.
     CHECK(out.shear_Nm == 0.0);
     CHECK(out.mobilised_fraction == 0.0);
     CHECK(out.wheel_speed_rad_per_s == 0.0);
-    CHECK(out.rolling_Nm == 0.0);
     CHECK(out.bulldozing_Nm == 0.0);  // tanh(0) of each face
-    CHECK(out.hub_torque_Nm == 0.0);  // and no lift at γ = 0
+    CHECK(out.lift_Nm == 0.0);        // no lift at γ = 0
+    // In §5's symmetric pit the normal stress pushes the tread back at the front as much as
+    // forward at the rear: R and its moment vanish but for the round-off of the two sums
+    // (1e-12 of W and of W·r). A rigid surface reports f_r·W, whose moment needs rolling.
+    CHECK_THAT(out.rolling_resistance_N,
+               WithinAbs(w.soil.rigid ? w.model.rolling_resistance_rigid_N : 0.0, 1e-12 * W));
+    CHECK_THAT(out.rolling_Nm, WithinAbs(0.0, 1e-12 * W * r));
+    CHECK_THAT(out.hub_torque_Nm, WithinAbs(0.0, 1e-12 * W * r));
   }
   for (const double j : w.state.jx) CHECK(j == 0.0);
   for (const double j : w.state.jy) CHECK(j == 0.0);
 }
 
-TEST_CASE("transient: K_s → 0, V = 0, locked reproduces extended locked's shear term",
+TEST_CASE("transient: the first sample sits in §5's pit, on soil with its stresses", "[transient][limits]") {
+  const char* soil_id = GENERATE("asphalt", "standard-sandy-loam", "fertile-loam", "moist-heavy-clay");
+  const char* tractor_id = GENERATE("t4-75-4rm", "t6-180");
+  CAPTURE(soil_id, tractor_id);
+  Wheel w = make_wheel(soil_id, tractor_id, WheelFreedom::rolling);
+  const TransientOutputs out = step(w.model, w.state, WheelMotion{}, 0.0);
+  // The sinkage field's first balance reproduces §5's sinkage to its lattice's 5e-5–7e-5
+  // (test_wheel_sinkage.cpp; here measured 6.2e-5–8.1e-5 at these loads): 2e-4. A rigid surface keeps §5's
+  // chord, exactly.
+  if (w.soil.rigid) {
+    CHECK(out.sinkage_m == w.contact.sinkage_m);
+    CHECK(w.state.sinkage.memory.depth_m.empty());  // no field
+  } else {
+    CHECK_REL(out.sinkage_m, w.contact.sinkage_m, 2e-4);
+  }
+  // The cells' capacity sums to §6's ∫τ(σ(θ)) dA over the tread area r dθ dy of §5's contact, the
+  // reference model's long-double Gauss–Kronrod on its own solution of the contact.
+  const auto s = to_ref(w.soil);
+  const auto wheel = to_ref(w.tractor);
+  const dutycycle_ref::Contact k = dutycycle_ref::solve_contact(s, wheel, w.contact.wheel_load_N);
+  const ld reference =
+      2 * wheel.b * wheel.r * dutycycle_ref::theta_integral_with_tau(s, k, [](ld, ld tau) { return tau; });
+  double capacity = 0.0;
+  for (const double T : w.state.cell_capacity) capacity += T;
+  // Rigid: the static tables' tanh-sinh, 1e-9 (measured 6e-15). Soil: τ of each 5 mm lattice
+  // interval's mean stress (exact where τ is linear in σ, the interval's mean being the balance's
+  // own) and the first sample's settling of s: measured 3.0e-6–5.3e-6, 2e-5.
+  CHECK_REL(capacity, reference, w.soil.rigid ? 1e-9 : 2e-5);
+}
+
+TEST_CASE("transient: K_s → 0, V = 0, locked reproduces extended locked's shear term at the first sample",
           "[transient][limits][reference]") {
   const char* soil_id = GENERATE("asphalt", "standard-sandy-loam", "fertile-loam", "moist-heavy-clay");
   const char* tractor_id = GENERATE("t4-75-4rm", "t6-180");
   CAPTURE(soil_id, tractor_id);
+  // One sample of 0.01° from rest: with K_s = 1 nm every cell in contact is fully mobilised along
+  // the slip ψ ẑ × (p − K), while the wheel is still in §5's pit (it digs in as it pivots on, so
+  // the limit holds at the first sample only, model.md §14: K_e's stiff unloading moves the
+  // stress toward the moving faces at once, by 4.5e-3 of the torque after a first sample of 0.1°
+  // on loam, 7e-4 after 0.01°).
   const auto run = [&](TransientGrid grid) {
     Wheel w = make_wheel(soil_id, tractor_id, WheelFreedom::locked, 1e-9, grid);
-    return pivot(w, 0.0, 2.5 * deg, 5 * deg, 0.01).shear_Nm;
+    step(w.model, w.state, WheelMotion{}, 0.0);
+    return pivot(w, 0.0, 0.01 * deg, 5 * deg, 0.002).shear_Nm;
   };
   Wheel ref = make_wheel(soil_id, tractor_id, WheelFreedom::locked, 1e-9);
   const double extended =
       compute_torque_terms(ref.soil, ref.tractor, ref.contact, {ModelPreset::extended, WheelFreedom::locked})
           .shear_Nm;
-  // With K_s = 1 nm every sheared cell is fully mobilised after the first step, along the slip
-  // ψ ẑ × (p − K), which the scheme carries exactly (it is linear in p). What is left is the
-  // quadrature of the lever |p − K| with one stress direction per cell: second order.
-  const Richardson r = refine(run, extended);
-  CHECK(r.order > 1.8);  // the midpoint rule's 2 (the default grid's cells are far from K)
-  CHECK(r.order < 2.3);
-  // 1e-6: the extrapolate removes the h² term; what remains is h³ and the tables' 1e-10.
-  CHECK_THAT(r.limit, WithinRel(extended, 1e-6));
-  // The default grid on its own: within 0.2 % (measured 0.02–0.1 %).
-  CHECK_THAT(run(TransientGrid{}), WithinRel(extended, 2e-3));
+  const double coarse = run(TransientGrid{}), fine = run(TransientGrid{64, 32});
+  INFO("32x16 " << coarse << ", 64x32 " << fine << ", extended " << extended);
+  // Rigid: the static patch's tables and the midpoint lever, second order: the default grid
+  // within 0.2 % (measured 5e-5–1.7e-4; 64 × 32 1.3e-5–4.3e-5). Soil: the sample's own digging-in
+  // (linear in its angle, above) and the lever over cells the contact's edge crosses: measured
+  // 3.0e-4–7.2e-4 (32 × 16) and 1.7e-4–5.1e-4 (64 × 32), 1.5e-3 for both.
+  CHECK_REL(coarse, extended, ref.soil.rigid ? 2e-3 : 1.5e-3);
+  CHECK_REL(fine, extended, ref.soil.rigid ? 1e-4 : 1.5e-3);
 }
 
-TEST_CASE("transient: a pivot about the contact centre (K = C) gives the 2-D centre lever",
-          "[transient][limits][reference]") {
+TEST_CASE(
+    "transient: a pivot about the contact centre (K = C) gives the 2-D centre lever at the first sample",
+    "[transient][limits][reference]") {
   const char* soil_id = GENERATE("asphalt", "fertile-loam", "moist-heavy-clay");
   const WheelFreedom wheel = GENERATE(WheelFreedom::locked, WheelFreedom::rolling);
   CAPTURE(soil_id, to_string(wheel));
-  const auto run = [&](TransientGrid grid) {
-    Wheel w = make_wheel(soil_id, "t6-180", wheel, 1e-9, grid, 0.0);
-    const TransientOutputs out = pivot(w, 0.0, 2.5 * deg, 5 * deg, 0.01);
-    // A twist about C rolls nothing: the root finds ω = 0 by symmetry, the patch stays static.
-    CHECK_THAT(out.wheel_speed_rad_per_s, WithinAbs(0.0, 1e-12));
-    CHECK(out.patch_blend == 0.0);
-    return out.shear_Nm;
-  };
-  Wheel ref = make_wheel(soil_id, "t6-180", wheel, 1e-9);
-  // extended rolling: the twist about the contact centre, ∫∫ τ √(x² + y²) r dθ dy
-  const double extended =
-      compute_torque_terms(ref.soil, ref.tractor, ref.contact, {ModelPreset::extended, WheelFreedom::rolling})
-          .shear_Nm;
-  const Richardson r = refine(run, extended);
-  // The lever |p| has its cone at C, inside the patch: the central cells add h³ to the
-  // midpoint rule's h², so the order is observed near 2 and the extrapolate is good to 1e-5.
-  CHECK(r.order > 1.7);
-  CHECK(r.order < 2.5);
-  CHECK_THAT(r.limit, WithinRel(extended, 1e-5));
-  CHECK_THAT(run(TransientGrid{}), WithinRel(extended, 3e-3));  // the default grid: measured 1e-3
-}
-
-TEST_CASE("transient: a rolling wheel pivoting about an offset K rolls along its arc",
-          "[transient][limits]") {
-  // Not extended rolling: the patch rolls back along the arc of radius d (λ < 0), so the slip
-  // that the static preset takes as a twist about C turns. The difference is reported in
-  // model.md §10; here the kinematics: ω r = −ψ̇ d to within the tread's arc slip.
-  Wheel w = make_wheel("fertile-loam", "t6-180", WheelFreedom::rolling, 1e-9);
-  const double rate = 5 * deg;
-  const TransientOutputs out = pivot(w, 0.0, 10 * deg, rate, 1e-3);
-  const double d = w.model.kingpin_ground_offset_m;
-  // 5 %: the tread moves at ω r cos θ over the ground (θ up to 0.37 rad here), so the free wheel
-  // turns faster than its centre moves, by the mean 1/cos θ of the stress (measured 3.2 %).
-  CHECK_THAT(out.wheel_speed_rad_per_s * w.model.radius_m, WithinRel(-rate * d, 0.05));
-  CHECK(std::abs(out.wheel_speed_rad_per_s * w.model.radius_m) > rate * d);
-  CHECK(out.patch_blend < 0.0);  // rolled back
-  // λ = ∫ω r dt / L_s: 10° at ψ̇ = 5°/s is 2 s.
-  CHECK_THAT(out.patch_blend,
-             WithinRel(out.wheel_speed_rad_per_s * w.model.radius_m * 2.0 / w.model.static_length_m,
-                       0.02));  // ω drifts by 2 % over the sweep
+  Wheel w = make_wheel(soil_id, "t6-180", wheel, 1e-9, {}, 0.0);
+  step(w.model, w.state, WheelMotion{}, 0.0);
+  const TransientOutputs out = pivot(w, 0.0, 0.01 * deg, 5 * deg, 0.002);
+  // A twist about C rolls nothing: the root finds ω = 0 by symmetry.
+  CHECK_THAT(out.wheel_speed_rad_per_s, WithinAbs(0.0, 1e-12));
   const double extended =
       compute_torque_terms(w.soil, w.tractor, w.contact, {ModelPreset::extended, WheelFreedom::rolling})
           .shear_Nm;
-  INFO("transient rolling about K at 10 deg: " << out.shear_Nm << " N m, extended rolling " << extended);
-  CHECK(std::abs(out.shear_Nm / extended - 1) > 1e-3);  // it differs
-  CHECK(std::abs(out.shear_Nm / extended - 1) < 0.1);   // but stays close (reported)
+  // The default grid's lever with its cone at C (measured 9.0e-4 on asphalt, model.md §10) and,
+  // on soil, the first sample's digging-in: measured 1.6e-3 (loam), 1.6e-3 (clay): 3e-3.
+  CHECK_REL(out.shear_Nm, extended, 3e-3);
+}
+
+TEST_CASE("transient: a pivot about the contact centre digs in, its pit's walls resist the twist",
+          "[transient][sinkage]") {
+  const char* soil_id = GENERATE("fertile-loam", "moist-heavy-clay");
+  CAPTURE(soil_id);
+  Wheel w = make_wheel(soil_id, "t6-180", WheelFreedom::rolling, std::nullopt, {}, 0.0);
+  const TransientOutputs start = step(w.model, w.state, WheelMotion{}, 0.0);
+  const double W = w.contact.wheel_load_N;
+  double previous_s = start.sinkage_m, previous_M = 0.0, gamma = 0.0;
+  for (const double to : {5.0, 10.0, 20.0}) {
+    const TransientOutputs out = pivot(w, gamma, to * deg - gamma, 10 * deg, 5e-3);
+    gamma = to * deg;
+    CAPTURE(to, out.sinkage_m, out.rolling_resistance_N, out.rolling_Nm, out.shear_Nm);
+    // The rotated patch's corners press virgin soil: the wheel sinks (model.md §14).
+    CHECK(out.sinkage_m > previous_s);
+    previous_s = out.sinkage_m;
+    // Point symmetry about C (the pit, the tread and the rotation map onto themselves under
+    // x, y → −x, −y): the front pushes back as much as the rear forward, R = 0 (1e-9 of W: the
+    // sinkage grid keeps the symmetry to its interpolation's round-off).
+    CHECK_THAT(out.rolling_resistance_N, WithinAbs(0.0, 1e-9 * W));
+    // The free wheel does not roll: ω r below 1e-5 m/s against the corners' 0.05 m/s (the same
+    // symmetry, measured 5e-6 rad/s).
+    CHECK_THAT(out.wheel_speed_rad_per_s, WithinAbs(0.0, 1e-5));
+    // But R's rows do not cancel in moment: where the twist moves the tread's front face forward
+    // (the inboard half) it presses the pit's front wall and the other half lifts off its wall,
+    // behind the axle the other way round, and the walls' push Σ y·dR turns against the twist:
+    // the linkage supplies M_roll in +γ, growing as the walls form (model.md §14).
+    CHECK(out.rolling_Nm > previous_M);
+    previous_M = out.rolling_Nm;
+  }
+}
+
+TEST_CASE("transient: a rolling wheel pivoting about an offset K rolls back along its arc",
+          "[transient][limits]") {
+  // Not extended rolling: the wheel rolls back along the arc of radius d, ω r ≈ −ψ̇ d, and rolls
+  // out of its pit: the rear of the tread now presses the pit's rear wall, so the rolling
+  // resistance builds up from zero against the (backward) rolling.
+  Wheel w = make_wheel("fertile-loam", "t6-180", WheelFreedom::rolling, 1e-9);
+  const double rate = 5 * deg, d = w.model.kingpin_ground_offset_m, b = w.model.width_m;
+  const TransientOutputs first = pivot(w, 0.0, 0.5 * deg, rate, 5e-3);
+  const TransientOutputs out = pivot(w, 0.5 * deg, 9.5 * deg, rate, 5e-3);
+  INFO("omega r / (psi_dot d) after 0.5 deg "
+       << -first.wheel_speed_rad_per_s * w.model.radius_m / (rate * d) << ", after 10 deg "
+       << -out.wheel_speed_rad_per_s * w.model.radius_m / (rate * d) << "; R " << first.rolling_resistance_N
+       << " N, " << out.rolling_resistance_N << " N; M_roll " << first.rolling_Nm << ", " << out.rolling_Nm
+       << " N m");
+  // The free wheel's balance is a capacity-weighted median of the slip across the rows (their
+  // levers from K run from d − b/2 to d + b/2), so ω r lies between the rows' extremes; on §10's
+  // static patch it was 3.2 % above ψ̇ d (the tread's cos θ), on the sinkage field it follows the
+  // capacity toward the pit's rear wall the wheel climbs (measured 0.98 at 0.5°, 0.94 at 10°).
+  for (const TransientOutputs* o : {&first, &out}) {
+    CHECK(-o->wheel_speed_rad_per_s * w.model.radius_m > rate * std::max(0.0, d - b / 2));
+    CHECK(-o->wheel_speed_rad_per_s * w.model.radius_m < rate * (d + b / 2));
+  }
+  // Rolling backward: R along +x̂ (negative), growing as the wheel climbs its pit's rear wall.
+  CHECK(first.rolling_resistance_N < 0.0);
+  CHECK(out.rolling_resistance_N < 2 * first.rolling_resistance_N);
+  // Its moment resists the pivot: the linkage supplies it in +γ.
+  CHECK(first.rolling_Nm > 0.0);
+  CHECK(out.rolling_Nm > first.rolling_Nm);
+}
+
+TEST_CASE("transient: a straight roll's sinkage and rolling resistance reach the torque",
+          "[transient][rolling][sinkage]") {
+  // The wheel towed straight on fertile loam at 1 m/s: the same motion drives a bare sinkage
+  // field (wheel_sinkage.hpp, whose steady roll test_wheel_sinkage.cpp checks against its
+  // closed form); the transient contact's sinkage and R are that field's, and M_roll is R's
+  // moment about K, y_K·R (the rows' moment Σy·dR vanishes by the roll's symmetry in y).
+  const char* side_name = GENERATE("right", "left");
+  const WheelSide side = std::string(side_name) == "right" ? WheelSide::right : WheelSide::left;
+  CAPTURE(side_name);
+  Wheel w = make_wheel("fertile-loam", "t6-180", WheelFreedom::rolling, std::nullopt, {}, std::nullopt, side);
+  WheelSinkageState bare = make_wheel_sinkage_state(*w.model.sinkage);
+  const double V = 1.0, dt = 5e-3;
+  WheelMotion m;
+  m.kingpin_velocity_x_m_per_s = m.vehicle_speed_m_per_s = V;
+  TransientOutputs out;
+  SinkageOutputs alone;
+  for (int s = 0; s < 200; ++s) {  // 1 m, more than a patch length (model.md §14: steady within one)
+    out = step(w.model, w.state, m, dt);
+    for (int k = 0; k < out.substeps; ++k)
+      alone = step_sinkage(*w.model.sinkage, bare, SoilMotion{V, 0.0, 0.0}, w.contact.wheel_load_N,
+                           dt / out.substeps);
+  }
+  // The same calls in the same order: bit for bit.
+  CHECK(out.sinkage_m == alone.sinkage_m);
+  CHECK(out.rolling_resistance_N == alone.rolling_resistance_N);
+  CHECK(out.rolling_resistance_N > 0.0);       // rolling forward: along −x̂
+  CHECK(out.sinkage_m > w.contact.sinkage_m);  // deeper than the pit, toward the rolling sinkage
+  // About K = (0, y_K): the soil's force −R x̂ at y = 0 has the moment −y_K·R, the linkage's is
+  // y_K·R (model.md §10's sign for d·R_c against a forward roll, K inboard): negative for the
+  // right wheel (y_K = −d), positive for the left.
+  const double yK = w.model.kingpin_y_m;
+  CHECK_THAT(alone.rolling_resistance_y_moment_Nm, WithinAbs(0.0, 1e-9 * out.rolling_resistance_N));
+  CHECK_THAT(out.rolling_Nm, WithinAbs(yK * out.rolling_resistance_N, 1e-9 * out.rolling_resistance_N));
+  CHECK((side == WheelSide::right ? out.rolling_Nm < 0.0 : out.rolling_Nm > 0.0));
+  // The hub torque assembles the terms as model.md §10 says.
+  CHECK_THAT(out.hub_torque_Nm, WithinAbs(std::cos(w.tractor.kingpin_angle_rad) *
+                                                  (out.shear_Nm + out.rolling_Nm + out.bulldozing_Nm) +
+                                              out.lift_Nm,
+                                          1e-12 * std::abs(out.rolling_Nm)));
+  // Steady: the next 0.25 m change s and R by less than 0.5 % (measured: the field settles within
+  // about one patch length on loam, model.md §14).
+  TransientOutputs later;
+  for (int s = 0; s < 50; ++s) later = step(w.model, w.state, m, dt);
+  CHECK_REL(later.sinkage_m, out.sinkage_m, 5e-3);
+  CHECK_REL(later.rolling_resistance_N, out.rolling_resistance_N, 5e-3);
 }
 
 namespace {
@@ -390,12 +510,13 @@ TEST_CASE("transient: the two wheels mirror", "[transient][symmetry][sweep]") {
   // A right turn (the inner right hub turns 1.2 times the left one) and its mirror image, a left
   // turn: the mirrored manoeuvre swaps the wheels and flips every torque.
   TransientAxle right_turn = make_axle(soil_id), left_turn = make_axle(soil_id);
-  const auto a = drive(right_turn, V, 0.0, 20 * deg, 1 / 1.2, 20 * deg, 0.3, 1e-3);
-  const auto b = drive(left_turn, V, 0.0, -20 * deg / 1.2, 1.2, 20 * deg / 1.2, 0.3, 1e-3);
+  const auto a = drive(right_turn, V, 0.0, 20 * deg, 1 / 1.2, 20 * deg, 0.2, 5e-3);
+  const auto b = drive(left_turn, V, 0.0, -20 * deg / 1.2, 1.2, 20 * deg / 1.2, 0.2, 5e-3);
   for (int side = 0; side < 2; ++side) {
     const TransientOutputs &p = a[side], &q = b[1 - side];
     CAPTURE(side);
-    // 1e-9 of the torque: the mirrored grid is the same up to the last bit of its centres.
+    // 1e-9 of the torque: the mirrored grids (shear and sinkage) are the same up to the last bit
+    // of their centres.
     const double scale = std::abs(p.shear_Nm) + std::abs(p.hub_torque_Nm);
     CHECK_THAT(q.hub_torque_Nm, WithinAbs(-p.hub_torque_Nm, 1e-9 * scale));
     CHECK_THAT(q.shear_Nm, WithinAbs(-p.shear_Nm, 1e-9 * scale));
@@ -405,23 +526,24 @@ TEST_CASE("transient: the two wheels mirror", "[transient][symmetry][sweep]") {
     CHECK_THAT(q.mobilised_fraction, WithinAbs(p.mobilised_fraction, 1e-9));
     CHECK_THAT(q.wheel_speed_rad_per_s,
                WithinAbs(p.wheel_speed_rad_per_s, 1e-9 * (1 + std::abs(p.wheel_speed_rad_per_s))));
-    CHECK_THAT(q.patch_blend, WithinAbs(p.patch_blend, 1e-9));
+    // s and R are mirror-invariant (model.md §14's mirror limit).
+    CHECK_THAT(q.sinkage_m, WithinRel(p.sinkage_m, 1e-9));
+    CHECK_THAT(q.rolling_resistance_N,
+               WithinAbs(p.rolling_resistance_N, 1e-9 * (1 + std::abs(p.rolling_resistance_N))));
   }
   // And the two wheels of one axle differ (inner and outer wheel, K on opposite sides of C).
   CHECK(std::abs(a[0].shear_Nm - a[1].shear_Nm) > 1.0);
 }
 
-TEST_CASE("transient: rolling, a steady turn's torque hardly depends on the speed",
+TEST_CASE("transient: rolling on asphalt, a steady turn's torque hardly depends on the speed",
           "[transient][rolling][sweep]") {
   // Its twist per metre rolled is the path's curvature: at a constant hub angle, the field over
-  // the patch is the same at any V once the soil under it has been replaced.
-  const char* soil_id = GENERATE("asphalt", "standard-sandy-loam", "moist-heavy-clay");
-  CAPTURE(soil_id);
+  // the patch is the same at any V once the soil under it has been replaced. On asphalt only:
+  // on soil the sinkage of a turning wheel keeps changing over metres (on the clay toward its
+  // one-sided arc, model.md §14), so there is no steady torque within a test's distance.
   std::vector<double> torque;
   for (const double V : {0.5, 1.0, 3.0}) {
-    TransientAxle a = make_axle(soil_id);
-    // Hold 10° from the start and drive 2.5 m: the static patch (λ = 0) rolls into the rut
-    // (λ = 1) within L_s, the soil under the patch is replaced after its length.
+    TransientAxle a = make_axle("asphalt");
     const auto out = drive(a, V, 10 * deg, 10 * deg, 1.0, 1.0, 2.5 / V, 2e-3);
     // Steady: the next 0.5 m change the shear moment by less than 0.1 %.
     const auto later = drive(a, V, 10 * deg, 10 * deg, 1.0, 1.0, 0.5 / V, 2e-3);
@@ -432,24 +554,23 @@ TEST_CASE("transient: rolling, a steady turn's torque hardly depends on the spee
   INFO("steady shear moment of the right wheel at 0.5, 1, 3 m/s: " << torque[0] << ", " << torque[1] << ", "
                                                                    << torque[2]);
   // 2 %: the physics has no V in it; the discretisation does, through the soil's displacement
-  // per step against the cell (numerical diffusion falls as it nears one cell): measured 0.1 %
-  // on the soils and 1.0 % on asphalt, whose small K_s makes its rolling field the hardest to
-  // resolve on the default grid (model.md §10, grid study).
+  // per step against the cell: measured 1.0 % on asphalt, whose small K_s makes its rolling
+  // field the hardest to resolve on the default grid (model.md §10, grid study).
   for (const double t : torque) CHECK_THAT(t, WithinRel(torque[0], 0.02));
 }
 
-TEST_CASE("transient: rolling, at a given wheel rate the torque falls as the speed grows",
+TEST_CASE("transient: rolling, at a given wheel rate the shear falls as the speed grows",
           "[transient][rolling][sweep]") {
-  // Fewer degrees of steering per metre of fresh soil: after rolling in 1 m, steer both hubs at
-  // 20°/s to 20°; the shear moment at 20° falls strictly with V, and at V → 0 approaches the
-  // rolled-in pivot.
+  // Fewer degrees of steering per metre of fresh soil: after rolling in 0.5 m, steer both hubs at
+  // 20°/s to 10°; the shear moment at 10° falls strictly with V.
   const char* soil_id = GENERATE("asphalt", "fertile-loam", "moist-heavy-clay");
   CAPTURE(soil_id);
   double previous = std::numeric_limits<double>::infinity();
-  for (const double V : {0.25, 0.5, 1.0, 2.0, 3.0}) {
+  for (const double V : {0.25, 1.0, 3.0}) {
     TransientAxle a = make_axle(soil_id);
-    drive(a, V, 0.0, 0.0, 1.0, 1.0, 1.0 / V, 1e-3);
-    const auto out = drive(a, V, 0.0, 20 * deg, 1.0, 20 * deg, 0.0, 1e-3);
+    const double dt = 5e-3 / V;  // 5 mm of travel per sample: one sinkage balance per sample
+    drive(a, V, 0.0, 0.0, 1.0, 1.0, 0.5 / V, dt);
+    const auto out = drive(a, V, 0.0, 10 * deg, 1.0, 20 * deg, 0.0, dt);
     CAPTURE(V, out[0].shear_Nm, out[1].shear_Nm);
     CHECK(out[0].shear_Nm < previous);
     previous = out[0].shear_Nm;
@@ -460,7 +581,7 @@ namespace {
 
 /// Over a pivot cycle at V = 0: the work of the shear moment, Σ M_sh Δγ, and the work of the
 /// stress on the slip computed from the field, Σ Δt Σ_cells T·G(|j|)·(j · v_s): v_s from §10's
-/// slip velocity at the cell centres, written out here, ω from the step's output.
+/// slip velocity at the cells' τ-centroids, written out here, ω from the step's output.
 struct EnergyBalance {
   double hub_work_J = 0.0, gross_hub_work_J = 0.0, field_work_J = 0.0, stored_J = 0.0;
 };
@@ -482,16 +603,17 @@ EnergyBalance pivot_cycle(Wheel& w, double amplitude, double rate, double dt) {
     for (int i = w.state.field_lo; i <= w.state.field_hi; ++i)
       for (int k = 0; k < m.ny; ++k) {
         const int c = field_index(m, i, k);
+        const double T = w.state.cell_capacity[c];
         const double jx = w.state.jx[c], jy = w.state.jy[c], q = std::hypot(jx, jy);
-        if (q == 0.0) continue;
+        if (q == 0.0 || T == 0.0) continue;
         const double g = -std::expm1(-q / m.shear_modulus_m);
-        // the column's τ-centroid and mean cos θ, where the model puts its stress
-        const double x = w.state.col_moment[i] / w.state.col_capacity[i], y = m.y[k];
-        const double cos_theta = w.state.col_axle[i] / w.state.col_capacity[i];
+        // the cell's τ-centroid and mean cos θ, where the model puts its stress
+        const double x = w.state.cell_moment[c] / T, y = m.y[k];
+        const double cos_theta = w.state.cell_axle[c] / T;
         // v_s = ψ̇ ẑ × (p − K) − ω r cos θ x̂, ẑ × (a, b) = (−b, a) with y to the right
         const double vx = -r * (y - m.kingpin_y_m) - omega * m.radius_m * cos_theta;
         const double vy = r * x;
-        e.field_work_J += dt * w.state.col_capacity[i] * g * (jx * vx + jy * vy) / q;
+        e.field_work_J += dt * T * g * (jx * vx + jy * vy) / q;
       }
   }
   e.stored_J = field_energy_J(m, w.state);
@@ -508,124 +630,50 @@ TEST_CASE("transient: over a pivot cycle the hub's work is the work of the stres
   // Virtual work: M_sh ψ̇ = Σ(−f)·v_s for the stress at the cells' τ-centroids, plus the tread's
   // moment about the axle times ω, which the free wheel's root makes zero; here the field's side
   // takes one midpoint stress per cell, where the model splits the cells along a face where soil
-  // enters into two halves (the fresh layer's profile). The stress law f(j) = −∇G is elastic:
-  // over the cycle most of the work comes back, the net is what the soil that left the patch
-  // took with it, and the two sides are compared on the gross work Σ|M_sh Δγ|.
+  // enters into two halves (the fresh layer's profile). The identity holds sample by sample
+  // whatever the capacity, so also while the sinkage field changes it under the pivot. The
+  // stress law f(j) = −∇G is elastic: over the cycle most of the work comes back, the net is what
+  // the soil that left the patch took with it, and the two sides are compared on the gross work.
   Wheel w = make_wheel(soil_id, "t6-180", wheel);
-  const EnergyBalance e = pivot_cycle(w, 15 * deg, 10 * deg, 1e-3);
+  const EnergyBalance e = pivot_cycle(w, 15 * deg, 10 * deg, 2e-3);
   INFO("hub " << e.hub_work_J << " J (gross " << e.gross_hub_work_J << " J), field " << e.field_work_J
               << " J, stored at the end " << e.stored_J << " J");
   // 1 % of the gross work: the boundary cells' two quadratures differ by the share of a cell the
-  // fresh layer fills against K_s, measured 0.2–0.6 % (and 1e-14 with the layer cells off).
+  // fresh layer fills against K_s, measured 0.2–0.6 % on §10's static patch.
   CHECK_THAT(e.field_work_J - e.hub_work_J, WithinAbs(0.0, 0.01 * e.gross_hub_work_J));
   CHECK(e.hub_work_J > 0.0);  // the cycle dissipates
-  // What is not stored in the field at the end has been dissipated (soil that left the patch
-  // took its shear energy with it): 0 ≤ stored ≤ work.
+  // What is not stored in the field at the end has been dissipated: 0 ≤ stored ≤ work. On soil the
+  // capacity under a cell changes as the wheel digs in, so the stored energy is that of the
+  // final capacity, still below the work done.
   CHECK(e.stored_J >= 0.0);
   CHECK(e.stored_J < e.hub_work_J);
 }
 
-TEST_CASE("transient: a wheel that rolled in and stopped pivots on its leading arc",
-          "[transient][rolling][sweep]") {
+TEST_CASE("transient: a wheel that rolled and stopped keeps its rut, its resistance and its shear",
+          "[transient][rolling][sinkage]") {
   const char* soil_id = GENERATE("fertile-loam", "moist-heavy-clay");
   CAPTURE(soil_id);
-  // Roll 1 m straight (more than L_s), stop: the patch has moved to the leading arc, λ = 1.
-  Wheel rolled = make_wheel(soil_id, "t6-180", WheelFreedom::rolling);
-  for (int s = 0; s < 1000; ++s) {
-    WheelMotion m;
-    m.kingpin_velocity_x_m_per_s = m.vehicle_speed_m_per_s = 1.0;
-    step(rolled.model, rolled.state, m, 1e-3);
-  }
-  TransientOutputs rest;
-  for (int s = 0; s < 100; ++s) rest = step(rolled.model, rolled.state, WheelMotion{}, 1e-3);
-  // Clamped at 1, and kept at rest but for the turn that relaxes the field's stored moment about
-  // the axle as the wheel stops (measured 2e-7 on loam, 7e-6 on clay).
-  CHECK(rest.patch_blend > 1.0 - 1e-4);
-  CHECK_THAT(rest.wheel_speed_rad_per_s, WithinAbs(0.0, 1e-9));
-  // The same wheel fresh on its arc (λ = 1, no field), and fresh on its static patch.
-  Wheel arc = make_wheel(soil_id, "t6-180", WheelFreedom::rolling), fresh = arc;
-  arc.state.patch_blend = 1.0;
-  double gamma = 0.0;
-  for (const double to : {5.0, 10.0, 30.0}) {
-    CAPTURE(to);
-    const TransientOutputs a = pivot(rolled, gamma, to * deg - gamma, 5 * deg, 1e-3);
-    const TransientOutputs b = pivot(arc, gamma, to * deg - gamma, 5 * deg, 1e-3);
-    const TransientOutputs c = pivot(fresh, gamma, to * deg - gamma, 5 * deg, 1e-3);
-    gamma = to * deg;
-    // 3 %: what the rolled-in wheel still carries of its rolling field (measured 2 % at 5° on
-    // clay, 0.1 % from 10°).
-    CHECK_THAT(a.hub_torque_Nm, WithinRel(b.hub_torque_Nm, 0.03));
-    CHECK_THAT(a.shear_Nm, WithinRel(b.shear_Nm, 0.03));
-    // and the leading arc is not the static patch: shear over a shorter, one-sided patch, rolling
-    // resistance and bulldozing of the rut (7–30 % in the shear while the pivot has not yet rolled
-    // the wheel back along its arc, λ > 0.85)
-    if (to <= 10.0) CHECK(std::abs(a.shear_Nm / c.shear_Nm - 1) > 0.05);
-    CHECK(std::abs(a.rolling_Nm / c.rolling_Nm - 1) > 0.1);
-  }
-}
-
-TEST_CASE("transient: on its leading arc, K_s → 0 and a pivot about C give the arc's centre lever",
-          "[transient][limits][reference]") {
-  const char* soil_id = GENERATE("standard-sandy-loam", "fertile-loam", "moist-heavy-clay");
-  CAPTURE(soil_id);
-  const auto run = [&](TransientGrid grid) {
-    Wheel w = make_wheel(soil_id, "t6-180", WheelFreedom::rolling, 1e-9, grid, 0.0);
-    w.state.patch_blend = 1.0;
-    return pivot(w, 0.0, 2.5 * deg, 5 * deg, 0.01).shear_Nm;
-  };
-  // Reference: the arc θ ∈ [0, θ_f] with σ_f = C(cos θ − cos θ_f)^n, θ_f by long-double bisection
-  // on the one-sided load balance, the extended centre lever by the reference model's nested
-  // quadrature, which integrates the symmetric [−θ_f, θ_f]: half of it.
-  const Soil soil = soil_named(soil_id);
-  const Tractor t6 = tractor_named("t6-180");
-  const auto s = to_ref(soil);
-  const auto wheel = to_ref(t6);
-  const ld W = 0.5L * t6.front_axle_load_N;
-  dutycycle_ref::Contact arc;
-  arc.W = W;
-  arc.theta_s = reference_theta_f(s, wheel, W);
-  arc.C = dutycycle_ref::bekker_C(s, wheel);
-  arc.n = s.n;
-  dutycycle_ref::finish(arc, wheel);
-  const ld reference = dutycycle_ref::shear_extended(s, wheel, arc, 0) / 2;
-  const Richardson r = refine(run, double(reference));
-  CHECK(r.order > 1.5);  // second order with the cone of |p| at C on the patch's rear edge
-  CHECK(r.order < 2.5);
-  CHECK_REL(r.limit, reference, 2e-5);               // the h³ that the extrapolate leaves
-  CHECK_REL(run(TransientGrid{}), reference, 5e-3);  // the default grid (measured 1–2e-3)
-}
-
-TEST_CASE("transient: the patch blend follows the rolling and runs back on reversing",
-          "[transient][rolling]") {
-  Wheel w = make_wheel("fertile-loam", "t6-180", WheelFreedom::rolling);
-  const double L = w.model.static_length_m, r = w.model.radius_m, dt = 1e-3;
-  double rolled = 0.0;  // Σ ω r dt: dλ/dt = ω r/L_s, clamped to [−1, 1]
-  const auto drive_straight = [&](double V, int steps) {
-    TransientOutputs out;
-    for (int s = 0; s < steps; ++s) {
-      WheelMotion m;
-      m.kingpin_velocity_x_m_per_s = m.vehicle_speed_m_per_s = V;
-      out = step(w.model, w.state, m, dt);
-      rolled = std::clamp(rolled + out.wheel_speed_rad_per_s * r * dt / L, -1.0, 1.0);
-      CHECK_THAT(out.patch_blend, WithinAbs(rolled, 1e-12));  // the integral of the outputs
-    }
-    return out;
-  };
-  const TransientOutputs half = drive_straight(1.0, int(std::lround(0.5 * L / 1.0 / dt)));
-  // Half a patch length rolled at V = 1 m/s: λ ≈ ½ (3 %: the free wheel's rolling slip).
-  CHECK_THAT(half.patch_blend, WithinAbs(0.5, 0.03));
-  CHECK(drive_straight(1.0, 1000).patch_blend == 1.0);
-  const TransientOutputs back = drive_straight(-1.0, int(std::lround(L / dt)));  // through 0 ...
-  CHECK_THAT(back.patch_blend, WithinAbs(0.0, 0.05));
-  CHECK(drive_straight(-1.0, 1000).patch_blend == -1.0);  // ... to the rear arc
-  // On a rigid surface the patch stays static.
-  Wheel a = make_wheel("asphalt", "t6-180", WheelFreedom::rolling);
+  Wheel w = make_wheel(soil_id, "t6-180", WheelFreedom::rolling);
   WheelMotion m;
-  m.kingpin_velocity_x_m_per_s = m.vehicle_speed_m_per_s = 2.0;
-  for (int s = 0; s < 1000; ++s) CHECK(step(a.model, a.state, m, dt).patch_blend == 0.0);
+  m.kingpin_velocity_x_m_per_s = m.vehicle_speed_m_per_s = 1.0;
+  TransientOutputs rolling;
+  for (int s = 0; s < 100; ++s) rolling = step(w.model, w.state, m, 5e-3);
+  TransientOutputs first = step(w.model, w.state, WheelMotion{}, 5e-3), rest = first;
+  for (int s = 0; s < 20; ++s) rest = step(w.model, w.state, WheelMotion{}, 5e-3);
+  INFO("rolling: s " << rolling.sinkage_m << " R " << rolling.rolling_resistance_N << "; at rest s "
+                     << rest.sinkage_m << " R " << rest.rolling_resistance_N);
+  // Nothing moves: the front wall still pushes the tread back (the rear has unloaded
+  // elastically), the free wheel's ω relaxes to rest, and the sinkage field stands but for its
+  // own settling after a roll: s creeps by 5e-6 (loam) and 2.5e-5 (clay) over 0.1 s at rest
+  // (measured; the field's settling in its pit is 1e-12, test_wheel_sinkage.cpp): 1e-4.
+  CHECK_REL(rest.sinkage_m, first.sinkage_m, 1e-4);
+  CHECK_REL(rest.rolling_resistance_N, first.rolling_resistance_N, 1e-4);
+  CHECK(rest.rolling_resistance_N > 0.0);
+  CHECK_REL(rest.sinkage_m, rolling.sinkage_m, 1e-3);  // the rut it stopped in
+  CHECK_THAT(rest.wheel_speed_rad_per_s, WithinAbs(0.0, 1e-9));
 }
 
-TEST_CASE("transient: bulldozing, rolling resistance and lift are the extended preset's",
+TEST_CASE("transient: bulldozing and lift at the first sample are the extended preset's",
           "[transient][limits]") {
   const char* soil_id = GENERATE("standard-sandy-loam", "fertile-loam", "moist-heavy-clay");
   CAPTURE(soil_id);
@@ -637,47 +685,39 @@ TEST_CASE("transient: bulldozing, rolling resistance and lift are the extended p
   WheelMotion m;
   m.hub_rate_rad_per_s = rate;
   m.hub_angle_rad = 12 * deg;
-  const TransientOutputs t = step(twist.model, twist.state, m, 1e-3);
-  // A twist about C moves each side face at ψ̇ x: M_bu = tanh(ψ̇/ω_ε)·extended's strips. 1e-9: the
-  // columns' 30-point Gauss–Legendre against the library's over the whole patch.
-  CHECK_THAT(t.bulldozing_Nm, WithinRel(std::tanh(rate / omega_eps) * ext.bulldozing_Nm, 1e-9));
+  const TransientOutputs t = step(twist.model, twist.state, m, 1e-4);
+  // A twist about C moves each side face at ψ̇ x: M_bu = tanh(ψ̇/ω_ε)·extended's strips, at the
+  // tread's depth s − (r − √(r² − x²)), which at the first sample is §5's z(θ) with s = zs to the
+  // field's 8e-5 (the strips grow like z^2–z^3 in s): measured 1.6e-4–1.8e-4, 5e-4.
+  CHECK_THAT(t.bulldozing_Nm, WithinRel(std::tanh(rate / omega_eps) * ext.bulldozing_Nm, 5e-4));
   // Lift: extended's exact form at the sample's hub angle (the same function).
   CHECK_THAT(t.lift_Nm, WithinRel(lift_torque_Nm(ext, 12 * deg), 1e-15));
-  // A rolling wheel pivoting about K (offset d): on its first step λ = 0, R_c is extended's and
-  // acts at C, M_roll = d·R_c·tanh(ω r/(ω_ε d)), ω r ≈ −ψ̇ d (the sign's scale d makes it
-  // extended's tanh(ψ̇/ω_ε) to the tread's rolling slip).
-  Wheel roll = make_wheel(soil_id, "t6-180", WheelFreedom::rolling);
-  const TransientOutputs p = step(roll.model, roll.state, m, 1e-3);
-  CHECK_THAT(p.rolling_resistance_N, WithinRel(ext.rolling_resistance_N, 1e-12));
-  const double d = roll.model.kingpin_ground_offset_m;
-  CHECK_THAT(p.rolling_Nm,
-             WithinRel(d * ext.rolling_resistance_N *
-                           std::tanh(-p.wheel_speed_rad_per_s * roll.model.radius_m / (omega_eps * d)),
-                       1e-12));
-  CHECK(p.rolling_Nm > 0.0);  // resists the pivot
   // The hub torque assembles them as model.md §10 says.
-  CHECK_THAT(p.hub_torque_Nm, WithinRel(std::cos(roll.tractor.kingpin_angle_rad) *
-                                                (p.shear_Nm + p.rolling_Nm + p.bulldozing_Nm) +
-                                            p.lift_Nm,
+  CHECK_THAT(t.hub_torque_Nm, WithinRel(std::cos(twist.tractor.kingpin_angle_rad) *
+                                                (t.shear_Nm + t.rolling_Nm + t.bulldozing_Nm) +
+                                            t.lift_Nm,
                                         1e-14));
 }
 
 TEST_CASE("transient: grid refinement converges for a build-up with finite K_s", "[transient][convergence]") {
-  // A rolling pivot to 10° on fertile loam (K_s = 15 mm) and on asphalt (5 mm): three grids.
+  // A rolling pivot to 10° on fertile loam (K_s = 15 mm) and on asphalt (5 mm): three shear
+  // grids over the same sinkage field.
   const char* soil_id = GENERATE("asphalt", "fertile-loam");
   CAPTURE(soil_id);
   const auto run = [&](TransientGrid grid) {
     Wheel w = make_wheel(soil_id, "t6-180", WheelFreedom::rolling, std::nullopt, grid);
-    return pivot(w, 0.0, 10 * deg, 5 * deg, 2e-3).shear_Nm;
+    return pivot(w, 0.0, 10 * deg, 5 * deg, 5e-3).shear_Nm;
   };
   const double coarse = run({16, 8}), medium = run({32, 16}), fine = run({64, 32});
-  const Richardson r = richardson(coarse, medium, fine);
-  INFO("16x8, 32x16, 64x32: " << coarse << ", " << medium << ", " << fine << "; observed order " << r.order
-                              << ", extrapolate " << r.limit);
-  // Observed 1.2–1.5: second order where the field is resolved, first where a fresh layer of
-  // soil is thinner than a cell (model.md §10). The default grid within 0.5 % of the extrapolate.
-  CHECK(r.order > 1.0);
-  CHECK_THAT(medium, WithinRel(r.limit, 5e-3));
+  INFO("16x8, 32x16, 64x32: " << coarse << ", " << medium << ", " << fine);
+  // On asphalt the static patch's faces are cell faces and the order is observed as in model.md
+  // §10 (1.2–1.5). On soil the shear grid spans the tread's reach and the contact's edges cross
+  // the cells as the wheel digs in: first order and not monotone (loam: 840.7, 850.5, 848.9 N·m),
+  // so the test is the distance to the finest grid: the default within 0.5 %, as §10's study
+  // requires of it, and the coarse grid's error larger.
+  if (std::string(soil_id) == "asphalt") CHECK(richardson(coarse, medium, fine).order > 1.0);
+  CHECK_THAT(medium, WithinRel(fine, 5e-3));
+  CHECK(std::abs(coarse - fine) > std::abs(medium - fine));
 }
 
 TEST_CASE("transient: bad inputs are refused with the quantity named", "[transient][errors]") {
@@ -707,4 +747,20 @@ TEST_CASE("transient: bad inputs are refused with the quantity named", "[transie
   o.grid = {31, 16};
   CHECK_THROWS_WITH(make_transient_model(w.soil, w.tractor, w.contact, WheelSide::right, o),
                     Catch::Contains("expected an even number"));
+  // A deformable soil without K_e: the sinkage field cannot be built (model.md §14).
+  o.grid = {};
+  Soil no_Ke = w.soil;
+  no_Ke.elastic_unloading_modulus_Pa_per_m.reset();
+  try {
+    make_transient_model(no_Ke, w.tractor, w.contact, WheelSide::right, o);
+    FAIL("a soil without K_e was accepted");
+  } catch (const Error& e) {
+    CHECK(e.code() == ExitCode::data);
+    CHECK_THAT(e.what(),
+               Catch::Contains("elastic_unloading_modulus_Pa_per_m") && Catch::Contains("fertile-loam"));
+  }
+  // A rigid surface needs none.
+  Wheel a = make_wheel("asphalt", "t6-180", WheelFreedom::locked);
+  CHECK(!a.soil.elastic_unloading_modulus_Pa_per_m);
+  CHECK(!a.model.sinkage);
 }

@@ -13,7 +13,7 @@ namespace {
 
 /// "dcRS" and a format number: bytes of another format are refused, never misread.
 constexpr std::uint32_t magic = 0x53526364u;
-constexpr std::uint32_t format_version = 1;
+constexpr std::uint32_t format_version = 2;  // 2: the sinkage field of model.md §14
 
 /// Visits every field of the state in the one order both directions use.
 template <class State, class Visitor>
@@ -22,10 +22,18 @@ void visit(State& s, Visitor&& f) {
   f(s.stream.previous_t_s);
   f(s.stream.previous_u_m);
   for (auto* w : {&s.transient.right, &s.transient.left}) {
-    f(w->jx), f(w->jy), f(w->patch_blend), f(w->field_lo), f(w->field_hi), f(w->wheel_speed_rad_per_s);
+    f(w->jx), f(w->jy), f(w->field_lo), f(w->field_hi), f(w->wheel_speed_rad_per_s);
     f(w->jx_next), f(w->jy_next), f(w->bx), f(w->by), f(w->xx_jx), f(w->xx_jy), f(w->yy_jx), f(w->yy_jy);
     f(w->layer), f(w->layer_toward), f(w->layer_inner);
-    f(w->col_capacity), f(w->col_moment), f(w->col_axle), f(w->col_bulldozing);
+    f(w->cell_capacity), f(w->cell_moment), f(w->cell_axle), f(w->capacity_ratio), f(w->axle_ratio);
+    f(w->col_capacity), f(w->col_axle), f(w->col_bulldozing), f(w->capacity_scratch);
+    // The sinkage field (model.md §14): the memory's two fields, its re-map buffers, its maps
+    // and counters, the sinkage and the lattice's values (empty on a rigid surface).
+    auto& z = w->sinkage;
+    f(z.memory.depth_m), f(z.memory.inside_m), f(z.memory.next_depth), f(z.memory.next_inside);
+    for (auto* map : {&z.memory.wheel_to_grid, &z.memory.last_trace})
+      f(map->c), f(map->s), f(map->tx), f(map->ty);
+    f(z.memory.remaps), f(z.memory.rotations), f(z.sinkage_m), f(z.plastic_at_nodes), f(z.stress_Pa);
   }
   f(s.transient.started);
   f(s.transient.previous_t_s);

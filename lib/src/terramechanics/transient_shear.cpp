@@ -7,9 +7,7 @@
 #include <limits>
 
 #include <fmt/format.h>
-#include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/quadrature/tanh_sinh.hpp>
-#include <boost/math/tools/roots.hpp>
 
 #include "dutycycle/core/error.hpp"
 #include "dutycycle/terramechanics/transient/soil_trace.hpp"
@@ -17,29 +15,13 @@
 namespace dutycycle {
 namespace {
 
-/// Blend nodes where τ is not linear in σ (the min() of Eq. 3.12 kinks inside the patch).
-constexpr int kinked_blend_nodes = 9;
 constexpr int max_cells = 4096;
 /// A sample that would need more sub-steps than this is an input error, not a workload.
 constexpr int max_substeps = 1000000;
 
-/// The blended pressure σ(θ; λ) = (1 − λ)·σ_s(θ) + λ·σ_f(θ), λ ∈ [0, 1], rolling forward: the
-/// arc is one-sided, θ ∈ [0, θ_f].
-struct BlendedPressure {
-  const ContactSolution& static_patch;
-  const ContactSolution* arc;  ///< null on a rigid surface or for a locked wheel
-  double lambda;
-
-  double operator()(double theta) const {
-    double sigma = (1.0 - lambda) * contact_pressure_Pa(static_patch, theta);
-    if (arc && lambda > 0.0 && theta > 0.0) sigma += lambda * contact_pressure_Pa(*arc, theta);
-    return sigma;
-  }
-};
-
 // The model's tables are integrated once, when it is built (never per sample), with adaptive
-// rules: tanh-sinh for integrands with endpoint singularities, 30-point Gauss–Legendre for the
-// smooth bulldozing moments. The contact model itself runs on fixed rules (model.md §8).
+// rules: tanh-sinh for integrands with endpoint singularities. The contact model itself runs on
+// fixed rules (model.md §8).
 constexpr double tanh_sinh_tolerance = 1e-10;
 
 template <class F>
@@ -48,12 +30,6 @@ double integrate_endpoint_singular(const F& f, double a, double b) {
   static thread_local boost::math::quadrature::tanh_sinh<double> rule;
   if (!(b > a)) return 0.0;
   return rule.integrate(f, a, b, tanh_sinh_tolerance);
-}
-
-template <class F>
-double integrate_smooth(const F& f, double a, double b) {
-  if (!(b > a)) return 0.0;
-  return boost::math::quadrature::gauss<double, 30>::integrate(f, a, b);
 }
 
 /// ∫_a^b f over the pieces between the sorted breakpoints inside (a, b): every integrand here has
@@ -70,26 +46,6 @@ double integrate_pieces(const F& f, double a, double b, std::vector<double> brea
     if (hi > lo) sum += integrate_endpoint_singular(f, lo, hi);
   }
   return sum;
-}
-
-/// True where τ = min(μσ, c + σ tan φ) is one linear law over σ ∈ [0, σ_max].
-bool shear_limit_linear(const Soil& soil, double sigma_max) {
-  if (soil.rigid || soil.cohesion_Pa == 0.0) return true;
-  const double tan_phi = std::tan(soil.friction_angle_rad), mu = soil.friction_coefficient;
-  if (mu <= tan_phi) return true;
-  return sigma_max <= soil.cohesion_Pa / (mu - tan_phi);
-}
-
-/// θ ∈ (lo, hi) where the monotone σ(θ) crosses σ*, if it does.
-template <class F>
-std::optional<double> crossing(const F& sigma, double sigma_star, double lo, double hi) {
-  const double f_lo = sigma(lo) - sigma_star, f_hi = sigma(hi) - sigma_star;
-  if (!(f_lo * f_hi < 0.0)) return std::nullopt;
-  std::uintmax_t iterations = 200;
-  const auto root =
-      boost::math::tools::toms748_solve([&](double t) { return sigma(t) - sigma_star; }, lo, hi, f_lo, f_hi,
-                                        boost::math::tools::eps_tolerance<double>(50), iterations);
-  return 0.5 * (root.first + root.second);
 }
 
 void check_positive(double value, const std::string& what, const std::string& where) {
@@ -139,17 +95,20 @@ Evaluation evaluate(const TransientModel& m, const TransientState& st, double om
   const double inv_K = 1.0 / m.shear_modulus_m, Ky = m.kingpin_y_m;
   Evaluation e;
   for (int i = st.field_lo; i <= st.field_hi; ++i) {
-    const double T = st.col_capacity[i], X = st.col_moment[i];
-    double F = 0.0, dF = 0.0, shear = 0.0, mobilised = 0.0, d_shear = 0.0, d_mobilised = 0.0;
+    double F = 0.0, dF = 0.0, shear = 0.0, mobilised = 0.0, d_shear = 0.0, d_mobilised = 0.0, cells = 0.0;
     const int c0 = field_index(m, i, 0);
     for (int k = 0; k < m.ny; ++k) {
       const int c = c0 + k;
       const double bx = st.bx[c], by = st.by[c];
       const double ux = st.jx_next[c] + omega * bx, uy = st.jy_next[c] + omega * by;
-      // The cell's stress is −T·g·ĵ = −T·G·u; F collects −G u_x, dF its ω-derivative. A cell with
-      // a fresh layer along a face is two halves: the face side over its profile, the inner one
-      // at its midpoint, a quarter of the way to the next centre inward, each along its own j.
-      const double lever_y = T * (m.y[k] - Ky);
+      // The cell's stress is −T·g·ĵ = −T·G·u; F collects −G u_x, dF its ω-derivative, each cell
+      // weighted by its share of the column's largest axle moment (and the mobilisation by its
+      // share of the largest capacity). A cell with a fresh layer along a face is two halves: the
+      // face side over its profile, the inner one at its midpoint, a quarter of the way to the
+      // next centre inward, each along its own j.
+      const double X = st.cell_moment[c], lever_y = st.cell_capacity[c] * (m.y[k] - Ky);
+      const double ra = st.axle_ratio[c], rt = st.capacity_ratio[c];
+      cells += rt;
       const auto add = [&](double weight, double gx, double gy, double hx, double hy, bool layer_half) {
         const double qq = std::sqrt(gx * gx + gy * gy);
         double G, dG;
@@ -158,12 +117,13 @@ Evaluation evaluate(const TransientModel& m, const TransientState& st, double om
         else
           mobilisation(qq, inv_K, G, dG);
         const double dq = qq > 0.0 ? (gx * hx + gy * hy) / qq : 0.0, dG_domega = dG * dq;
-        F -= weight * G * gx;
-        dF -= weight * (G * hx + gx * dG_domega);
+        const double wa = weight * ra, wt = weight * rt;
+        F -= wa * G * gx;
+        dF -= wa * (G * hx + gx * dG_domega);
         shear += weight * G * (X * gy - lever_y * gx);
         d_shear += weight * (dG_domega * (X * gy - lever_y * gx) + G * (X * hy - lever_y * hx));
-        mobilised += weight * G * qq;
-        d_mobilised += weight * (dG_domega * qq + G * dq);
+        mobilised += wt * G * qq;
+        d_mobilised += wt * (dG_domega * qq + G * dq);
       };
       if (st.layer[c] == 0.0) {
         add(1.0, ux, uy, bx, by, false);
@@ -176,13 +136,14 @@ Evaluation evaluate(const TransientModel& m, const TransientState& st, double om
             by + t * (st.by[n] - by), false);
       }
     }
+    const double T = st.col_capacity[i];
     e.F += st.col_axle[i] * F;
     e.dF += st.col_axle[i] * dF;
     e.shear_Nm += shear;
     e.d_shear += d_shear;
     e.mobilised_N += T * mobilised;
     e.d_mobilised += T * d_mobilised;
-    e.capacity_N += T * m.ny;
+    e.capacity_N += T * cells;
   }
   return e;
 }
@@ -232,9 +193,9 @@ Evaluation free_wheel(const TransientModel& m, const TransientState& st, double&
 
 }  // namespace
 
-TransientModel make_transient_model(const Soil& soil, const Tractor& tractor, const ContactSolution& contact,
-                                    WheelSide side, const TransientOptions& options,
-                                    const std::string& where) {
+namespace {
+
+void check_transient_options(const TransientOptions& options, const std::string& where) {
   check_positive(options.shear_deformation_modulus_m, "shear deformation modulus K_s (m)", where);
   check_positive(options.omega_eps_rad_per_s, "direction regularisation omega_eps (rad/s)", where);
   const TransientGrid grid = options.grid;
@@ -249,10 +210,122 @@ TransientModel make_transient_model(const Soil& soil, const Tractor& tractor, co
       !(std::isfinite(*options.kingpin_ground_offset_m) && *options.kingpin_ground_offset_m >= 0))
     throw_data(fmt::format("{}kingpin ground offset {} m: expected a finite value >= 0",
                            message_prefix(where), *options.kingpin_ground_offset_m));
+}
 
+/// Per column the largest capacity and axle moment of its cells, per cell the ratios to them
+/// (exactly 1 where a column's cells are alike, so that a rigid surface's sums are today's). A
+/// cell below 1e-12 of the largest capacity is out of contact: the tread's edge touching the
+/// soil to round-off (a stress of 1e-16·k) must not decide whether a cell's j advances, or the
+/// two wheels of a mirrored manoeuvre would part at the first cell that round-off touches.
+void normalise_columns(const TransientModel& m, TransientState& st) {
+  const double largest = *std::max_element(st.cell_capacity.begin(), st.cell_capacity.end());
+  for (std::size_t c = 0; c < st.cell_capacity.size(); ++c)
+    if (st.cell_capacity[c] < 1e-12 * largest)
+      st.cell_capacity[c] = st.cell_moment[c] = st.cell_axle[c] = 0.0;
+  for (int i = 0; i < m.nx; ++i) {
+    const int c0 = field_index(m, i, 0);
+    double T = 0.0, A = 0.0;
+    for (int k = 0; k < m.ny; ++k) {
+      T = std::max(T, st.cell_capacity[c0 + k]);
+      A = std::max(A, st.cell_axle[c0 + k]);
+    }
+    st.col_capacity[i] = T;
+    st.col_axle[i] = A;
+    for (int k = 0; k < m.ny; ++k) {
+      st.capacity_ratio[c0 + k] = T > 0.0 ? st.cell_capacity[c0 + k] / T : 0.0;
+      st.axle_ratio[c0 + k] = A > 0.0 ? st.cell_axle[c0 + k] / A : 0.0;
+    }
+  }
+}
+
+/// The shear grid: nx uniform cells over |x| ≤ x_b, ny across the width b; centres, gaps and the
+/// curvature weights of the interpolation.
+void build_shear_grid(TransientModel& m, int nx, int ny, double half_length) {
+  m.nx = nx;
+  m.ny = ny;
+  m.half_length_m = m.inner_half_length_m = half_length;
+  const int half = m.nx / 2;
+  m.outer_cells = 0;
+  m.inner_cells = half;
+  m.inner_width_m = m.outer_width_m = half_length / half;
+  m.hy = m.width_m / m.ny;
+  m.x_faces.resize(m.nx + 1);
+  for (int f = 0; f <= half; ++f) {
+    const double xf = f * m.inner_width_m;
+    m.x_faces[half + f] = xf;
+    m.x_faces[half - f] = -xf;
+  }
+  m.x_faces[m.nx] = half_length;  // exactly
+  m.x_faces[0] = -half_length;
+  for (int i = 0; i < m.nx; ++i) m.x.push_back(0.5 * (m.x_faces[i] + m.x_faces[i + 1]));
+  for (int k = 0; k < m.ny; ++k) m.y.push_back(-m.width_m / 2.0 + (k + 0.5) * m.hy);
+  for (int i = 0; i + 1 < m.nx; ++i) m.inv_centre_gap.push_back(1.0 / (m.x[i + 1] - m.x[i]));
+  m.curvature_weights.assign(3 * m.nx, 0.0);
+  for (int i = 1; i + 1 < m.nx; ++i) {
+    const double h0 = m.x[i] - m.x[i - 1], h1 = m.x[i + 1] - m.x[i], span = h0 + h1;
+    m.curvature_weights[3 * i] = 1.0 / (h0 * span);
+    m.curvature_weights[3 * i + 1] = -(1.0 / h0 + 1.0 / h1) / span;
+    m.curvature_weights[3 * i + 2] = 1.0 / (h1 * span);
+  }
+}
+
+/// A rigid surface: the static patch's per-column integrals over the tread area r dθ dy of τ = μσ
+/// (model.md §6), tanh-sinh between the patch edges and θ = 0.
+void rigid_patch_tables(TransientModel& m, const Soil& soil) {
+  const double r = m.radius_m, theta_s = m.contact.theta_s_rad;
+  const int half = m.nx / 2;
+  std::vector<double> theta_edge(m.nx + 1);
+  for (int i = 0; i <= m.nx; ++i) theta_edge[i] = std::asin(std::clamp(m.x_faces[i] / r, -1.0, 1.0));
+  theta_edge[half] = 0.0;
+  theta_edge[m.nx] = theta_s;
+  theta_edge[0] = -theta_s;
+  const std::vector<double> breaks{-theta_s, theta_s, 0.0};
+  const auto tau = [&](double theta) { return shear_limit_Pa(soil, contact_pressure_Pa(m.contact, theta)); };
+  m.capacity_N.assign(m.nx, 0.0);
+  m.first_moment_Nm.assign(m.nx, 0.0);
+  m.axle_moment_N.assign(m.nx, 0.0);
+  const double area = r * m.hy;  // the tread's area element r dθ dy, the column's width h_y
+  for (int i = 0; i < m.nx; ++i) {
+    const double a = theta_edge[i], z = theta_edge[i + 1];
+    m.capacity_N[i] = area * integrate_pieces(tau, a, z, breaks);
+    m.first_moment_Nm[i] =
+        area * integrate_pieces([&](double t) { return tau(t) * r * std::sin(t); }, a, z, breaks);
+    m.axle_moment_N[i] =
+        area * integrate_pieces([&](double t) { return tau(t) * std::cos(t); }, a, z, breaks);
+  }
+  m.rolling_resistance_rigid_N = soil.rolling_resistance_coefficient * m.contact.wheel_load_N;
+}
+
+/// On soil: the sinkage field from §5's pit with the soil's K_e, the shear grid over the
+/// lattice's reach and the map of its stresses onto the shear cells.
+void soil_fields(TransientModel& m, const Soil& soil, const Tractor& tractor, const TransientOptions& options,
+                 const std::string& where) {
+  if (!soil.elastic_unloading_modulus_Pa_per_m)
+    throw_data(
+        fmt::format("{}soil \"{}\": the elastic unloading modulus K_e (elastic_unloading_modulus_Pa_per_m) "
+                    "is missing: the transient preset needs it on a deformable soil (model.md §14)",
+                    message_prefix(where), soil.id));
+  SinkageFieldOptions field;
+  field.unloading_modulus_Pa_per_m = *soil.elastic_unloading_modulus_Pa_per_m;
+  m.sinkage = make_wheel_sinkage_model(soil, tractor.tyre, m.contact, field, where);
+  const TreadLattice& lattice = m.sinkage->lattice;
+  build_shear_grid(m, options.grid.cells_x, options.grid.cells_y, lattice.x.back());
+  m.capacity_map = make_shear_capacity_map(lattice, m.radius_m, m.x_faces, m.ny, m.width_m,
+                                           shear_limit(soil, options.conventions));
+  m.bulldozing = make_tread_bulldozing(soil, m.radius_m);
+  m.bulldozes = options.conventions == ContactConventions::paper;
+}
+
+}  // namespace
+
+TransientModel make_transient_model(const Soil& soil, const Tractor& tractor, const ContactSolution& contact,
+                                    WheelSide side, const TransientOptions& options,
+                                    const std::string& where) {
+  check_transient_options(options, where);
   TransientModel m;
   m.side = side;
   m.wheel = options.wheel;
+  m.conventions = options.conventions;
   m.rigid = soil.rigid;
   m.radius_m = tractor.tyre.radius_m;
   m.width_m = tractor.tyre.width_m;
@@ -265,143 +338,12 @@ TransientModel make_transient_model(const Soil& soil, const Tractor& tractor, co
   m.kingpin_y_m = -side_sign(side) * m.kingpin_ground_offset_m;
   m.cos_delta = std::cos(tractor.kingpin_angle_rad);
   m.contact = contact;
-  m.static_length_m = contact.contact_length_m;
-  const double r = m.radius_m, b = m.width_m;
-
-  // The patch rolls only on soil, and only a free wheel rolls.
-  const bool rolls = !soil.rigid && options.wheel == WheelFreedom::rolling;
-  ContactSolution arc_pressure;
-  if (rolls) {
-    m.arc = solve_rolling_arc(soil, tractor.tyre, contact.wheel_load_N, where);
-    arc_pressure = rolling_arc_pressure(m.arc, contact.wheel_load_N);
-  }
-  const ContactSolution* arc = rolls ? &arc_pressure : nullptr;
-  const double theta_s = contact.theta_s_rad, theta_f = m.arc.theta_f_rad;
-
-  m.nx = grid.cells_x;
-  m.ny = grid.cells_y;
-  const double x_static = r * std::sin(theta_s), x_arc = rolls ? r * std::sin(theta_f) : x_static;
-  m.half_length_m = std::max(x_static, x_arc);
-  m.inner_half_length_m = std::min(x_static, x_arc);
-  const int half = m.nx / 2;
-  // The outer ring gets cells in proportion to its length, at least one when it exists.
-  const double ring = m.half_length_m - m.inner_half_length_m;
-  m.outer_cells = ring > 1e-9 * m.half_length_m && half >= 2
-                      ? std::clamp(int(std::lround(half * ring / m.half_length_m)), 1, half - 1)
-                      : 0;
-  if (m.outer_cells == 0) m.inner_half_length_m = m.half_length_m;  // one segment (a sliver is dropped)
-  m.inner_cells = half - m.outer_cells;
-  m.inner_width_m = m.inner_half_length_m / m.inner_cells;
-  m.outer_width_m = m.outer_cells > 0 ? ring / m.outer_cells : m.inner_width_m;
-  m.hy = b / m.ny;
-  m.x_faces.resize(m.nx + 1);
-  for (int f = 0; f <= half; ++f) {
-    const double xf = f <= m.inner_cells ? f * m.inner_width_m
-                                         : m.inner_half_length_m + (f - m.inner_cells) * m.outer_width_m;
-    m.x_faces[half + f] = xf;
-    m.x_faces[half - f] = -xf;
-  }
-  m.x_faces[m.nx] = m.half_length_m;  // exactly
-  m.x_faces[0] = -m.half_length_m;
-  for (int i = 0; i < m.nx; ++i) m.x.push_back(0.5 * (m.x_faces[i] + m.x_faces[i + 1]));
-  for (int k = 0; k < m.ny; ++k) m.y.push_back(-b / 2.0 + (k + 0.5) * m.hy);
-  for (int i = 0; i + 1 < m.nx; ++i) m.inv_centre_gap.push_back(1.0 / (m.x[i + 1] - m.x[i]));
-  m.curvature_weights.assign(3 * m.nx, 0.0);
-  for (int i = 1; i + 1 < m.nx; ++i) {
-    const double h0 = m.x[i] - m.x[i - 1], h1 = m.x[i + 1] - m.x[i], span = h0 + h1;
-    m.curvature_weights[3 * i] = 1.0 / (h0 * span);
-    m.curvature_weights[3 * i + 1] = -(1.0 / h0 + 1.0 / h1) / span;
-    m.curvature_weights[3 * i + 2] = 1.0 / (h1 * span);
-  }
-  std::vector<double> theta_edge(m.nx + 1);
-  for (int i = 0; i <= m.nx; ++i) theta_edge[i] = std::asin(std::clamp(m.x_faces[i] / r, -1.0, 1.0));
-  theta_edge[half] = 0.0;   // exactly: the arc's jump
-  if (m.outer_cells > 0) {  // the edges of both patches, exactly
-    const double theta_inner = std::min(theta_s, theta_f);
-    theta_edge[half + m.inner_cells] = theta_inner;
-    theta_edge[half - m.inner_cells] = -theta_inner;
-  }
-  theta_edge[m.nx] = std::max(theta_s, theta_f);
-  theta_edge[0] = -theta_edge[m.nx];
-
-  // Shear tables. σ falls monotonically from θ = 0 toward both edges, so the kink of τ (if any)
-  // lies at one θ per side; together with the edges and θ = 0 these are the breakpoints.
-  const double sigma_max = std::max(contact.peak_pressure_Pa, rolls ? arc_pressure.peak_pressure_Pa : 0.0);
-  const bool linear = shear_limit_linear(soil, sigma_max);
-  m.blend_nodes = !rolls ? 1 : linear ? 2 : kinked_blend_nodes;
-  const double tan_phi = std::tan(soil.friction_angle_rad);
-  const double sigma_star = linear ? 0.0 : soil.cohesion_Pa / (soil.friction_coefficient - tan_phi);
-  m.capacity_N.assign(m.blend_nodes * m.nx, 0.0);
-  m.first_moment_Nm.assign(m.blend_nodes * m.nx, 0.0);
-  m.axle_moment_N.assign(m.blend_nodes * m.nx, 0.0);
-  for (int node = 0; node < m.blend_nodes; ++node) {
-    const double lambda = m.blend_nodes == 1 ? 0.0 : double(node) / (m.blend_nodes - 1);
-    const BlendedPressure sigma{contact, arc, lambda};
-    const double edge_pos = std::max(lambda < 1.0 ? theta_s : 0.0, lambda > 0.0 ? theta_f : 0.0);
-    const double edge_neg = lambda < 1.0 ? theta_s : 0.0;
-    std::vector<double> breaks{-theta_s, theta_s, 0.0};
-    if (arc) breaks.push_back(theta_f);
-    if (!linear) {
-      if (const auto t = crossing(sigma, sigma_star, 1e-300, edge_pos)) breaks.push_back(*t);
-      if (edge_neg > 0)
-        if (const auto t = crossing(sigma, sigma_star, -edge_neg, -1e-300)) breaks.push_back(*t);
-    }
-    const auto tau = [&](double theta) { return shear_limit_Pa(soil, sigma(theta)); };
-    for (int i = 0; i < m.nx; ++i) {
-      const double a = theta_edge[i], z = theta_edge[i + 1];
-      if (z <= -edge_neg || a >= edge_pos) continue;  // no contact in this column
-      // Area element of the tread r dθ dy (model.md §6), the column's width h_y.
-      const double area = r * m.hy;
-      const int at = node * m.nx + i;
-      m.capacity_N[at] = area * integrate_pieces(tau, a, z, breaks);
-      m.first_moment_Nm[at] =
-          area * integrate_pieces([&](double t) { return tau(t) * r * std::sin(t); }, a, z, breaks);
-      m.axle_moment_N[at] =
-          area * integrate_pieces([&](double t) { return tau(t) * std::cos(t); }, a, z, breaks);
-    }
-  }
-
-  // Bulldozing moments per column: x = r sin θ, dx = r cos θ dθ; z_s on |θ| ≤ θs, z_r on |θ| ≤ θ_f.
-  m.hegedus = hegedus_coefficients(soil.friction_angle_rad);
-  m.cohesion_Pa = soil.cohesion_Pa;
-  m.unit_weight_N_per_m3 = soil.unit_weight_N_per_m3;
-  for (auto* v : {&m.xz_s, &m.xz_r, &m.xzz_ss, &m.xzz_sr, &m.xzz_rr}) v->assign(m.nx, 0.0);
-  if (!soil.rigid) {
-    const double cos_s = std::cos(theta_s), cos_f = std::cos(theta_f);
-    const auto zs = [&](double t) { return std::abs(t) < theta_s ? r * (std::cos(t) - cos_s) : 0.0; };
-    const auto zr = [&](double t) {
-      return rolls && std::abs(t) < theta_f ? r * (std::cos(t) - cos_f) : 0.0;
-    };
-    std::vector<double> breaks{-theta_s, theta_s, 0.0};
-    if (rolls) breaks.insert(breaks.end(), {-theta_f, theta_f});
-    std::sort(breaks.begin(), breaks.end());
-    for (int i = 0; i < m.nx; ++i) {
-      const double a = theta_edge[i], z = theta_edge[i + 1];
-      const auto column = [&](const auto& f) {
-        double sum = 0.0;
-        std::vector<double> points{a};
-        for (const double t : breaks)
-          if (t > a && t < z) points.push_back(t);
-        points.push_back(z);
-        for (std::size_t p = 0; p + 1 < points.size(); ++p)
-          sum += integrate_smooth([&](double t) { return r * std::sin(t) * f(t) * r * std::cos(t); },
-                                  points[p], points[p + 1]);
-        return sum;
-      };
-      m.xz_s[i] = column(zs);
-      m.xz_r[i] = column(zr);
-      m.xzz_ss[i] = column([&](double t) { return zs(t) * zs(t); });
-      m.xzz_sr[i] = column([&](double t) { return zs(t) * zr(t); });
-      m.xzz_rr[i] = column([&](double t) { return zr(t) * zr(t); });
-    }
-  }
-
-  // Rolling resistance of each patch (Bekker; k = C/r^n, the static C as §5 left it).
   if (soil.rigid) {
-    m.rolling_resistance_rigid_N = soil.rolling_resistance_coefficient * contact.wheel_load_N;
+    build_shear_grid(m, options.grid.cells_x, options.grid.cells_y,
+                     m.radius_m * std::sin(contact.theta_s_rad));
+    rigid_patch_tables(m, soil);
   } else {
-    m.modulus_static = contact.pressure_coefficient_Pa / std::pow(r, contact.exponent_n);
-    m.modulus_rolling = rolls ? m.arc.pressure_coefficient_Pa / std::pow(r, m.arc.exponent_n) : 0.0;
+    soil_fields(m, soil, tractor, options, where);
   }
   return m;
 }
@@ -410,52 +352,28 @@ TransientState make_transient_state(const TransientModel& m) {
   TransientState st;
   const std::size_t cells = std::size_t(m.nx) * std::size_t(m.ny);
   for (auto* v : {&st.jx, &st.jy, &st.jx_next, &st.jy_next, &st.bx, &st.by, &st.layer, &st.layer_toward,
-                  &st.xx_jx, &st.xx_jy, &st.yy_jx, &st.yy_jy})
+                  &st.xx_jx, &st.xx_jy, &st.yy_jx, &st.yy_jy, &st.cell_capacity, &st.cell_moment,
+                  &st.cell_axle, &st.capacity_ratio, &st.axle_ratio})
     v->assign(cells, 0.0);
   st.layer_inner.assign(cells, 0);
-  for (auto* v : {&st.col_capacity, &st.col_moment, &st.col_axle, &st.col_bulldozing}) v->assign(m.nx, 0.0);
+  for (auto* v : {&st.col_capacity, &st.col_axle, &st.col_bulldozing}) v->assign(m.nx, 0.0);
+  if (m.sinkage) {
+    st.sinkage = make_wheel_sinkage_state(*m.sinkage);
+    st.capacity_scratch.assign(3 * std::size_t(m.nx), 0.0);
+  } else {  // the static patch: every cell of a column alike
+    for (int i = 0; i < m.nx; ++i)
+      for (int k = 0; k < m.ny; ++k) {
+        const int c = field_index(m, i, k);
+        st.cell_capacity[c] = m.capacity_N[i];
+        st.cell_moment[c] = m.first_moment_Nm[i];
+        st.cell_axle[c] = m.axle_moment_N[i];
+      }
+    normalise_columns(m, st);
+  }
   return st;
 }
 
 namespace {
-
-/// The column tables at λ: linear interpolation between the blend nodes; λ < 0 mirrors the
-/// columns (x → −x: the first moment changes sign).
-void columns_at(const TransientModel& m, TransientState& st, double lambda) {
-  const double a = std::abs(lambda);
-  int node = 0;
-  double frac = 0.0;
-  if (m.blend_nodes > 1) {
-    const double u = a * (m.blend_nodes - 1);
-    node = std::min(int(u), m.blend_nodes - 2);
-    frac = u - node;
-  }
-  const bool mirror = lambda < 0.0;
-  for (int i = 0; i < m.nx; ++i) {
-    const int src = mirror ? m.nx - 1 - i : i;
-    const auto at = [&](const std::vector<double>& table) {
-      const double lo = table[node * m.nx + src];
-      return frac == 0.0 ? lo : lo + frac * (table[(node + 1) * m.nx + src] - lo);
-    };
-    st.col_capacity[i] = at(m.capacity_N);
-    st.col_moment[i] = (mirror ? -1.0 : 1.0) * at(m.first_moment_Nm);
-    st.col_axle[i] = at(m.axle_moment_N);
-    // ∫x R_b(z) dx with z = (1 − a) z_s + a z_r; z_r is symmetric, so no mirroring.
-    const double w = 1.0 - a;
-    const double Z1 = w * m.xz_s[i] + a * m.xz_r[i];
-    const double Z2 = w * w * m.xzz_ss[i] + 2.0 * w * a * m.xzz_sr[i] + a * a * m.xzz_rr[i];
-    st.col_bulldozing[i] =
-        m.hegedus.D1 * (m.cohesion_Pa * Z1 + m.hegedus.D2 * m.unit_weight_N_per_m3 * Z2 / 2.0);
-  }
-}
-
-double rolling_resistance(const TransientModel& m, double lambda) {
-  if (m.rigid) return m.rolling_resistance_rigid_N;
-  const double a = std::abs(lambda), n = m.contact.exponent_n;
-  const double z = (1.0 - a) * m.contact.sinkage_m + a * m.arc.sinkage_m;
-  const double k = (1.0 - a) * m.modulus_static + a * m.modulus_rolling;
-  return m.width_m * k * std::pow(z, n + 1.0) / (n + 1.0);  // Bekker's compaction resistance
-}
 
 void check_finite(double value, const char* what) {
   if (!std::isfinite(value))
@@ -651,9 +569,18 @@ TransientOutputs substep(const TransientModel& m, TransientState& st, const Whee
   // §10, standing still) instead of falling back to the cells' midpoint rule.
   const bool at_rest = yaw_rate == 0.0 && vkx == 0.0 && vky == 0.0;
 
-  columns_at(m, st, st.patch_blend);
   // Where the soil now at p was dt (and dt/2) ago: the exact trace of transient/soil_trace.hpp.
   const SoilMotion soil{vcx, vcy, yaw_rate};
+  // On soil the sinkage field first: its balance at the sub-step's end gives the stresses, and
+  // with them each shear cell's capacity and the tread's depth for bulldozing (model.md §14).
+  SinkageOutputs sinkage;
+  if (m.sinkage) {
+    sinkage = step_sinkage(*m.sinkage, st.sinkage, soil, m.contact.wheel_load_N, dt);
+    shear_capacity(m.capacity_map, st.sinkage.stress_Pa, st.cell_capacity, st.cell_moment, st.cell_axle,
+                   st.capacity_scratch);
+    normalise_columns(m, st);
+    if (m.bulldozes) tread_bulldozing_columns(m.bulldozing, sinkage.sinkage_m, m.x_faces, st.col_bulldozing);
+  }
   const RigidMap back = soil_trace_back(soil, dt), half = soil_trace_back(soil, dt / 2.0);
   // Field components rotate by −ψ̇dt into the new frame; the source v_s·dt from mid-step by −ψ̇dt/2.
   const double c1 = back.c, s1 = back.s, ch = half.c, sh = half.s;
@@ -686,10 +613,13 @@ TransientOutputs substep(const TransientModel& m, TransientState& st, const Whee
       // Slip of the tread over the soil at mid-step: v_s = v_K + ψ̇ ẑ × (p − K) − ω r cos θ x̂.
       const double mx = half.x(px, py), my = half.y(px, py);
       const double sx = vkx - yaw_rate * (my - Ky), sy = vky + yaw_rate * mx;
+      // Every cell of the columns in contact takes the tread's slip, also one whose σ is zero (a
+      // pivot's corner lifted out of its pit): its j carries no stress until it touches again
+      // (model.md §14, the wiring, says why not SCM's rule of keeping j where σ = 0).
+      const int c = c0 + k;
       const double xr = mx / r;
       const double rolling = -r * std::sqrt(std::max(0.0, 1.0 - xr * xr)) * dt * inside;  // ∂(v_s dt)/∂ω
       const double sdt = dt * inside;
-      const int c = c0 + k;
       st.jx_next[c] = c1 * jox + s1 * joy + (ch * sx + sh * sy) * sdt;
       st.jy_next[c] = -s1 * jox + c1 * joy + (-sh * sx + ch * sy) * sdt;
       st.bx[c] = ch * rolling;
@@ -756,22 +686,25 @@ TransientOutputs substep(const TransientModel& m, TransientState& st, const Whee
   // Bulldozing: each side face pushes the soil it moves into; its lateral velocity over ground is
   // v_K,y + ψ̇ x, its sign regularised per unit lever so that a twist gives tanh(ψ̇/ω_ε) (§6).
   double bulldozing = 0.0;
-  if (!m.rigid)
+  if (m.sinkage && m.bulldozes)
     for (int i = 0; i < m.nx; ++i)
       if (st.col_bulldozing[i] != 0.0)
         bulldozing += std::tanh((vky + yaw_rate * m.x[i]) / (m.omega_eps_rad_per_s * std::abs(m.x[i]))) *
                       st.col_bulldozing[i];
 
-  // Rolling resistance at C against the rolling direction, its moment about K; the sign's scale
-  // ω_ε·d makes a pivot's tanh(ψ̇/ω_ε) of the extended preset.
-  const double Rc = rolling_resistance(m, st.patch_blend);
-  double rolling_moment = 0.0;
-  if (omega != 0.0 && m.kingpin_ground_offset_m > 0.0)
-    rolling_moment = Ky * Rc * std::tanh(omega * r / (m.omega_eps_rad_per_s * m.kingpin_ground_offset_m));
-
-  // The patch follows the rolling: λ̇ = ω r / L_s, clamped; on a rigid surface it stays static.
-  if (!m.rigid && m.wheel == WheelFreedom::rolling)
-    st.patch_blend = std::clamp(st.patch_blend + omega * r * dt / m.static_length_m, -1.0, 1.0);
+  // Rolling resistance. On soil the horizontal part of the normal stress (model.md §14), along
+  // −x̂ per lattice row: its moment about K is Σ(y − y_K)·dR for the soil, the linkage's the
+  // opposite. On a rigid surface f_r·W at C against the rolling direction, its sign's scale ω_ε·d
+  // making a pivot's tanh(ψ̇/ω_ε) of the extended preset (model.md §10).
+  double Rc = 0.0, rolling_moment = 0.0;
+  if (m.sinkage) {
+    Rc = sinkage.rolling_resistance_N;
+    rolling_moment = Ky * Rc - sinkage.rolling_resistance_y_moment_Nm;
+  } else {
+    Rc = m.rolling_resistance_rigid_N;
+    if (omega != 0.0 && m.kingpin_ground_offset_m > 0.0)
+      rolling_moment = Ky * Rc * std::tanh(omega * r / (m.omega_eps_rad_per_s * m.kingpin_ground_offset_m));
+  }
   st.wheel_speed_rad_per_s = omega;
 
   TransientOutputs out;
@@ -783,7 +716,7 @@ TransientOutputs substep(const TransientModel& m, TransientState& st, const Whee
   out.rolling_resistance_N = Rc;
   out.mobilised_fraction = e.capacity_N > 0.0 ? e.mobilised_N / e.capacity_N : 0.0;
   out.wheel_speed_rad_per_s = omega;
-  out.patch_blend = st.patch_blend;
+  out.sinkage_m = m.sinkage ? st.sinkage.sinkage_m : m.contact.sinkage_m;
   return out;
 }
 
@@ -829,10 +762,10 @@ TransientOutputs step(const TransientModel& m, TransientState& st, const WheelMo
 double field_energy_J(const TransientModel& m, const TransientState& st) {
   double energy = 0.0;
   for (int i = 0; i < m.nx; ++i) {
-    const double T = st.col_capacity[i];
-    if (T == 0.0) continue;
+    if (st.col_capacity[i] == 0.0) continue;
     for (int k = 0; k < m.ny; ++k) {
       const int p = field_index(m, i, k);
+      const double T = st.cell_capacity[p];
       const double q = std::hypot(st.jx[p], st.jy[p]);
       energy += T * (q + m.shear_modulus_m * std::expm1(-q / m.shear_modulus_m));
     }

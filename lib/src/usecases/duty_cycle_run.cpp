@@ -114,15 +114,12 @@ DutyCycleRun::DutyCycleRun(const DutyCycleRequest& r)
   // The transient preset (model.md §10) on the extended contact; the static presets add nothing.
   if (transient_) {
     const TransientModel& m = transient_->right;
-    provenance.parameters["transient"] = {
-        {"model", "transient"},
-        {"wheel", to_string(m.wheel)},
-        {"shear_deformation_modulus_m", m.shear_modulus_m},
-        {"grid", fmt::format("{}x{}", m.nx, m.ny)},
-        {"wheelbase_m", transient_->vehicle.wheelbase_m},
-        {"front_track_m", transient_->vehicle.front_track_m},
-        {"rolling_arc_angle_rad",
-         m.rigid || m.wheel == WheelFreedom::locked ? oj(nullptr) : oj(m.arc.theta_f_rad)}};
+    provenance.parameters["transient"] = {{"model", "transient"},
+                                          {"wheel", to_string(m.wheel)},
+                                          {"shear_deformation_modulus_m", m.shear_modulus_m},
+                                          {"grid", fmt::format("{}x{}", m.nx, m.ny)},
+                                          {"wheelbase_m", transient_->vehicle.wheelbase_m},
+                                          {"front_track_m", transient_->vehicle.front_track_m}};
   }
   // The flexible tyre's outcome (model.md §11) travels on to the table; the rigid tyre, the
   // paper's and the default, adds nothing, so its duty cycles stay as they were.

@@ -1,9 +1,10 @@
 #pragma once
 // Steering while driving: the transient Janosi–Hanamoto shear of one wheel's contact
-// (model.md §10; paper Eq. 3.13). Split as a const model (the grid over the union of the static
-// and the rolling patch, the patch tables, the wheel's geometry) and a mutable state (the
-// shear-displacement field j, the patch blend λ, the free wheel's ω, every buffer preallocated):
-// step() advances one sample and never allocates.
+// (model.md §10; paper Eq. 3.13) on the plastic sinkage field of model.md §14 (on soil; a rigid
+// surface keeps §5's static patch). Split as a const model (the shear grid, the sinkage field's
+// model, the wheel's geometry) and a mutable state (the shear-displacement field j, the sinkage
+// field, the free wheel's ω, every buffer preallocated): step() advances one sample and never
+// allocates.
 //
 // Wheel frame: origin at the contact centre C (under the axle), x along the wheel's heading, y to
 // the right, so that rotations about the vertical are positive in the +γ sense (steering right).
@@ -17,8 +18,10 @@
 #include "dutycycle/terramechanics/bulldozing.hpp"
 #include "dutycycle/terramechanics/contact.hpp"
 #include "dutycycle/terramechanics/hub_torque.hpp"
-#include "dutycycle/terramechanics/rolling_arc.hpp"
 #include "dutycycle/terramechanics/transient/contact_conventions.hpp"
+#include "dutycycle/terramechanics/transient/shear_capacity.hpp"
+#include "dutycycle/terramechanics/transient/tread_bulldozing.hpp"
+#include "dutycycle/terramechanics/transient/wheel_sinkage.hpp"
 #include "dutycycle/terramechanics/vehicle_motion.hpp"
 
 namespace dutycycle {
@@ -48,27 +51,25 @@ struct TransientOptions {
 struct TransientModel {
   WheelSide side = WheelSide::right;
   WheelFreedom wheel = WheelFreedom::rolling;
-  bool rigid = false;  ///< asphalt: the patch stays static (no rut)
+  ContactConventions conventions = ContactConventions::paper;
+  bool rigid = false;  ///< asphalt: the static patch of §5, no sinkage field
   double radius_m = 0.0, width_m = 0.0;
   double shear_modulus_m = 0.0;  ///< K_s
   double omega_eps_rad_per_s = 0.0;
   double kingpin_ground_offset_m = 0.0;  ///< d
   double kingpin_y_m = 0.0;              ///< K's y in the wheel frame, −s·d
   double cos_delta = 1.0;
-  TorqueTerms static_terms;      ///< extended, rolling: d, the lift amplitude, the static R_c
-  ContactSolution contact;       ///< the static patch (model.md §5)
-  RollingArc arc;                ///< the leading arc (zero on a rigid surface)
-  double static_length_m = 0.0;  ///< L_s: dλ/dt = ω r / L_s
+  TorqueTerms static_terms;  ///< extended, rolling: d, the lift amplitude
+  ContactSolution contact;   ///< the static patch (model.md §5), the sinkage field's start
 
-  // The grid. Across the width uniform, y_k = −b/2 + (k + ½)h_y. Along the heading piecewise
-  // uniform and symmetric, so that every patch edge is a cell face: the inner part |x| ≤ x_a
-  // (x_a = min(r sin θs, r sin θ_f)) in 2·inner_cells cells, the outer rings x_a ≤ |x| ≤ x_b in
-  // outer_cells each (none on a rigid surface or for a locked wheel, where x_b = x_a = r sin θs).
-  // Soil enters the patch through faces, where the field vanishes (model.md §10).
+  // The shear grid. Across the width uniform, y_k = −b/2 + (k + ½)h_y. Along the heading
+  // uniform and symmetric over |x| ≤ x_b: on a rigid surface the static patch (x_b = r sin θs,
+  // every patch edge a cell face: soil enters the patch through faces, where the field vanishes,
+  // model.md §10); on soil the sinkage field's lattice, the farthest the tread can reach.
   int nx = 0, ny = 0;
-  double half_length_m = 0.0;            ///< x_b = max(r sin θs, r sin θ_f)
-  double inner_half_length_m = 0.0;      ///< x_a
-  int inner_cells = 0, outer_cells = 0;  ///< per side: inner_cells + outer_cells = nx/2
+  double half_length_m = 0.0;            ///< x_b
+  double inner_half_length_m = 0.0;      ///< = x_b (one uniform segment)
+  int inner_cells = 0, outer_cells = 0;  ///< per side: inner_cells + outer_cells = nx/2 (outer_cells = 0)
   double inner_width_m = 0.0, outer_width_m = 0.0, hy = 0.0;
   std::vector<double> x_faces;         ///< nx + 1 faces
   std::vector<double> x, y;            ///< cell centres
@@ -76,38 +77,34 @@ struct TransientModel {
   /// The divided difference f[x_{i−1}, x_i, x_{i+1}] = a_i f_{i−1} + b_i f_i + c_i f_{i+1}, [3i + ·].
   std::vector<double> curvature_weights;
 
-  // Per column i and blend node k (λ_k = k/(blend_nodes − 1), rolling forward; λ < 0 mirrors
-  // the columns), integrals over one cell of the tread area r dθ dy (as model.md §6):
-  // capacity T = ∫τ dA, first moment X = ∫τ x dA, axle moment ∫τ cos θ dA, τ the shear limit of
-  // the blended pressure. Linear in λ where τ is linear in σ: then two nodes are exact.
-  int blend_nodes = 1;
-  std::vector<double> capacity_N, first_moment_Nm, axle_moment_N;  ///< [k·nx + i]
+  /// A rigid surface: per column i the static patch's integrals over one cell of the tread area
+  /// r dθ dy (as model.md §6): capacity T = ∫τ dA, first moment X = ∫τ x dA, axle moment
+  /// ∫τ cos θ dA (tanh-sinh between the patch edges). Empty on soil.
+  std::vector<double> capacity_N, first_moment_Nm, axle_moment_N;
+  double rolling_resistance_rigid_N = 0.0;  ///< f_r·W on a rigid surface
 
-  // Bulldozing per column, with the depth z = (1 − |λ|)·z_s + |λ|·z_r (z_r the rut's, on both
-  // sides of the axle): ∫x R_b(z) dx = D1·[c·Z1 + D2·ρ_a/2·Z2], Z1 and Z2 from these moments.
-  HegedusCoefficients hegedus;
-  double cohesion_Pa = 0.0, unit_weight_N_per_m3 = 0.0;
-  std::vector<double> xz_s, xz_r, xzz_ss, xzz_sr, xzz_rr;  ///< ∫x z dx, ∫x z z' dx per column
-
-  // Rolling resistance: R_c = b·k·z^(n+1)/(n+1) with z and k blended like σ; f_r·W if rigid.
-  double rolling_resistance_rigid_N = 0.0;
-  double modulus_static = 0.0, modulus_rolling = 0.0;  ///< k = C/r^n of each patch
+  /// On soil: the sinkage field (model.md §14), the map from its lattice's stresses to the
+  /// shear cells' capacity, and bulldozing at the tread's depth (off in scm).
+  std::optional<WheelSinkageModel> sinkage;
+  ShearCapacityMap capacity_map;
+  TreadBulldozing bulldozing;
+  bool bulldozes = false;
 };
 
-/// Builds the model of one wheel. Throws Error(data) for a K_s, grid or ω_ε out of range, and
-/// when the rolling arc cannot carry the load. `where` prefixes messages.
+/// Builds the model of one wheel. Throws Error(data) for a K_s, grid or ω_ε out of range, and on
+/// a deformable soil without its elastic unloading modulus K_e. `where` prefixes messages.
 TransientModel make_transient_model(const Soil& soil, const Tractor& tractor, const ContactSolution& contact,
                                     WheelSide side, const TransientOptions& options,
                                     const std::string& where = "");
 
-/// The mutable part: the field and every buffer step() needs.
+/// The mutable part: the fields and every buffer step() needs.
 struct TransientState {
   /// j in the wheel frame at the cell centres, index i·ny + k (field_index()); zero outside the
   /// columns [field_lo, field_hi] that were in contact when it was written.
   std::vector<double> jx, jy;
-  double patch_blend = 0.0;            ///< λ ∈ [−1, 1]
   int field_lo = 0, field_hi = -1;     ///< the columns in contact when the field was written
   double wheel_speed_rad_per_s = 0.0;  ///< ω of the last step (the next root's start)
+  WheelSinkageState sinkage;           ///< on soil: the plastic sinkage field (model.md §14)
   // Workspace.
   std::vector<double> jx_next, jy_next, bx, by;  ///< during the root: j = j_next + ω·b per cell
   /// Divided second differences of the old field along x and y (= f''/2 for a quadratic), for the
@@ -119,7 +116,11 @@ struct TransientState {
   /// cell's inner half has its midpoint.
   std::vector<double> layer, layer_toward;
   std::vector<int> layer_inner;
-  std::vector<double> col_capacity, col_moment, col_axle, col_bulldozing;
+  /// Per cell: the capacity T, the first moment X and the axle moment of the current contact;
+  /// per column the largest T and axle moment of its cells, and per cell the ratios to them (1
+  /// on a rigid surface, where every cell of a column is alike).
+  std::vector<double> cell_capacity, cell_moment, cell_axle, capacity_ratio, axle_ratio;
+  std::vector<double> col_capacity, col_axle, col_bulldozing, capacity_scratch;
 };
 
 TransientState make_transient_state(const TransientModel& model);
@@ -130,15 +131,14 @@ inline int field_index(const TransientModel& model, int i, int k) { return i * m
 struct TransientOutputs {
   double hub_torque_Nm = 0.0;         ///< M = cos δ·(M_sh + M_roll + M_bu) + M_lift, the linkage's, in +γ
   double shear_Nm = 0.0;              ///< M_sh about K
-  double rolling_Nm = 0.0;            ///< M_roll: R_c at C, about K
+  double rolling_Nm = 0.0;            ///< M_roll: the rolling resistance's moment about K
   double bulldozing_Nm = 0.0;         ///< M_bu
   double lift_Nm = 0.0;               ///< M_lift (extended's exact form)
-  double rolling_resistance_N = 0.0;  ///< R_c of the current patch
+  double rolling_resistance_N = 0.0;  ///< R along −x̂ (model.md §14; f_r·W on a rigid surface)
   double sinkage_m = 0.0;             ///< s, the tread's lowest point below the undisturbed surface
   /// Fraction of the available shear that is mobilised: Σ T·(1 − e^{−|j|/K_s}) / Σ T.
   double mobilised_fraction = 0.0;
   double wheel_speed_rad_per_s = 0.0;  ///< ω (0 when locked)
-  double patch_blend = 0.0;            ///< λ after the step
   int substeps = 0;
 };
 
