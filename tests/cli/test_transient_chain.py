@@ -22,8 +22,11 @@ terms; the pivot integral below for the shear):
   assembly   M_R - cos(delta) M_sh_R is the static terms (bulldozing with the direction sign,
              the exact lift) for a locked pivot, and the force is the virtual work of M_R, M_L.
   columns    Each wheel's M_sh, M_roll, M_bu add up to its hub torque with the exact lift; a
-             rigid surface neither sinks nor bulldozes and rolls with -s d f_r W about K; a
-             locked wheel has no rolling moment.
+             soil's wheel starts in its symmetric pit (M_roll = 0) and bulldozes; a rigid surface
+             keeps the chord's depth, bulldozes nothing and rolls with -s d f_r W about K (none
+             when locked).
+  sinkage    The first sample is section 5's pit, the wheel digs in, a left turn mirrors.
+  scm        --conventions scm: no bulldozing, another torque.
   K_s large  At the schema's largest K_s (1 m) the law is linear in j to O(j/K_s): the pivot
              integral's first-order term.
   V -> 0     A rolling pivot at V tends to the standing one as V -> 0, linearly, while the hub
@@ -353,14 +356,16 @@ class Checks:
         """The per-term columns (model.md sections 10, 14) mean what their names say. On every
         row: M = cos(delta) (M_sh + M_roll + M_bu) + M_lift, with M_lift = (W d / 2) sin(2 delta)
         sin(gamma) the reference's exact lift at the linkage's gamma of the printed u (so each
-        wheel's three terms add up to its own hub torque). A rigid surface does not sink and
-        bulldozes nothing (sinkage and M_bu exactly 0); its rolling resistance f_r W at C has the
-        moment -s d f_r W about K for a wheel rolling forward (tanh(omega r / (omega_eps d)) = 1
-        to 1e-300 at 2 m/s), the right wheel's negative, the left's positive. A locked wheel has
-        no rolling moment; a soil's wheel bulldozes."""
+        wheel's three terms add up to its own hub torque). On a soil the first sample sits in
+        section 5's symmetric pit, whose horizontal stresses cancel (M_roll = 0, section 14),
+        and the side faces bulldoze. A rigid surface keeps section 5's static patch: its sinkage
+        is the chord's depth zs on every row (section 5: reported like any sinkage), it
+        bulldozes nothing (M_bu exactly 0), and its rolling resistance f_r W at C has the moment
+        -s d f_r W about K for a wheel rolling forward (tanh(omega r / (omega_eps d)) = 1 to
+        1e-300 at 2 m/s), the right wheel's negative, the left's positive, none when locked."""
         locked = wheel == "locked"
         motion = ["--maneuver", "ramp-hold", "--target-deg", "200", "--hold-s", "0.2"] if locked else \
-            ["--maneuver", "headland", "--hold-s", "0.5", "--speed-m-per-s", "2"]
+            ["--maneuver", "headland", "--wheel-rate-deg-per-s", "720", "--hold-s", "0.25", "--speed-m-per-s", "2"]
         rows = run(self.bin, ["--soil", soil, "--model", "transient", "--wheel", wheel, "--sample-rate-hz", "50"]
                    + motion, self.tmp)
         case = self.ref.duty_case(soil, "t4-75-4rm", preset="extended", wheel=wheel)
@@ -384,10 +389,12 @@ class Checks:
                                   % (side, row["t_s"], row["M_%s_Nm" % side], expected))
                 roll, bu = terms[1], terms[2]
                 sinkage = float(row["sinkage_%s_m" % side])
-                if rigid and (sinkage != 0.0 or bu != 0.0):
-                    misses.append("%s on a rigid surface at t=%s: sinkage %s, M_bu %s"
-                                  % (side, row["t_s"], row["sinkage_%s_m" % side], row["M_bu_%s_Nm" % side]))
-                if locked and roll != 0.0:
+                if rigid and (abs(sinkage - k.zs) > 5e-10 + 1e-12 or bu != 0.0):
+                    misses.append("%s on a rigid surface at t=%s: sinkage %s (chord depth %.9f), M_bu %s"
+                                  % (side, row["t_s"], row["sinkage_%s_m" % side], k.zs, row["M_bu_%s_Nm" % side]))
+                if not rigid and row is rows[0] and roll != 0.0:
+                    misses.append("M_roll_%s in the pit at t = 0: %s" % (side, row["M_roll_%s_Nm" % side]))
+                if rigid and locked and roll != 0.0:
                     misses.append("M_roll_%s of a locked wheel at t=%s: %s" % (side, row["t_s"], row["M_roll_%s_Nm" % side]))
                 if rigid and not locked and row is not rows[0]:
                     # Printed to 1e-6 N m; the reference's f_r W d to 1e-10.
@@ -400,6 +407,58 @@ class Checks:
         if misses:
             raise Failure("%d of %d off: %s" % (len(misses), compared, "; ".join(misses[:6])))
         return "%d rows, both wheels" % len(rows)
+
+    def check_sinkage(self, soil):
+        """The sinkage columns (model.md section 14) on a soil: the first sample is section 5's
+        wheel in its pit (the reference's static sinkage zs, both wheels), every later one
+        sinks (s > 0), and a left turn is the right turn's mirror image (its left wheel's sinkage
+        the right turn's right wheel's)."""
+        motion = ["--soil", soil, "--model", "transient", "--maneuver", "headland", "--wheel-rate-deg-per-s", "720",
+                  "--hold-s", "0.25", "--speed-m-per-s", "1", "--sample-rate-hz", "50"]
+        right, left = run(self.bin, motion, self.tmp), run(self.bin, motion + ["--to-lock", "left"], self.tmp)
+        k, _ = self.ref.contact(soil, "t4-75-4rm", preset="extended", wheel="rolling")
+        misses = []
+        for side in "RL":
+            s0 = float(right[0]["sinkage_%s_m" % side])
+            # 1e-4: the field's first sample against section 5 (model.md section 14 measures
+            # 5e-5 to 7e-5, the quadrature of the lattice) + the printed 9 decimals.
+            if not abs(s0 - k.zs) <= 1e-4 * k.zs + 5e-10:
+                misses.append("sinkage_%s at t = 0: %s, section 5's zs %.9f" % (side, right[0]["sinkage_%s_m" % side], k.zs))
+        if any(float(r["sinkage_%s_m" % side]) <= 0.0 for r in right for side in "RL"):
+            misses.append("a sample without sinkage on a soil")
+        worst = 0.0
+        for a, b in zip(right, left):
+            for side, other in (("R", "L"), ("L", "R")):
+                sa, sb = float(a["sinkage_%s_m" % side]), float(b["sinkage_%s_m" % other])
+                worst = max(worst, abs(sa - sb))
+                # The mirror image is the same computation with y negated: equal to the printed
+                # 9 decimals (1e-9 m), a few units for the sums' other order.
+                if not abs(sa - sb) <= 5e-9:
+                    misses.append("t=%s: sinkage_%s %s against the left turn's sinkage_%s %s"
+                                  % (a["t_s"], side, a["sinkage_%s_m" % side], other, b["sinkage_%s_m" % other]))
+        if misses:
+            raise Failure("%d off: %s" % (len(misses), "; ".join(misses[:6])))
+        peak = max(float(r["sinkage_%s_m" % side]) for r in right for side in "RL")
+        return "s(0) = %.6f m (zs %.6f), peak %.6f m, mirror within %.1g m" % (
+            float(right[0]["sinkage_R_m"]), k.zs, peak, worst)
+
+    def check_conventions(self, soil):
+        """--conventions scm (model.md section 14) reaches the physics: no bulldozing in SCM's
+        conventions (M_bu exactly 0 on every row where the paper's conventions bulldoze), another
+        hub torque, and the provenance names the conventions."""
+        motion = ["--soil", soil, "--model", "transient", "--maneuver", "headland", "--wheel-rate-deg-per-s", "720",
+                  "--hold-s", "0.25", "--speed-m-per-s", "1", "--sample-rate-hz", "50"]
+        paper, scm = run(self.bin, motion, self.tmp), run(self.bin, motion + ["--conventions", "scm"], self.tmp)
+        if not any(float(r["M_bu_%s_Nm" % side]) != 0.0 for r in paper for side in "RL"):
+            raise Failure("the paper's conventions do not bulldoze on %s" % soil)
+        bulldozing = [r["t_s"] for r in scm for side in "RL" if float(r["M_bu_%s_Nm" % side]) != 0.0]
+        if bulldozing:
+            raise Failure("SCM's conventions bulldoze at t = %s" % ", ".join(bulldozing[:4]))
+        differ = max(abs(float(a["M_%s_Nm" % side]) - float(b["M_%s_Nm" % side]))
+                     for a, b in zip(paper, scm) for side in "RL")
+        if not differ > 1.0:
+            raise Failure("the hub torques of the two conventions differ by %.3g N m only" % differ)
+        return "largest hub-torque difference %.1f N m" % differ
 
     def check_large_ks(self, soil):
         """K_s = 1 m: M_sh = (first-order pivot integral) * (1 + O(j/K_s))."""
@@ -427,7 +486,9 @@ class Checks:
     def check_speed_to_zero(self):
         """Rolling pivot while steering: max |M(V) - M(0)| shrinks linearly with V."""
         def torques(v):
-            rows = run(self.bin, ["--soil", "fertile-loam", "--model", "transient", "--maneuver", "ramp-hold",
+            # On asphalt: on soil the sinkage field's sub-steps (one per 5 mm the tread moves) change
+            # in number with V, a step in M(V) that is not linear at 1e-5 m/s (measured 0.11 N m).
+            rows = run(self.bin, ["--soil", "asphalt", "--model", "transient", "--maneuver", "ramp-hold",
                                   "--target-deg", "360", "--hold-s", "0", "--sample-rate-hz", "200",
                                   "--speed-m-per-s", repr(v)], self.tmp)
             return [(float(r["M_R_Nm"]), float(r["M_L_Nm"])) for r in rows if float(r["u_dot_m_per_s"]) != 0]
@@ -586,7 +647,12 @@ class Checks:
                     rows_checked += 1
                     misses += ["%s %s %s %s m/s t=%s: %s" % (tractor, soil, m, v, r["t_s"], x)
                                for x in self.row_identities(case, r)]
-            # The limit K_s -> 0 at V = 0, locked: the manoeuvre's first monotone leg.
+            # The limit K_s -> 0 at V = 0, locked: the manoeuvre's first monotone leg. On the rigid
+            # surface only: on soil the wheel digs in as it pivots, so extended locked's static
+            # patch is the limit at the first sample only (model.md §14; tested in
+            # tests/terramechanics/test_transient_shear.cpp).
+            if soil != "asphalt":
+                continue
             m = maneuvers[i % len(maneuvers)]
             rows = run(self.bin, ["--tractor", tractor, "--soil", soil_with_ks(self.src, soil, 1e-9, self.tmp),
                                   "--model", "transient", "--wheel", "locked", "--maneuver", m,
@@ -623,19 +689,26 @@ def main():
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         c = Checks(os.path.abspath(args.bin_dir), os.path.abspath(args.source_dir), tmp)
+        # The references below are §5's static patch, which on soil the transient preset now
+        # leaves as the wheel digs in and ruts (model.md §14): they hold on the rigid surface,
+        # whose patch stays static; the soils' limits are tests/terramechanics/test_transient_shear.cpp's
+        # (first sample) and the Lagrangian reference's (tests/cli/test_transient_rolling.py).
         checks = [
-            ("pivot: fertile loam, catalog K_s, against the pivot integral", lambda: c.check_pivot("fertile-loam")),
             ("pivot: asphalt, catalog K_s, against the pivot integral", lambda: c.check_pivot("asphalt")),
-            ("hold: a ramp's last sample turns the field too (fertile loam)", lambda: c.check_hold("fertile-loam")),
-            ("K_s -> 0: fertile loam, extended locked's shear and rows", lambda: c.check_ks_to_zero("fertile-loam")),
+            ("hold: a ramp's last sample turns the field too (asphalt)", lambda: c.check_hold("asphalt")),
             ("K_s -> 0: asphalt, extended locked's shear and rows", lambda: c.check_ks_to_zero("asphalt")),
-            ("assembly: moist heavy clay, M = cos(delta) M_sh + static terms", lambda: c.check_assembly("moist-heavy-clay")),
+            ("assembly: asphalt, M = cos(delta) M_sh + static terms", lambda: c.check_assembly("asphalt")),
+            ("K_s = 1 m: asphalt, the linear law to O(j/K_s)", lambda: c.check_large_ks("asphalt")),
             ("columns: fertile loam at 2 m/s, M = cos(delta)(M_sh + M_roll + M_bu) + M_lift",
              lambda: c.check_columns("fertile-loam", "rolling")),
-            ("columns: asphalt at 2 m/s, no sinkage, no bulldozing, M_roll = -s d f_r W",
+            ("columns: asphalt at 2 m/s, the chord's depth, no bulldozing, M_roll = -s d f_r W",
              lambda: c.check_columns("asphalt", "rolling")),
-            ("columns: moist heavy clay, locked pivot, no rolling moment", lambda: c.check_columns("moist-heavy-clay", "locked")),
-            ("K_s = 1 m: standard sandy loam, the linear law to O(j/K_s)", lambda: c.check_large_ks("standard-sandy-loam")),
+            ("columns: moist heavy clay, a locked pivot out of the pit", lambda: c.check_columns("moist-heavy-clay", "locked")),
+            ("columns: asphalt, a locked pivot, no rolling moment", lambda: c.check_columns("asphalt", "locked")),
+            ("sinkage: fertile loam, section 5's pit at the first sample, then deeper, the left turn the mirror",
+             lambda: c.check_sinkage("fertile-loam")),
+            ("sinkage: moist heavy clay, the same", lambda: c.check_sinkage("moist-heavy-clay")),
+            ("conventions: scm on fertile loam, no bulldozing, another torque", lambda: c.check_conventions("fertile-loam")),
             ("V -> 0: a rolling pivot tends to the standing one, linearly", c.check_speed_to_zero),
             ("speed: the headland's shear at the lock falls from 0 to 3 m/s", c.check_speed_trend),
             ("lut-export: a lock-to-lock at 2 m/s, each branch's table is the sweep", c.check_lut_export),

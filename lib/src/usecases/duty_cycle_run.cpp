@@ -53,9 +53,7 @@ TransientWheels transient_wheels(const ContactCase& c, const TransientRequest& t
   o.conventions = t.conventions;
   return {make_transient_model(c.soil, c.tractor, c.contact, WheelSide::right, o, c.tractor_source),
           make_transient_model(c.soil, c.tractor, c.contact, WheelSide::left, o, c.tractor_source),
-          {*c.tractor.wheelbase_m, *c.tractor.front_track_m},
-          t.conventions,
-          c.soil.elastic_unloading_modulus_Pa_per_m};
+          {*c.tractor.wheelbase_m, *c.tractor.front_track_m}};
 }
 
 /// The contact from soil-sinkage's document, or solved here by the same code soil-sinkage runs;
@@ -128,15 +126,13 @@ DutyCycleRun::DutyCycleRun(const DutyCycleRequest& r)
         {"model", "transient"},
         {"wheel", to_string(m.wheel)},
         {"shear_deformation_modulus_m", m.shear_modulus_m},
-        {"elastic_unloading_modulus_Pa_per_m", transient_->elastic_unloading_modulus_Pa_per_m
-                                                   ? oj(*transient_->elastic_unloading_modulus_Pa_per_m)
-                                                   : oj(nullptr)},
-        {"conventions", conventions_name(transient_->conventions)},
+        // K_e as the sinkage field uses it (none on a rigid surface, which keeps its static patch).
+        {"elastic_unloading_modulus_Pa_per_m",
+         m.sinkage ? oj(m.sinkage->law.unloading_modulus_Pa_per_m) : oj(nullptr)},
+        {"conventions", conventions_name(m.conventions)},
         {"grid", fmt::format("{}x{}", m.nx, m.ny)},
         {"wheelbase_m", transient_->vehicle.wheelbase_m},
-        {"front_track_m", transient_->vehicle.front_track_m},
-        {"rolling_arc_angle_rad",
-         m.rigid || m.wheel == WheelFreedom::locked ? oj(nullptr) : oj(m.arc.theta_f_rad)}};
+        {"front_track_m", transient_->vehicle.front_track_m}};
   }
   // The flexible tyre's outcome (model.md §11) travels on to the table; the rigid tyre, the
   // paper's and the default, adds nothing, so its duty cycles stay as they were.
