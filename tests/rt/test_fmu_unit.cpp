@@ -188,6 +188,28 @@ TEST_CASE("fmu: conventions reaches the library's option of that name, a bad val
     unit.enter_initialization(0.0);
     CHECK(unit.exit_initialization() == fmu::Status::ok);
   }
+  // scm reaches the physics (model.md §14: no bulldozing, SCM's shear limit, ...): another force
+  // after a short steer at 2 m/s than paper's, which "" gives bit for bit.
+  const auto force = [&](const char* conventions) {
+    fmu::Unit unit(data_dir, log);
+    unit.set_string(vr_of("model"), "transient");
+    unit.set_string(vr_of("conventions"), conventions);
+    unit.set_real(vr_of("v_m_per_s"), 2.0);
+    unit.set_real(vr_of("input"), 0.0);
+    unit.enter_initialization(0.0);
+    REQUIRE(unit.exit_initialization() == fmu::Status::ok);
+    for (int k = 0; k < 100; ++k) {
+      unit.set_real(vr_of("input"), 2.0 * (k + 1));  // 2000 deg/s at the steering wheel
+      REQUIRE(unit.do_step(1e-3 * k, 1e-3) == fmu::Status::ok);
+    }
+    double f = 0;
+    unit.get_real(vr_of("force_N"), f);
+    return f;
+  };
+  const double by_default = force(""), paper = force("paper"), scm = force("scm");
+  CHECK(same_bits(by_default, paper));
+  CHECK(std::isfinite(scm));
+  CHECK(std::abs(scm - paper) > 1.0);  // N: a different contact, not round-off
   for (const char* model : {"transient", "extended"}) {
     INFO(model);
     fmu::Unit bad(data_dir, log);
