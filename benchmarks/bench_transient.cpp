@@ -10,7 +10,7 @@
 
 #include "bench_data.hpp"
 #include "dutycycle/io/catalogs.hpp"
-#include "dutycycle/terramechanics/transient_shear.hpp"
+#include "dutycycle/terramechanics/transient/transient_contact.hpp"
 
 using namespace dutycycle;
 using dutycycle::bench::data_dir;

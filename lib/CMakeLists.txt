@@ -44,10 +44,13 @@ add_library(dutycycle STATIC
   src/terramechanics/flexible_tyre.cpp
   src/terramechanics/sinkage_terms.cpp
   src/terramechanics/rolling_arc.cpp
-  src/terramechanics/transient_shear.cpp
   src/terramechanics/vehicle_motion.cpp
+  src/terramechanics/transient/free_wheel_balance.cpp
   src/terramechanics/transient/normal_stress_resistance.cpp
+  src/terramechanics/transient/scm_conventions.cpp
   src/terramechanics/transient/shear_capacity.cpp
+  src/terramechanics/transient/shear_field.cpp
+  src/terramechanics/transient/transient_contact.cpp
   src/terramechanics/transient/tread_bulldozing.cpp
   src/terramechanics/transient/sinkage_memory.cpp
   src/terramechanics/transient/soil_loading_law.cpp

@@ -18,7 +18,7 @@
 #include "dutycycle/terramechanics/contact.hpp"
 #include "dutycycle/terramechanics/hub_torque.hpp"
 #include "dutycycle/terramechanics/rolling_arc.hpp"
-#include "dutycycle/terramechanics/transient_shear.hpp"
+#include "dutycycle/terramechanics/transient/transient_contact.hpp"
 #include "dutycycle/terramechanics/vehicle_motion.hpp"
 #include "support/test_support.hpp"
 #include "terramechanics/reference_adapters.hpp"
@@ -763,4 +763,127 @@ TEST_CASE("transient: bad inputs are refused with the quantity named", "[transie
   Wheel a = make_wheel("asphalt", "t6-180", WheelFreedom::locked);
   CHECK(!a.soil.elastic_unloading_modulus_Pa_per_m);
   CHECK(!a.model.sinkage);
+}
+
+namespace {
+
+/// A wheel in the scm comparison conventions (model.md §14).
+Wheel make_scm_wheel(const std::string& soil, WheelFreedom wheel, std::optional<double> d = std::nullopt) {
+  Wheel w{soil_named(soil), tractor_named("t6-180"), {}, {}, {}};
+  w.soil.elastic_unloading_modulus_Pa_per_m = unloading_modulus;
+  w.contact = solve_contact(w.soil, w.tractor.tyre, {0.5 * w.tractor.front_axle_load_N, std::nullopt});
+  TransientOptions o;
+  o.wheel = wheel;
+  o.shear_deformation_modulus_m = representative_Ks(soil);
+  o.omega_eps_rad_per_s = omega_eps;
+  o.kingpin_ground_offset_m = d;
+  o.conventions = ContactConventions::scm;
+  w.model = make_transient_model(w.soil, w.tractor, w.contact, WheelSide::right, o);
+  w.state = make_transient_state(w.model);
+  return w;
+}
+
+}  // namespace
+
+TEST_CASE("scm conventions: b_eff = 2A/P of the loaded patch's outline", "[transient][scm]") {
+  // A lattice of 40 intervals × 8 rows over b = 0.48 m; a loaded block of 12 × 8 intervals is a
+  // rectangle L × b: 2A/P = L·b/(L + b). With a corner cut off, the outline's staircase.
+  const TreadLattice t = make_tread_lattice(0.7, 0.48, 0.1, 0.005, 8);
+  std::vector<double> stress(std::size_t(t.nodes - 1) * t.rows, 0.0);
+  for (int row = 0; row < t.rows; ++row)
+    for (int j = 14; j < 26; ++j) stress[std::size_t(row) * (t.nodes - 1) + j] = 1e4;
+  const double L = 12 * t.spacing_m, b = 0.48;
+  CHECK_THAT(loaded_patch_effective_width(t, stress), WithinRel(L * b / (L + b), 1e-14));
+  stress[14] = 0.0;  // one interval of the first row unloaded: A less δ·w, P unchanged
+  CHECK_THAT(loaded_patch_effective_width(t, stress),
+             WithinRel(2 * (L * b - t.spacing_m * t.row_width_m) / (2 * (L + b)), 1e-14));
+  std::fill(stress.begin(), stress.end(), 0.0);
+  CHECK(loaded_patch_effective_width(t, stress) == 0.0);
+}
+
+TEST_CASE("scm conventions: the start is §5's rigid pit with SCM's k, without the minimal imprint",
+          "[transient][scm]") {
+  const char* soil_id = GENERATE("fertile-loam", "moist-heavy-clay");
+  CAPTURE(soil_id);
+  Wheel w = make_scm_wheel(soil_id, WheelFreedom::rolling);
+  const ContactSolution& c = w.model.contact;
+  const double r = w.tractor.tyre.radius_m, b = w.tractor.tyre.width_m, n = w.soil.n;
+  // The fixed point: the pit's own b_eff = L·b/(L + b) gives its C, and Eq. 3.9 carries W with it.
+  const double L = 2 * r * std::sin(c.theta_s_rad), b_eff = L * b / (L + b);
+  CHECK_THAT(c.pressure_coefficient_Pa,
+             WithinRel((w.soil.k_c / b_eff + w.soil.k_phi) * std::pow(r, n), 1e-12));
+  CHECK_THAT(2 * b * r * c.pressure_coefficient_Pa * load_integral(c.theta_s_rad, n),
+             WithinRel(c.wheel_load_N, 1e-12));  // θs by 80 bisections: to round-off
+  CHECK(!c.minimal_imprint);
+  // The first sample sits in that pit (the field's first balance, as the paper's: 2e-4).
+  const TransientOutputs first = step(w.model, w.state, WheelMotion{}, 0.0);
+  CHECK_REL(first.sinkage_m, c.sinkage_m, 2e-4);
+  // No bulldozing in scm, a twist or not.
+  WheelMotion m;
+  m.hub_rate_rad_per_s = 10 * deg;
+  m.hub_angle_rad = 0.05 * deg;
+  const TransientOutputs twist = step(w.model, w.state, m, 5e-3);
+  CHECK(twist.bulldozing_Nm == 0.0);
+  CHECK(twist.rolling_Nm == 0.0);  // a vertical normal stress has no horizontal part
+  CHECK(twist.rolling_resistance_N == 0.0);
+}
+
+TEST_CASE("scm conventions: the shear limit c + σ tan φ over the first sample's cells", "[transient][scm]") {
+  // Fertile loam: μσ = 0.45σ against 3100 Pa + 0.57σ, so the paper's limit is μσ everywhere here
+  // and SCM's Mohr–Coulomb holds more. Σ T against c·A + tan φ·∫σ dA over the tread area of the
+  // scm start's pit, σ(θ) = C(cos θ − cos θs)^n by long-double Gauss–Kronrod.
+  Wheel w = make_scm_wheel("fertile-loam", WheelFreedom::locked);
+  step(w.model, w.state, WheelMotion{}, 0.0);
+  const ContactSolution& c = w.model.contact;
+  const ld r = w.tractor.tyre.radius_m, b = w.tractor.tyre.width_m;
+  const ld sigma_integral =
+      2 * dutycycle_ref::gk(
+              [&](ld t) {
+                const ld g = std::cos(t) - std::cos(ld(c.theta_s_rad));
+                return g > 0 ? ld(c.pressure_coefficient_Pa) * std::pow(g, ld(c.exponent_n)) : 0;
+              },
+              ld(0), ld(c.theta_s_rad));
+  const ld reference =
+      b * r *
+      (2 * ld(c.theta_s_rad) * w.soil.cohesion_Pa + std::tan(ld(w.soil.friction_angle_rad)) * sigma_integral);
+  double capacity = 0.0;
+  for (const double T : w.state.cell_capacity) capacity += T;
+  // The cohesion counts over every lattice interval the contact touches, the edge ones whole
+  // (their σ̄ > 0): first order in the 5 mm interval at the two edges of a 0.3 m patch (measured
+  // below 1 %): 2e-2.
+  CHECK_REL(capacity, reference, 2e-2);
+  CHECK(capacity > 0.0);
+}
+
+TEST_CASE("scm conventions: the vertical stress's moment about the axle enters the free wheel",
+          "[transient][scm]") {
+  // A towed wheel rolling straight out of its pit: the front wall's vertical stress brakes the
+  // wheel (Σσ·x·ΔA > 0) and only the shear drives it, so it turns slower than in the paper's
+  // conventions, whose radial stress passes through the axle. Where no ω
+  // balances the axle it skids at the edge of its range (counted).
+  const char* soil_id = GENERATE("fertile-loam", "moist-heavy-clay");
+  CAPTURE(soil_id);
+  Wheel scm = make_scm_wheel(soil_id, WheelFreedom::rolling);
+  Wheel paper = make_wheel(soil_id, "t6-180", WheelFreedom::rolling);
+  WheelMotion m;
+  m.kingpin_velocity_x_m_per_s = m.vehicle_speed_m_per_s = 1.0;
+  TransientOutputs a, p;
+  int skids = 0;
+  for (int s = 0; s < 100; ++s) {
+    a = step(scm.model, scm.state, m, 5e-3);
+    p = step(paper.model, paper.state, m, 5e-3);
+    skids += a.skidding ? 1 : 0;
+    CHECK(!p.skidding);
+  }
+  const double r = scm.model.radius_m;
+  INFO("omega r / V after 0.5 m: scm " << a.wheel_speed_rad_per_s * r << ", paper "
+                                       << p.wheel_speed_rad_per_s * r << "; scm skidded in " << skids
+                                       << " of 100 samples");
+  // Both turn faster than V/r (the tread's cos θ: the stress sits where the tread moves slower
+  // than ω r over the ground), the braked one less: measured ω r/V 1.004 against 1.046 (loam),
+  // 1.036 against 1.093 (clay), no skidding within 0.5 m.
+  CHECK(a.wheel_speed_rad_per_s < p.wheel_speed_rad_per_s);
+  CHECK(a.wheel_speed_rad_per_s >= 0.0);  // never beyond locked
+  const double moment = vertical_stress_axle_moment(scm.model.sinkage->lattice, scm.state.sinkage.stress_Pa);
+  CHECK(moment > 0.0);
 }

@@ -34,6 +34,7 @@ void visit(State& s, Visitor&& f) {
     for (auto* map : {&z.memory.wheel_to_grid, &z.memory.last_trace})
       f(map->c), f(map->s), f(map->tx), f(map->ty);
     f(z.memory.remaps), f(z.memory.rotations), f(z.sinkage_m), f(z.plastic_at_nodes), f(z.stress_Pa);
+    f(z.modulus);
   }
   f(s.transient.started);
   f(s.transient.previous_t_s);

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "dutycycle/chain/duty_cycle.hpp"
-#include "dutycycle/terramechanics/transient_shear.hpp"
+#include "dutycycle/terramechanics/transient/transient_contact.hpp"
 
 namespace dutycycle {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "dutycycle/terramechanics/transient_shear.hpp"
+#include "dutycycle/terramechanics/transient/transient_contact.hpp"
 #include "dutycycle/usecases/duty_cycle_run.hpp"
 
 namespace dutycycle {

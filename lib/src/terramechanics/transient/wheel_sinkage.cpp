@@ -40,12 +40,14 @@ SinkageOutputs balance_substep(const WheelSinkageModel& m, WheelSinkageState& st
   out.remapped = follow_wheel(m.grid, st.memory, motion, dt, st.sinkage_m);
   press(m.grid, st.memory, st.sinkage_m, st.sinkage_m, true);
   const TreadLattice& t = m.lattice;
+  SoilLoadingLaw law = m.law;
+  if (st.modulus > 0.0) law.modulus = st.modulus;
   for (int row = 0; row < t.rows; ++row)
     for (int j = 0; j < t.nodes; ++j)
       st.plastic_at_nodes[std::size_t(row) * t.nodes + j] =
           memory_value_at(m.grid, st.memory, t.x[j], t.row_y[row]);
   const BalanceResult balance =
-      solve_vertical_balance(t, m.law, st.plastic_at_nodes, W, st.sinkage_m, m.max_sinkage_m, st.stress_Pa);
+      solve_vertical_balance(t, law, st.plastic_at_nodes, W, st.sinkage_m, m.max_sinkage_m, st.stress_Pa);
   const double before = st.sinkage_m;
   st.sinkage_m = balance.sinkage_m;
   press(m.grid, st.memory, st.sinkage_m, before);

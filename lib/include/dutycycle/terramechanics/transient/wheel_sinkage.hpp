@@ -48,6 +48,9 @@ struct WheelSinkageState {
   double sinkage_m = 0.0;
   std::vector<double> plastic_at_nodes;  ///< memory_value_at the lattice's nodes (z_p where > 0)
   std::vector<double> stress_Pa;         ///< the intervals' mean σ after the last step
+  /// k of the loading law for the next steps where > 0 (the scm conventions' k_c/b_eff of the
+  /// last sample's patch, model.md §14); else the model's.
+  double modulus = 0.0;
 };
 
 /// The wheel at rest in §5's pit.

@@ -19,6 +19,7 @@
 #include "dutycycle/terramechanics/contact.hpp"
 #include "dutycycle/terramechanics/hub_torque.hpp"
 #include "dutycycle/terramechanics/transient/contact_conventions.hpp"
+#include "dutycycle/terramechanics/transient/scm_conventions.hpp"
 #include "dutycycle/terramechanics/transient/shear_capacity.hpp"
 #include "dutycycle/terramechanics/transient/tread_bulldozing.hpp"
 #include "dutycycle/terramechanics/transient/wheel_sinkage.hpp"
@@ -89,6 +90,8 @@ struct TransientModel {
   ShearCapacityMap capacity_map;
   TreadBulldozing bulldozing;
   bool bulldozes = false;
+  /// Bekker's k_c and k_φ, for the scm conventions' k = k_c/b_eff + k_φ of each sample's patch.
+  double k_c = 0.0, k_phi = 0.0;
 };
 
 /// Builds the model of one wheel. Throws Error(data) for a K_s, grid or ω_ε out of range, and on
@@ -139,6 +142,9 @@ struct TransientOutputs {
   /// Fraction of the available shear that is mobilised: Σ T·(1 − e^{−|j|/K_s}) / Σ T.
   double mobilised_fraction = 0.0;
   double wheel_speed_rad_per_s = 0.0;  ///< ω (0 when locked)
+  /// scm conventions: no ω balanced the axle (the shear's capacity fell short of the vertical
+  /// normal stress's moment), the wheel skids at the limit of ω in the last sub-step.
+  bool skidding = false;
   int substeps = 0;
 };
 
