@@ -10,7 +10,7 @@
 #include <string_view>
 
 #include "dutycycle/terramechanics/transient/contact_conventions.hpp"
-#include "dutycycle/terramechanics/transient_shear.hpp"
+#include "dutycycle/terramechanics/transient/transient_contact.hpp"
 #include "dutycycle/usecases/duty_cycle_run.hpp"
 
 namespace dutycycle {
