@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "dutycycle/rt/rt_options.hpp"
 #include "dutycycle/rt/rt_state_bytes.hpp"
 #include "dutycycle/rt/rt_step.hpp"
+#include "support/scratch_dir.hpp"
 #include "support/test_support.hpp"
 
 using namespace dutycycle;
@@ -172,6 +175,74 @@ TEST_CASE("fmu: transient_grid reaches the library's option of that name", "[fmu
   bad.enter_initialization(0.0);
   CHECK(bad.exit_initialization() == fmu::Status::error);
   CHECK(log.last.find("transient_grid") != std::string::npos);
+}
+
+TEST_CASE("fmu: conventions reaches the library's option of that name, a bad value fails initialisation",
+          "[fmu]") {
+  Recorder log;
+  for (const char* conventions : {"", "paper", "scm"}) {
+    INFO(conventions);
+    fmu::Unit unit(data_dir, log);
+    unit.set_string(vr_of("model"), "transient");
+    unit.set_string(vr_of("conventions"), conventions);
+    unit.enter_initialization(0.0);
+    CHECK(unit.exit_initialization() == fmu::Status::ok);
+  }
+  // scm reaches the physics (model.md §14: no bulldozing, SCM's shear limit, ...): another force
+  // after a short steer at 2 m/s than paper's, which "" gives bit for bit.
+  const auto force = [&](const char* conventions) {
+    fmu::Unit unit(data_dir, log);
+    unit.set_string(vr_of("model"), "transient");
+    unit.set_string(vr_of("conventions"), conventions);
+    unit.set_real(vr_of("v_m_per_s"), 2.0);
+    unit.set_real(vr_of("input"), 0.0);
+    unit.enter_initialization(0.0);
+    REQUIRE(unit.exit_initialization() == fmu::Status::ok);
+    for (int k = 0; k < 100; ++k) {
+      unit.set_real(vr_of("input"), 2.0 * (k + 1));  // 2000 deg/s at the steering wheel
+      REQUIRE(unit.do_step(1e-3 * k, 1e-3) == fmu::Status::ok);
+    }
+    double f = 0;
+    unit.get_real(vr_of("force_N"), f);
+    return f;
+  };
+  const double by_default = force(""), paper = force("paper"), scm = force("scm");
+  CHECK(same_bits(by_default, paper));
+  CHECK(std::isfinite(scm));
+  CHECK(std::abs(scm - paper) > 1.0);  // N: a different contact, not round-off
+  for (const char* model : {"transient", "extended"}) {
+    INFO(model);
+    fmu::Unit bad(data_dir, log);
+    bad.set_string(vr_of("model"), model);
+    bad.set_string(vr_of("conventions"), std::string(model) == "transient" ? "chrono" : "scm");
+    bad.enter_initialization(0.0);
+    CHECK(bad.exit_initialization() == fmu::Status::error);
+    CHECK(log.last.find("conventions") != std::string::npos);
+  }
+}
+
+TEST_CASE("fmu: the transient preset on a soil without K_e fails initialisation naming the key", "[fmu]") {
+  // The loam's catalog without its K_e block (model.md §14): the static presets take it, the
+  // transient preset refuses it with the file and the JSON pointer, as dutycycle-gen does.
+  std::ifstream in(data_dir + "/soils/fertile-loam.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t from = text.find(",\n  \"elastic_unloading_modulus_Pa_per_m\"");
+  REQUIRE(from != std::string::npos);
+  text = text.substr(0, from) + "\n}\n";
+  const std::string path = (test::scratch_dir("dutycycle-test-fmu-no-ke") / "no-ke.json").string();
+  std::ofstream(path) << text;
+  Recorder log;
+  for (const char* model : {"extended", "transient"}) {
+    INFO(model);
+    fmu::Unit unit(data_dir, log);
+    unit.set_string(vr_of("soil"), path.c_str());
+    unit.set_string(vr_of("model"), model);
+    unit.enter_initialization(0.0);
+    const bool transient = std::string(model) == "transient";
+    CHECK(unit.exit_initialization() == (transient ? fmu::Status::error : fmu::Status::ok));
+    if (transient)
+      CHECK(log.last.find("no-ke.json: /elastic_unloading_modulus_Pa_per_m: missing") != std::string::npos);
+  }
 }
 
 TEST_CASE(

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "dutycycle/chain/duty_cycle.hpp"
-#include "dutycycle/terramechanics/transient_shear.hpp"
+#include "dutycycle/terramechanics/transient/transient_contact.hpp"
 
 namespace dutycycle {
 
@@ -67,7 +67,8 @@ class TransientDutyCycle {
 };
 
 /// duty_cycle_csv_header()'s columns followed by the transient preset's: the speed, each wheel's
-/// shear moment and mobilised fraction; and a row of them.
+/// shear moment and mobilised fraction, sinkage s, rolling-resistance moment and bulldozing moment
+/// (model.md §10, §14: M = cos δ·(M_sh + M_roll + M_bu) + M_lift); and a row of them.
 std::string transient_duty_cycle_csv_header();
 std::string transient_duty_cycle_csv_row(const TransientDutyCycleSample& sample);
 

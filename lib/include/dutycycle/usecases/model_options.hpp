@@ -9,7 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "dutycycle/terramechanics/transient_shear.hpp"
+#include "dutycycle/terramechanics/transient/contact_conventions.hpp"
+#include "dutycycle/terramechanics/transient/transient_contact.hpp"
 #include "dutycycle/usecases/duty_cycle_run.hpp"
 
 namespace dutycycle {
@@ -39,7 +40,7 @@ const ModelOption* find_model_option(std::string_view key);
 
 /// The options as given at either door (absent: the default).
 struct ModelOptionValues {
-  std::optional<std::string> model, wheel, tyre, transient_grid, contact;
+  std::optional<std::string> model, wheel, tyre, transient_grid, conventions, contact;
   std::optional<double> wheel_load_N, wheel_load_fraction, sinkage_m, inflation_bar, omega_eps_deg_per_s,
       sample_rate_hz;
   /// The value of `key`'s slot (`key` from the table; null for none).
@@ -56,6 +57,10 @@ void check_option_number(std::string_view key, double value, OptionDoor door);
 bool parse_transient_grid(std::string_view text, TransientGrid& grid);
 /// The grid of `text`, or refuse_option naming transient_grid.
 TransientGrid transient_grid_of(std::string_view text, OptionDoor door);
+
+/// The conventions `text` names ("paper" or "scm", model.md §14), or refuse_option naming
+/// conventions.
+ContactConventions conventions_of(std::string_view text, OptionDoor door);
 
 /// The co-simulation's request (the stream: rates by backward difference) from the options and
 /// the catalogs (file or id; empty: the defaults fertile-loam, t4-75-4rm, paper-platform).
