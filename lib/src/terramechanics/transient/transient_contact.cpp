@@ -157,11 +157,13 @@ void rigid_patch_tables(TransientModel& m, const Soil& soil) {
 /// lattice's reach and the map of its stresses onto the shear cells.
 void soil_fields(TransientModel& m, const Soil& soil, const Tractor& tractor, const TransientOptions& options,
                  const std::string& where) {
+  // Named by the soil's id, not `where` (the caller's tractor file): the use case names the
+  // soil's catalog file.
   if (!soil.elastic_unloading_modulus_Pa_per_m)
     throw_data(
-        fmt::format("{}soil \"{}\": the elastic unloading modulus K_e (elastic_unloading_modulus_Pa_per_m) "
+        fmt::format("soil \"{}\": the elastic unloading modulus K_e (elastic_unloading_modulus_Pa_per_m) "
                     "is missing: the transient preset needs it on a deformable soil (model.md §14)",
-                    message_prefix(where), soil.id));
+                    soil.id));
   SinkageFieldOptions field;
   field.unloading_modulus_Pa_per_m = *soil.elastic_unloading_modulus_Pa_per_m;
   m.sinkage = make_wheel_sinkage_model(soil, tractor.tyre, m.contact, field, where);
