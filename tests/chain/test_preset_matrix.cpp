@@ -114,6 +114,14 @@ const Preset presets[] = {{"paper", "paper", "", false, 0.0},
 const std::vector<std::string> short_turn = {"--maneuver", "headland", "--wheel-rate-deg-per-s", "1440",
                                              "--hold-s",   "0.1",      "--sample-rate-hz",       "100"};
 
+// The transient cells of the matrix at 50 Hz (24 samples into the through rod's lock, 5 held, as
+// many back): each runs the sinkage field under both wheels five times (the turn, its mirror, the
+// stream, the co-simulation step, lut-export's input), which at 100 Hz made the matrix the suite's
+// longest test (391 s on the shared machine); what it checks (finite rows, the mirror, the three
+// ways into the chain agreeing) does not need the finer sampling.
+const std::vector<std::string> transient_turn = {"--maneuver", "headland", "--wheel-rate-deg-per-s", "1440",
+                                                 "--hold-s",   "0.1",      "--sample-rate-hz",       "50"};
+
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
@@ -188,6 +196,7 @@ TEST_CASE("every tractor, preset, surface and tyre through the pipeline and the 
       for (const char* tyre : {"rigid", "flexible"})
         for (const Preset& preset : presets) {
           CAPTURE(axle.tractor, surface, tyre, preset.name);
+          const std::vector<std::string>& turn = preset.transient ? transient_turn : short_turn;
           const std::string tractor = catalog("tractors", axle.tractor), soil = catalog("soils", surface),
                             bench = catalog("share/bench", axle.bench);
           std::vector<std::string> gen = {"--tractor", tractor, "--bench", bench};
@@ -199,7 +208,7 @@ TEST_CASE("every tractor, preset, surface and tyre through the pipeline and the 
             if (std::string(tyre) == "flexible") {
               // Refused (model.md §10: the rigid wheel only), naming the tyre, before any output.
               const Result r =
-                  call(apps::dutycycle_gen, gen + std::vector<std::string>{"--tyre", tyre} + short_turn);
+                  call(apps::dutycycle_gen, gen + std::vector<std::string>{"--tyre", tyre} + turn);
               CHECK(r.code == 64);
               CHECK_THAT(r.err, Catch::Contains("the transient preset models the rigid wheel"));
               CHECK(r.out.empty());
@@ -223,7 +232,7 @@ TEST_CASE("every tractor, preset, surface and tyre through the pipeline and the 
 
           // dutycycle-gen: finite everywhere; the default turn is the right one, byte for byte.
           const Result right =
-              call(apps::dutycycle_gen, gen + short_turn + std::vector<std::string>{"--to-lock", "right"});
+              call(apps::dutycycle_gen, gen + turn + std::vector<std::string>{"--to-lock", "right"});
           INFO(right.err);
           REQUIRE(right.code == 0);
           const Csv duty = csv_of(right.out);
@@ -252,7 +261,7 @@ TEST_CASE("every tractor, preset, surface and tyre through the pipeline and the 
           // there until it is found.
           if (axle.mirror_symmetric) {
             const Result left =
-                call(apps::dutycycle_gen, gen + short_turn + std::vector<std::string>{"--to-lock", "left"});
+                call(apps::dutycycle_gen, gen + turn + std::vector<std::string>{"--to-lock", "left"});
             REQUIRE(left.code == 0);
             require_mirror(duty, csv_of(left.out), preset.transient ? 1e-9 : 1e-12,
                            preset.transient && std::string(surface) != "asphalt" ? 1e-3
