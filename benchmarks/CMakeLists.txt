@@ -2,10 +2,15 @@
 # tests. benchmarks/run_benchmarks.py runs them and the tools and prints each figure next to
 # its target and the accuracy reached.
 find_package(benchmark REQUIRED)
-add_executable(dutycycle_benchmarks bench_model.cpp bench_transient.cpp bench_fmu.cpp)
+add_executable(dutycycle_benchmarks bench_model.cpp bench_transient.cpp bench_sinkage.cpp bench_fmu.cpp)
 target_link_libraries(dutycycle_benchmarks PRIVATE dutycycle dutycycle_apps benchmark::benchmark)
 target_include_directories(dutycycle_benchmarks PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 target_compile_definitions(dutycycle_benchmarks PRIVATE DUTYCYCLE_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}")
+
+# The sinkage field's samples over the benchmark runs (compare_sinkage.py: two builds, the grid study).
+add_executable(dutycycle_sinkage_trace sinkage_trace.cpp)
+target_link_libraries(dutycycle_sinkage_trace PRIVATE dutycycle)
+target_compile_definitions(dutycycle_sinkage_trace PRIVATE DUTYCYCLE_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}")
 
 # The parse + format floor under soil-sinkage's filter mode (filter_floor.cpp).
 add_executable(dutycycle_filter_floor filter_floor.cpp)

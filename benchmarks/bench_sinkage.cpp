@@ -1,0 +1,38 @@
+// Benchmarks of the sinkage field's step (model.md §14): step_sinkage per sample at dt = 1 ms and
+// 5 ms over the runs of sinkage_runs.hpp (each iteration one whole run from §5's pit, so that the
+// figure is the mean over the run's states: the pit, the digging in, the re-maps). The counter
+// time_per_sample is CPU time per sample (s); the target is ≤ 10 µs per wheel and sample for
+// both fields together at 1 kHz.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "sinkage_runs.hpp"
+
+using namespace dutycycle;
+using namespace dutycycle::bench;
+
+namespace {
+
+void BM_SinkageStep(benchmark::State& state) {
+  const char* soil = sinkage_soils[state.range(0)];
+  const SinkageRun& run = sinkage_runs[state.range(1)];
+  const double dt = double(state.range(2)) * 1e-3;
+  const SinkageBenchWheel w = sinkage_bench_wheel(soil);
+  const int samples = int(std::lround(run.seconds / dt));
+  WheelSinkageState field = make_wheel_sinkage_state(w.model);
+  for (auto _ : state) {
+    state.PauseTiming();
+    field = make_wheel_sinkage_state(w.model);
+    benchmark::DoNotOptimize(step_sinkage(w.model, field, {}, w.W, 0.0));  // the first sample, in the pit
+    state.ResumeTiming();
+    for (int i = 0; i < samples; ++i) benchmark::DoNotOptimize(step_sinkage(w.model, field, run.motion, w.W, dt));
+  }
+  state.counters["time_per_sample"] =
+      benchmark::Counter(double(samples), benchmark::Counter::kIsIterationInvariantRate |
+                                                      benchmark::Counter::kInvert);
+  state.SetLabel(std::string(soil) + "/" + run.name + "/dt=" + std::to_string(state.range(2)) + "ms");
+}
+BENCHMARK(BM_SinkageStep)->ArgsProduct({{0, 1}, {0, 1, 2}, {1, 5}})->Unit(benchmark::kMillisecond);
+
+}  // namespace
