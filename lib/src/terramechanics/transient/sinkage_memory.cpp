@@ -56,7 +56,7 @@ double footprint_distance(const SinkageMemoryGrid& g, double x_c, double px, dou
 /// through K_e — in a pattern set by how the nodes fall between the samples. Elsewhere on the
 /// path the depth is monotone, and the ends are this press and the last.
 void press_node(const SinkageMemoryGrid& g, double s, double s_before, double x_c, double px, double py,
-                double x_before, bool crossings_only, double& depth, double& inside) {
+                double x_before, bool crossings_only, double& depth, double& inside, double& depth_bound) {
   if (std::abs(px) >= std::min(g.radius_m, x_c + band(g)) || std::abs(py) > g.tread_half_width_m + band(g))
     return;
   const bool crossed = (px > 0.0) != (x_before > 0.0) && px != x_before;
@@ -69,6 +69,7 @@ void press_node(const SinkageMemoryGrid& g, double s, double s_before, double x_
   const bool pressed = inside > 0.0, unset = !pressed && depth == 0.0;
   if (unset || (pressed ? d > 0.0 : true)) depth = unset ? zt : std::max(depth, zt);
   inside = std::max(inside, d);
+  depth_bound = std::max(depth_bound, std::abs(depth));
 }
 
 }  // namespace
@@ -109,19 +110,23 @@ SinkageMemory make_sinkage_memory(const SinkageMemoryGrid& g) {
   m.inside_m.assign(cells, -band(g));
   m.next_depth.assign(cells, 0.0);
   m.next_inside.assign(cells, 0.0);
+  m.profile.assign(cells, 0.0);
+  m.profile_stamp.assign(cells, 0);
   return m;
 }
 
 void start_in_pit(const SinkageMemoryGrid& g, SinkageMemory& m, double zs, double x_s) {
   m.wheel_to_grid = {};
   m.last_trace = {};
+  ++m.stamp;
+  m.depth_bound_m = 0.0;
   std::fill(m.depth_m.begin(), m.depth_m.end(), 0.0);
   std::fill(m.inside_m.begin(), m.inside_m.end(), -band(g));
   for (int i = 0; i < g.nx; ++i)
     for (int k = 0; k < g.ny; ++k) {
       const std::size_t c = std::size_t(i) * g.ny + k;
       press_node(g, zs, zs, x_s, centre_x(g, i), centre_y(g, k), centre_x(g, i), false, m.depth_m[c],
-                 m.inside_m[c]);
+                 m.inside_m[c], m.depth_bound_m);
     }
 }
 
@@ -139,17 +144,15 @@ namespace {
 /// flat rut by as much; and a wheel at rest finds its pit exactly as it left it (z_t = z_p), where
 /// any interpolation that exceeded the profile in places would make it creep down sample after
 /// sample.
-double profile_depth(const SinkageMemoryGrid& g, const std::vector<double>& field, const RigidMap& map,
-                     double x, double qx, double qy) {
-  const double u = (qx + g.half_length_m) / g.cell_m - 0.5, v = (qy + g.half_width_m) / g.cell_m - 0.5;
+///
+/// (u, v) is the point's place in centres (grid_coordinates); `profile` gives G at a centre,
+/// `rise_x` is rise(x).
+template <class Profile>
+double profile_depth(const SinkageMemoryGrid& g, const std::vector<double>& field, double u, double v,
+                     double rise_x, const Profile& profile) {
   if (!(u > -1.0 && u < g.nx && v > -1.0 && v < g.ny)) return 0.0;
   const int ic = int(std::lround(u)), k0 = int(std::floor(v));
   const double t = u - ic, wv = v - k0;
-  const auto G = [&](int i, int k) {  // undisturbed (0) beyond the grid
-    const double cx = centre_x(g, i), cy = centre_y(g, k);
-    const bool in = i >= 0 && i < g.nx && k >= 0 && k < g.ny;
-    return (in ? field[std::size_t(i) * g.ny + k] : 0.0) + tread_rise_m(g.radius_m, map.inverse_x(cx, cy));
-  };
   const auto E = [&](int i, int k) {
     return i >= 0 && i < g.nx && k >= 0 && k < g.ny ? field[std::size_t(i) * g.ny + k] : 0.0;
   };
@@ -157,19 +160,112 @@ double profile_depth(const SinkageMemoryGrid& g, const std::vector<double>& fiel
     const double d2 = c - 2.0 * b + a;
     return b + 0.5 * t * (c - a) + (concave_only && d2 > 0.0 ? 0.0 : 0.5 * t * t * d2);
   };
-  const auto row_G = [&](int k) { return quadratic(G(ic - 1, k), G(ic, k), G(ic + 1, k), false); };
+  const auto row_G = [&](int k) { return quadratic(profile(ic - 1, k), profile(ic, k), profile(ic + 1, k), false); };
   const auto row_E = [&](int k) { return quadratic(E(ic - 1, k), E(ic, k), E(ic + 1, k), true); };
-  const double via_G = (1.0 - wv) * row_G(k0) + wv * row_G(k0 + 1) - tread_rise_m(g.radius_m, x);
+  const double via_G = (1.0 - wv) * row_G(k0) + wv * row_G(k0 + 1) - rise_x;
   const double via_E = (1.0 - wv) * row_E(k0) + wv * row_E(k0 + 1);
   return std::min(via_G, via_E);
+}
+
+/// G = depth + rise(x_n) at centre (i, k), x_n its place along the wheel's heading now; the depth is
+/// undisturbed (0) beyond the grid.
+double profile_at(const SinkageMemoryGrid& g, const std::vector<double>& field, const RigidMap& map, int i, int k) {
+  const bool in = i >= 0 && i < g.nx && k >= 0 && k < g.ny;
+  return (in ? field[std::size_t(i) * g.ny + k] : 0.0) +
+         tread_rise_m(g.radius_m, map.inverse_x(centre_x(g, i), centre_y(g, k)));
+}
+
+/// A grid-frame point's place in centres: u = i at centre x_i, v = k at centre y_k.
+double grid_u(const SinkageMemoryGrid& g, double qx) { return (qx + g.half_length_m) / g.cell_m - 0.5; }
+double grid_v(const SinkageMemoryGrid& g, double qy) { return (qy + g.half_width_m) / g.cell_m - 0.5; }
+
+/// memory_value_at with the profile G from `profile`.
+template <class Profile>
+double memory_value(const SinkageMemoryGrid& g, const SinkageMemory& m, double x, double y, double rise_x,
+                    const Profile& profile) {
+  const double qx = m.wheel_to_grid.x(x, y), qy = m.wheel_to_grid.y(x, y);
+  const double depth = profile_depth(g, m.depth_m, grid_u(g, qx), grid_v(g, qy), rise_x, profile);
+  return bilinear_at(g, m.inside_m, qx, qy, -band(g)) > 0.0 ? depth : std::min(depth, 0.0);
 }
 
 }  // namespace
 
 double memory_value_at(const SinkageMemoryGrid& g, const SinkageMemory& m, double x, double y) {
-  const double qx = m.wheel_to_grid.x(x, y), qy = m.wheel_to_grid.y(x, y);
-  const double depth = profile_depth(g, m.depth_m, m.wheel_to_grid, x, qx, qy);
-  return bilinear_at(g, m.inside_m, qx, qy, -band(g)) > 0.0 ? depth : std::min(depth, 0.0);
+  return memory_value(g, m, x, y, tread_rise_m(g.radius_m, x),
+                      [&](int i, int k) { return profile_at(g, m.depth_m, m.wheel_to_grid, i, k); });
+}
+
+namespace {
+
+/// The quadratic along the grid's x through three centres, as profile_depth() evaluates it.
+struct Quadratic {
+  double centre = 0.0, difference = 0.0, curvature = 0.0;  ///< b, c − a, c − 2b + a
+  double at(double t) const { return centre + 0.5 * t * difference + 0.5 * t * t * curvature; }
+};
+Quadratic quadratic_through(double a, double b, double c, bool concave_only) {
+  const double d2 = c - 2.0 * b + a;
+  return {b, c - a, concave_only && d2 > 0.0 ? 0.0 : d2};
+}
+
+/// What memory_value() reads around a point whose stencil lies inside the grid: the quadratics of
+/// G and of the depth in rows k0 and k0 + 1 through centres ic − 1..ic + 1, and the level set at
+/// the cell's four corners (i0, k0)..(i0 + 1, k0 + 1). Consecutive lattice nodes mostly share
+/// them (four intervals per cell along the heading).
+struct Stencil {
+  int ic = -2, i0 = -2, k0 = -2;
+  Quadratic G0, G1, E0, E1;
+  double in00 = 0.0, in01 = 0.0, in10 = 0.0, in11 = 0.0;
+};
+
+}  // namespace
+
+void memory_values_on_lattice(const SinkageMemoryGrid& g, SinkageMemory& m, const TreadLattice& t, int begin,
+                              int end, std::vector<double>& out) {
+  const auto profile = [&](int i, int k) {
+    if (i < 0 || i >= g.nx || k < 0 || k >= g.ny) return profile_at(g, m.depth_m, m.wheel_to_grid, i, k);
+    const std::size_t c = std::size_t(i) * g.ny + k;
+    if (m.profile_stamp[c] != m.stamp) {
+      m.profile[c] = profile_at(g, m.depth_m, m.wheel_to_grid, i, k);
+      m.profile_stamp[c] = m.stamp;
+    }
+    return m.profile[c];
+  };
+  const RigidMap& w = m.wheel_to_grid;
+  const auto at = [&](const std::vector<double>& f, int i, int k) { return f[std::size_t(i) * g.ny + k]; };
+  Stencil st;
+  for (int row = 0; row < t.rows; ++row) {
+    const double y = t.row_y[row];
+    double* o = &out[std::size_t(row) * t.nodes];
+    for (int j = begin; j < end; ++j) {
+      // memory_value(), with the stencil's values reused while it stays the same
+      const double x = t.x[j];
+      const double qx = w.x(x, y), qy = w.y(x, y);
+      const double u = grid_u(g, qx), v = grid_v(g, qy);
+      const int ic = int(std::floor(u + 0.5)), i0 = int(std::floor(u)), k0 = int(std::floor(v));
+      if (!(u > -1.0 && v > -1.0 && ic >= 1 && ic + 1 < g.nx && i0 + 1 < g.nx && k0 + 1 < g.ny)) {
+        o[j] = memory_value(g, m, x, y, t.rise[j], profile);  // near the grid's edge
+        continue;
+      }
+      if (ic != st.ic || k0 != st.k0) {
+        st.G0 = quadratic_through(profile(ic - 1, k0), profile(ic, k0), profile(ic + 1, k0), false);
+        st.G1 = quadratic_through(profile(ic - 1, k0 + 1), profile(ic, k0 + 1), profile(ic + 1, k0 + 1), false);
+        const std::vector<double>& d = m.depth_m;
+        st.E0 = quadratic_through(at(d, ic - 1, k0), at(d, ic, k0), at(d, ic + 1, k0), true);
+        st.E1 = quadratic_through(at(d, ic - 1, k0 + 1), at(d, ic, k0 + 1), at(d, ic + 1, k0 + 1), true);
+      }
+      if (i0 != st.i0 || k0 != st.k0) {
+        st.in00 = at(m.inside_m, i0, k0), st.in01 = at(m.inside_m, i0, k0 + 1);
+        st.in10 = at(m.inside_m, i0 + 1, k0), st.in11 = at(m.inside_m, i0 + 1, k0 + 1);
+      }
+      st.ic = ic, st.i0 = i0, st.k0 = k0;
+      const double tt = u - ic, wv = v - k0, wu = u - i0;
+      const double via_G = (1.0 - wv) * st.G0.at(tt) + wv * st.G1.at(tt) - t.rise[j];
+      const double via_E = (1.0 - wv) * st.E0.at(tt) + wv * st.E1.at(tt);
+      const double depth = std::min(via_G, via_E);
+      const double inside = (1.0 - wu) * ((1.0 - wv) * st.in00 + wv * st.in01) + wu * ((1.0 - wv) * st.in10 + wv * st.in11);
+      o[j] = inside > 0.0 ? depth : std::min(depth, 0.0);
+    }
+  }
 }
 
 double plastic_sinkage_at(const SinkageMemoryGrid& g, const SinkageMemory& m, double x, double y) {
@@ -197,6 +293,7 @@ bool follow_wheel(const SinkageMemoryGrid& g, SinkageMemory& m, const SoilMotion
   // into the grid.
   m.last_trace = soil_trace_back(motion, dt);
   m.wheel_to_grid = compose(m.wheel_to_grid, m.last_trace);
+  ++m.stamp;
   const double x_c = tread_half_length_m(g.radius_m, sinkage_m);
   if (covered(g, m.wheel_to_grid, x_c)) return false;
   ++m.remaps;
@@ -224,18 +321,23 @@ bool follow_wheel(const SinkageMemoryGrid& g, SinkageMemory& m, const SoilMotion
         const double x = centre_x(g, i), y = centre_y(g, k);
         const double qx = m.wheel_to_grid.x(x, y), qy = m.wheel_to_grid.y(x, y);
         const std::size_t c = std::size_t(i) * g.ny + k;
-        m.next_depth[c] = profile_depth(g, m.depth_m, m.wheel_to_grid, x, qx, qy);
+        m.next_depth[c] = profile_depth(g, m.depth_m, grid_u(g, qx), grid_v(g, qy), tread_rise_m(g.radius_m, x),
+                                        [&](int ii, int kk) { return profile_at(g, m.depth_m, m.wheel_to_grid, ii, kk); });
         m.next_inside[c] = bilinear_at(g, m.inside_m, qx, qy, -band(g));
       }
     m.wheel_to_grid = {};
     ++m.rotations;
+    for (const double d : m.next_depth) m.depth_bound_m = std::max(m.depth_bound_m, std::abs(d));
   }
   m.depth_m.swap(m.next_depth);
   m.inside_m.swap(m.next_inside);
   return true;
 }
 
+double plastic_bound(const SinkageMemory& m) { return 1.5 * m.depth_bound_m; }
+
 void press(const SinkageMemoryGrid& g, SinkageMemory& m, double s, double s_before, bool crossings_only) {
+  ++m.stamp;
   const double x_c = tread_half_length_m(g.radius_m, s);
   const double reach_x = std::min(g.radius_m, x_c + band(g)), reach_y = g.tread_half_width_m + band(g);
   // The nodes inside the band's bounding box in the grid's frame.
@@ -259,7 +361,7 @@ void press(const SinkageMemoryGrid& g, SinkageMemory& m, double s, double s_befo
       const std::size_t c = std::size_t(i) * g.ny + k;
       const double px = w.inverse_x(qx, qy), py = w.inverse_y(qx, qy);
       press_node(g, s, s_before, x_c, px, py, m.last_trace.x(px, py), crossings_only, m.depth_m[c],
-                 m.inside_m[c]);
+                 m.inside_m[c], m.depth_bound_m);
     }
 }
 

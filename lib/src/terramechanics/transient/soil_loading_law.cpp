@@ -4,12 +4,11 @@
 #include <cmath>
 
 namespace dutycycle {
-namespace {
+double positive_power(double z, double n) { return z > 0.0 ? std::pow(z, n) : 0.0; }
 
-/// The mean of k·max(z, 0)^n over z linear from a to b, and its derivative in a shift of both.
 /// In closed form, k·(u^(n+1) − v^(n+1))/((n+1)(a − b)) with u, v = max(a, 0), max(b, 0); where it
 /// cancels (|a − b| ≤ 1e-6·max) the midpoint, within n(n − 1)/24·(gap/z)² < 1e-13.
-void power_mean(double k, double n, double a, double b, double& mean, double& slope) {
+void power_mean(double k, double n, double a, double b, double pu, double pv, double& mean, double& slope) {
   mean = slope = 0.0;
   if (a <= 0.0 && b <= 0.0) return;
   const double hi = std::max(a, b), gap = std::abs(a - b);
@@ -20,9 +19,15 @@ void power_mean(double k, double n, double a, double b, double& mean, double& sl
     return;
   }
   const double u = std::max(a, 0.0), v = std::max(b, 0.0);
-  const double pu = u > 0.0 ? std::pow(u, n) : 0.0, pv = v > 0.0 ? std::pow(v, n) : 0.0;
   mean = k * (u * pu - v * pv) / ((n + 1.0) * (a - b));
   slope = k * (pu - pv) / (a - b);
+}
+
+namespace {
+
+/// power_mean with the ends' powers computed here.
+void power_mean_of(double k, double n, double a, double b, double& mean, double& slope) {
+  power_mean(k, n, a, b, positive_power(a, n), positive_power(b, n), mean, slope);
 }
 
 }  // namespace
@@ -41,13 +46,13 @@ IntervalStress interval_stress(const SoilLoadingLaw& law, double za, double zb, 
   // whose midpoint lies above the surface (a contact edge inside it).
   if (zm > pm || !(pm > 0.0)) {
     out.loading = true;
-    power_mean(law.modulus, law.exponent_n, za, zb, out.sigma_Pa, out.dsigma_ds);
+    power_mean_of(law.modulus, law.exponent_n, za, zb, out.sigma_Pa, out.dsigma_ds);
     return out;
   }
   // Unloading: the mean of k·z_p^n (so that where the tread meets z_p it is the loading mean)
   // less K_e times the mean gap, which is linear.
   double held, unused;
-  power_mean(law.modulus, law.exponent_n, pa, pb, held, unused);
+  power_mean_of(law.modulus, law.exponent_n, pa, pb, held, unused);
   const double sigma = held - law.unloading_modulus_Pa_per_m * (pm - zm);
   if (sigma > 0.0) {
     out.sigma_Pa = sigma;

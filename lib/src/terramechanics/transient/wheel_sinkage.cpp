@@ -32,24 +32,38 @@ void check_sinkage_input(double value, const char* what) {
     throw_data(fmt::format("sinkage field: {} is {}: expected a finite value", what, value));
 }
 
+/// z_p at the lattice's nodes from the memory, as the balance asks for them.
+class MemoryAtLattice final : public LatticePlasticSource {
+ public:
+  MemoryAtLattice(const WheelSinkageModel& m, SinkageMemory& memory) : m_(m), memory_(memory) {}
+  void fill(int begin, int end, std::vector<double>& plastic) override {
+    memory_values_on_lattice(m_.grid, memory_, m_.lattice, begin, end, plastic);
+  }
+
+ private:
+  const WheelSinkageModel& m_;
+  SinkageMemory& memory_;
+};
+
 /// One balance: the soil moved by the motion over dt, the crossings pressed on the way, the
-/// balance solved from the last sinkage, the state accepted.
+/// balance solved from the last sinkage (advanced by its last rate: Newton then starts within
+/// the step's change of the rate), the state accepted.
 SinkageOutputs balance_substep(const WheelSinkageModel& m, WheelSinkageState& st, const SoilMotion& motion,
                                double W, double dt) {
   SinkageOutputs out;
   out.remapped = follow_wheel(m.grid, st.memory, motion, dt, st.sinkage_m);
   press(m.grid, st.memory, st.sinkage_m, st.sinkage_m, true);
   const TreadLattice& t = m.lattice;
-  for (int row = 0; row < t.rows; ++row)
-    for (int j = 0; j < t.nodes; ++j)
-      st.plastic_at_nodes[std::size_t(row) * t.nodes + j] =
-          memory_value_at(m.grid, st.memory, t.x[j], t.row_y[row]);
+  MemoryAtLattice source(m, st.memory);
   const BalanceResult balance =
-      solve_vertical_balance(t, m.law, st.plastic_at_nodes, W, st.sinkage_m, m.max_sinkage_m, st.stress_Pa);
+      solve_vertical_balance(t, m.law, source, plastic_bound(st.memory), W, st.sinkage_m + st.sinkage_rate_m_per_s * dt,
+                             m.max_sinkage_m, st.balance, st.stress_Pa);
   const double before = st.sinkage_m;
   st.sinkage_m = balance.sinkage_m;
+  st.sinkage_rate_m_per_s = dt > 0.0 ? (st.sinkage_m - before) / dt : 0.0;
   press(m.grid, st.memory, st.sinkage_m, before);
-  const NormalStressResistance resistance = normal_stress_resistance(t, st.stress_Pa);
+  const NormalStressResistance resistance =
+      normal_stress_resistance(t, st.stress_Pa, balance.first_interval, balance.end_interval);
   out.sinkage_m = st.sinkage_m;
   out.vertical_force_N = balance.vertical_force_N;
   out.rolling_resistance_N = resistance.force_N;
@@ -97,7 +111,7 @@ WheelSinkageState make_wheel_sinkage_state(const WheelSinkageModel& m) {
   st.memory = make_sinkage_memory(m.grid);
   start_in_pit(m.grid, st.memory, m.static_sinkage_m, m.static_half_length_m);
   st.sinkage_m = m.static_sinkage_m;
-  st.plastic_at_nodes.assign(std::size_t(m.lattice.nodes) * m.lattice.rows, 0.0);
+  st.balance = make_balance_workspace(m.lattice);
   st.stress_Pa.assign(std::size_t(m.lattice.nodes - 1) * m.lattice.rows, 0.0);
   return st;
 }

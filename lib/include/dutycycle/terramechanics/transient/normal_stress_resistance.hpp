@@ -18,7 +18,9 @@ struct NormalStressResistance {
   double y_moment_Nm = 0.0;  ///< Σ y·dR, so that R's moment about a point (x, y_K) is y_moment − y_K·R
 };
 
-NormalStressResistance normal_stress_resistance(const TreadLattice& lattice,
-                                                const std::vector<double>& stress);
+/// Over intervals [first_interval, end_interval) of every row (by default all; the stress is 0
+/// beyond the balance's active range).
+NormalStressResistance normal_stress_resistance(const TreadLattice& lattice, const std::vector<double>& stress,
+                                                int first_interval = 0, int end_interval = -1);
 
 }  // namespace dutycycle

@@ -19,9 +19,11 @@
 // lock-to-lock must find its pit; a reversal finds the rut it left within L_s) and across
 // (default a tyre width: a 30° pivot swings the footprint's corners 0.04–0.2 m sideways). The
 // rows are aligned with the tread's sides at each re-map (b a whole number of cells).
+#include <cstdint>
 #include <vector>
 
 #include "dutycycle/terramechanics/transient/soil_trace.hpp"
+#include "dutycycle/terramechanics/transient/vertical_balance.hpp"
 
 namespace dutycycle {
 
@@ -57,6 +59,15 @@ struct SinkageMemory {
   RigidMap last_trace;  ///< the last step's soil_trace_back: where a wheel-frame point was before it
   int remaps = 0;       ///< times the grid followed the wheel
   int rotations = 0;    ///< of them, bilinear re-maps
+  /// max |depth| the field has held (a running bound: z_p interpolated anywhere is at most 1.5
+  /// times it, the magnitudes of the interpolation's weights summing to at most 1.5 — the
+  /// quadratic's 1.25, the concave-only one's linear 1 + |t| — at half a cell).
+  double depth_bound_m = 0.0;
+  /// memory_values_on_lattice's cache of the profile term G = depth + rise(x_n) per centre, valid
+  /// where profile_stamp equals stamp; stamp changes whenever the map or the field does.
+  std::vector<double> profile;
+  std::vector<std::uint64_t> profile_stamp;
+  std::uint64_t stamp = 1;
 };
 
 SinkageMemory make_sinkage_memory(const SinkageMemoryGrid& grid);
@@ -74,6 +85,15 @@ void start_in_pit(const SinkageMemoryGrid& grid, SinkageMemory& memory, double s
 /// tread, where the stiff unloading law (K_e·Δz) then drops the edge's stress: 0.8 % of the
 /// clay's static sinkage on 2 cm cells).
 double memory_value_at(const SinkageMemoryGrid& grid, const SinkageMemory& memory, double x_m, double y_m);
+
+/// memory_value_at at nodes [begin, end) of every row of a tread lattice, into out (row·nodes + j):
+/// the same values, with each centre's profile term computed once until the map or the field
+/// changes (a lattice of four intervals per cell asks for each centre's about two dozen times).
+void memory_values_on_lattice(const SinkageMemoryGrid& grid, SinkageMemory& memory, const TreadLattice& lattice,
+                              int begin, int end, std::vector<double>& out);
+
+/// An upper bound of z_p anywhere in the field (1.5 × depth_bound_m).
+double plastic_bound(const SinkageMemory& memory);
 
 /// z_p = max(0, memory_value_at).
 double plastic_sinkage_at(const SinkageMemoryGrid& grid, const SinkageMemory& memory, double x_m, double y_m);

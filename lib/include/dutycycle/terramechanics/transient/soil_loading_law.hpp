@@ -33,4 +33,14 @@ struct IntervalStress {
 IntervalStress interval_stress(const SoilLoadingLaw& law, double tread_depth_a, double tread_depth_b,
                                double plastic_a, double plastic_b);
 
+/// max(z, 0)^n: the power the means below share between the intervals that meet at a node.
+double positive_power(double z, double n);
+
+/// The closed-form mean of k·max(z, 0)^n over z linear from a to b and its derivative in a shift
+/// of both, from the ends' powers a_pow = positive_power(a, n), b_pow = positive_power(b, n)
+/// (interval_stress's loading mean: a caller that evaluates many intervals computes each node's
+/// power once).
+void power_mean(double k, double n, double a, double b, double a_pow, double b_pow, double& mean,
+                double& slope);
+
 }  // namespace dutycycle

@@ -46,8 +46,12 @@ WheelSinkageModel make_wheel_sinkage_model(const Soil& soil, const Tyre& tyre, c
 struct WheelSinkageState {
   SinkageMemory memory;
   double sinkage_m = 0.0;
-  std::vector<double> plastic_at_nodes;  ///< memory_value_at the lattice's nodes (z_p where > 0)
-  std::vector<double> stress_Pa;         ///< the intervals' mean σ after the last step
+  /// The rate of s over the last sub-step: the next balance's Newton starts from s + rate·Δt.
+  double sinkage_rate_m_per_s = 0.0;
+  /// The balance's buffers; its `plastic` holds memory_value_at the lattice's nodes (z_p where > 0)
+  /// over the nodes the last balance needed, [known_begin, known_end) of every row.
+  BalanceWorkspace balance;
+  std::vector<double> stress_Pa;  ///< the intervals' mean σ after the last step
 };
 
 /// The wheel at rest in §5's pit.
