@@ -150,6 +150,11 @@ add_executable(rt_step_allocations rt/rt_step_allocations.cpp)
 target_link_libraries(rt_step_allocations PRIVATE dutycycle_rt)
 target_compile_definitions(rt_step_allocations PRIVATE DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME rt.step_allocates_nothing COMMAND rt_step_allocations)
+# The sinkage field's step (model.md §14) allocates nothing, re-maps included.
+add_executable(sinkage_step_allocations terramechanics/sinkage_step_allocations.cpp)
+target_link_libraries(sinkage_step_allocations PRIVATE dutycycle)
+target_compile_definitions(sinkage_step_allocations PRIVATE DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME sinkage.step_allocates_nothing COMMAND sinkage_step_allocations)
 # Every output bit of dc_rt_step over three presets, for comparing two builds of the library
 # (tests/rt/compare_traces.py: the armel build's against this one, README "On the controller").
 add_executable(rt_step_trace rt/rt_step_trace.c)

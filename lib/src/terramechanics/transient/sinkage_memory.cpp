@@ -61,6 +61,9 @@ void press_node(const SinkageMemoryGrid& g, double s, double s_before, double x_
     return;
   const bool crossed = (px > 0.0) != (x_before > 0.0) && px != x_before;
   if (crossings_only && !crossed) return;
+  // Nothing to change where the node is inside the pressed region by the whole band and already
+  // deeper than the tread reaches (at most max(s, s_before)): most of a rut, a pit at rest.
+  if (inside >= band(g) && depth >= std::max(s, s_before)) return;
   double zt = tread_depth_m(s, tread_rise_m(g.radius_m, px));
   if (crossed) zt = std::max(zt, s_before + (s - s_before) * x_before / (x_before - px));
   const double d = footprint_distance(g, x_c, px, py);
@@ -112,6 +115,8 @@ SinkageMemory make_sinkage_memory(const SinkageMemoryGrid& g) {
   m.next_inside.assign(cells, 0.0);
   m.profile.assign(cells, 0.0);
   m.profile_stamp.assign(cells, 0);
+  m.quadratics.assign(6 * cells, 0.0);
+  m.quadratics_stamp.assign(cells, 0);
   return m;
 }
 
@@ -232,26 +237,42 @@ void memory_values_on_lattice(const SinkageMemoryGrid& g, SinkageMemory& m, cons
   };
   const RigidMap& w = m.wheel_to_grid;
   const auto at = [&](const std::vector<double>& f, int i, int k) { return f[std::size_t(i) * g.ny + k]; };
+  // The quadratics of G and of the depth along the grid's x through centres i − 1..i + 1 of row k
+  // (1 ≤ i ≤ nx − 2), each computed once and shared by the lattice rows on either side of row k.
+  const auto quadratics = [&](int i, int k, Quadratic& G, Quadratic& E) {
+    const std::size_t c = std::size_t(i) * g.ny + k;
+    double* q = &m.quadratics[6 * c];
+    if (m.quadratics_stamp[c] != m.stamp) {
+      const std::vector<double>& d = m.depth_m;
+      G = quadratic_through(profile(i - 1, k), profile(i, k), profile(i + 1, k), false);
+      E = quadratic_through(at(d, i - 1, k), at(d, i, k), at(d, i + 1, k), true);
+      q[0] = G.centre, q[1] = G.difference, q[2] = G.curvature, q[3] = E.centre, q[4] = E.difference,
+      q[5] = E.curvature;
+      m.quadratics_stamp[c] = m.stamp;
+      return;
+    }
+    G = {q[0], q[1], q[2]};
+    E = {q[3], q[4], q[5]};
+  };
   Stencil st;
   for (int row = 0; row < t.rows; ++row) {
     const double y = t.row_y[row];
     double* o = &out[std::size_t(row) * t.nodes];
+    // The node's place in centres, linear in x along the row: u = u_0 + x·du, v = v_0 + x·dv.
+    const double u0 = grid_u(g, w.x(0.0, y)), du = w.c / g.cell_m;
+    const double v0 = grid_v(g, w.y(0.0, y)), dv = w.s / g.cell_m;
     for (int j = begin; j < end; ++j) {
       // memory_value(), with the stencil's values reused while it stays the same
-      const double x = t.x[j];
-      const double qx = w.x(x, y), qy = w.y(x, y);
-      const double u = grid_u(g, qx), v = grid_v(g, qy);
-      const int ic = int(std::floor(u + 0.5)), i0 = int(std::floor(u)), k0 = int(std::floor(v));
-      if (!(u > -1.0 && v > -1.0 && ic >= 1 && ic + 1 < g.nx && i0 + 1 < g.nx && k0 + 1 < g.ny)) {
+      const double x = t.x[j], u = u0 + x * du, v = v0 + x * dv;
+      if (!(u > 0.5 && u < g.nx - 1.5 && v >= 0.0 && v < g.ny - 1.0)) {
         o[j] = memory_value(g, m, x, y, t.rise[j], profile);  // near the grid's edge
         continue;
       }
+      // floor and round-half-up, u, v ≥ 0
+      const int i0 = int(u), ic = int(u + 0.5), k0 = int(v);
       if (ic != st.ic || k0 != st.k0) {
-        st.G0 = quadratic_through(profile(ic - 1, k0), profile(ic, k0), profile(ic + 1, k0), false);
-        st.G1 = quadratic_through(profile(ic - 1, k0 + 1), profile(ic, k0 + 1), profile(ic + 1, k0 + 1), false);
-        const std::vector<double>& d = m.depth_m;
-        st.E0 = quadratic_through(at(d, ic - 1, k0), at(d, ic, k0), at(d, ic + 1, k0), true);
-        st.E1 = quadratic_through(at(d, ic - 1, k0 + 1), at(d, ic, k0 + 1), at(d, ic + 1, k0 + 1), true);
+        quadratics(ic, k0, st.G0, st.E0);
+        quadratics(ic, k0 + 1, st.G1, st.E1);
       }
       if (i0 != st.i0 || k0 != st.k0) {
         st.in00 = at(m.inside_m, i0, k0), st.in01 = at(m.inside_m, i0, k0 + 1);
@@ -339,7 +360,15 @@ double plastic_bound(const SinkageMemory& m) { return 1.5 * m.depth_bound_m; }
 void press(const SinkageMemoryGrid& g, SinkageMemory& m, double s, double s_before, bool crossings_only) {
   ++m.stamp;
   const double x_c = tread_half_length_m(g.radius_m, s);
-  const double reach_x = std::min(g.radius_m, x_c + band(g)), reach_y = g.tread_half_width_m + band(g);
+  const double reach_y = g.tread_half_width_m + band(g);
+  double reach_x = std::min(g.radius_m, x_c + band(g));
+  if (crossings_only) {
+    // A node whose path crossed x = 0 is now at most its displacement over the step from it:
+    // |trace(p) − p| ≤ |t| + |R − I|·|p|, |R − I| = 2|sin(α/2)|.
+    const RigidMap& b = m.last_trace;
+    const double moved = std::hypot(b.tx, b.ty) + std::hypot(1.0 - b.c, b.s) * std::hypot(reach_x, reach_y);
+    reach_x = std::min(reach_x, moved + 1e-12);
+  }
   // The nodes inside the band's bounding box in the grid's frame.
   double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
   for (const double sx : {-reach_x, reach_x})

@@ -223,6 +223,8 @@ BalanceResult solve_vertical_balance(const TreadLattice& t, const SoilLoadingLaw
       hi_checked = true;
     }
     if (hi - lo <= tol_s) break;
+    // Newton's own estimate of the distance to the root, within the bracket's tolerance: done.
+    if (e.slope > 0.0 && std::abs(f) <= tol_s * e.slope) break;
     double next = e.slope > 0.0 ? s - f / e.slope : (f < 0.0 ? s + step : s - step);
     if (!(next > lo && next < hi)) {
       if (hi_checked) {

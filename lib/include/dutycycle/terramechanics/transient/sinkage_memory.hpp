@@ -65,8 +65,10 @@ struct SinkageMemory {
   double depth_bound_m = 0.0;
   /// memory_values_on_lattice's cache of the profile term G = depth + rise(x_n) per centre, valid
   /// where profile_stamp equals stamp; stamp changes whenever the map or the field does.
-  std::vector<double> profile;
-  std::vector<std::uint64_t> profile_stamp;
+  /// and of the quadratics along the grid's x through each centre and its two neighbours (of G and
+  /// of the depth, 6 numbers per centre). Caches, not state: a copy of the state needs neither.
+  std::vector<double> profile, quadratics;
+  std::vector<std::uint64_t> profile_stamp, quadratics_stamp;
   std::uint64_t stamp = 1;
 };
 

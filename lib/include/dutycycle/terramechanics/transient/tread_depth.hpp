@@ -8,7 +8,8 @@ namespace dutycycle {
 /// r − √(r² − x²), the tread's rise above its lowest point at x (|x| ≤ r), written as
 /// x²/(r + √(r² − x²)) so that it keeps its relative precision at small x.
 inline double tread_rise_m(double radius_m, double x_m) {
-  const double root = std::sqrt(std::fmax(0.0, radius_m * radius_m - x_m * x_m));
+  const double square = radius_m * radius_m - x_m * x_m;  // (a ternary: std::fmax is a call to libm)
+  const double root = std::sqrt(square > 0.0 ? square : 0.0);
   return x_m * x_m / (radius_m + root);
 }
 
