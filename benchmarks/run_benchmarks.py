@@ -15,6 +15,10 @@ Measured in one run on this machine (issue "Performance at the limit"):
   * the transient contact (model.md §10): one wheel's step per sample on the default grid (each
     surface, a pivot and 2 m/s; target 20 us) and a 10 s headland cycle of both wheels at 1 kHz
     in-process (target 0.5 s);
+  * the sinkage field (model.md §14): step_sinkage per sample (BM_SinkageStep: fertile loam and
+    moist heavy clay, T6.180 at 27.8 kN; a pivot about the contact centre and a locked pivot
+    0.30 m aside at 5 deg/s, a roll at 2 m/s; dt = 1 and 5 ms), with the default grid's accuracy
+    from benchmarks/sinkage_grid_study.py (which prints every resolution's accuracy and cost);
   * soil-sinkage's filter mode: rows/s of CPU time through the real executable on one core, with
     n, k_c, k_phi, c, phi and W varying per row, against the floor of reading, parsing, checking
     and formatting the same rows without the solve (dutycycle_filter_floor);
@@ -118,7 +122,8 @@ def main():
 
     # 1. Contact + torque per case, in-process.
     out = subprocess.run([os.path.join(build, "benchmarks", "dutycycle_benchmarks"), "--benchmark_format=json",
-                          "--benchmark_min_time=0.3", "--benchmark_repetitions=3"],
+                          "--benchmark_min_time=0.3", "--benchmark_repetitions=3",
+                          "--benchmark_filter=-BM_SinkageGrid"],  # sinkage_grid_study.py runs those
                          capture_output=True, text=True, check=True, env=env).stdout
     results = json.loads(out)["benchmarks"]
     contact = {}
@@ -151,6 +156,8 @@ def main():
     if cycle:
         row("transient headland cycle 10 s at 1 kHz, both wheels", "<= 500 ms", "%.0f ms" % min(cycle),
             verdict(min(cycle) <= 500), "in-process CPU time")
+
+    sinkage_field(build, results)
 
     with tempfile.TemporaryDirectory() as tmp:
         # 2. The same cases through the plain SciPy implementation, in this run.
@@ -256,6 +263,26 @@ def main():
     controller(build, source, env, options)
     print("load average %.1f at the end" % os.getloadavg()[0])
     return 0
+
+
+def sinkage_field(build, results):
+    """The sinkage field's step (model.md §14) per sample, each run's best repetition, next to the
+    default grid's accuracy from the grid study (against a 96 x 4 grid, 5 ms samples)."""
+    import sinkage_grid_study
+    step = {}
+    for b in results:
+        if b["name"].startswith("BM_SinkageStep") and b.get("run_type") == "iteration":
+            step[b["label"]] = min(b["time_per_sample"] * 1e6, step.get(b["label"], float("inf")))
+    if not step:
+        return
+    with tempfile.TemporaryDirectory() as tmp:
+        pivot_s, pivot_R, roll_s, roll_R = sinkage_grid_study.accuracy(build, tmp, [(24, 4)])[(24, 4)]
+    for label, us in step.items():
+        kind = (pivot_s, pivot_R) if "/pivot" in label else (roll_s, roll_R)
+        # The issue's 10 us is both fields' (shear and sinkage) per wheel and sample at 1 kHz.
+        row("sinkage field step, one wheel " + label, "<= 10 us (both fields)", "%.1f us" % us,
+            verdict(us <= 10) if "dt=1ms" in label else "",
+            "vs 96x4 grid: s %.1e, R %.1e of max|R|" % kind)
 
 
 def fmu_instructions(build, env):
