@@ -519,3 +519,104 @@ TEST_CASE("sinkage field: grid and margin refinement change sinkage and rolling 
     CHECK(a.rolling_resistance_N == Approx(b.rolling_resistance_N).epsilon(5e-3));
   }
 }
+
+TEST_CASE("sinkage field: z_p at the lattice's nodes, cached, is memory_value_at", "[sinkage][memory]") {
+  // memory_values_on_lattice (each centre's profile term and quadratics computed once, the
+  // stencil reused between nodes, u and v linear along a row) against memory_value_at, the plain
+  // definition, at every node of the lattice: after a pivot 0.30 m from K (the grid turned under
+  // the lattice, the pit's creases), a roll (a whole-cell shift, the rut) and at rest.
+  const char* soil_id = GENERATE("fertile-loam", "moist-heavy-clay");
+  CAPTURE(soil_id);
+  SinkageWheel w = sinkage_wheel(soil_id);
+  const TreadLattice& t = w.model.lattice;
+  std::vector<double> cached(std::size_t(t.nodes) * t.rows, 0.0);
+  const double rate = 5.0 * deg;
+  for (const auto& [motion, samples] : std::vector<std::pair<SoilMotion, int>>{
+           {{}, 1}, {{rate * -0.30, 0.0, rate}, 40}, {{2.0, 0.0, 0.0}, 40}, {{}, 2}}) {
+    run(w, motion, 0.05, samples);
+    memory_values_on_lattice(w.model.grid, w.state.memory, t, 0, t.nodes, cached);
+    double worst = 0.0;
+    for (int row = 0; row < t.rows; ++row)
+      for (int j = 0; j < t.nodes; ++j)
+        worst = std::max(worst, std::abs(cached[std::size_t(row) * t.nodes + j] -
+                                         memory_value_at(w.model.grid, w.state.memory, t.x[j], t.row_y[row])));
+    // the same arithmetic but for u, v computed along the row (a few ulp of u in cells, times the
+    // field's slope): measured 4e-15 m
+    INFO("largest difference " << worst << " m");
+    CHECK(worst < 1e-13);
+  }
+  CHECK(w.state.memory.remaps > 0);
+}
+
+namespace {
+
+/// z_p at the lattice's nodes by the plain definition, memory_value_at, node by node.
+class PlainMemory final : public LatticePlasticSource {
+ public:
+  PlainMemory(const WheelSinkageModel& m, const SinkageMemory& memory) : m_(m), memory_(memory) {}
+  void fill(int begin, int end, std::vector<double>& plastic) override {
+    for (int row = 0; row < m_.lattice.rows; ++row)
+      for (int j = begin; j < end; ++j)
+        plastic[std::size_t(row) * m_.lattice.nodes + j] =
+            memory_value_at(m_.grid, memory_, m_.lattice.x[j], m_.lattice.row_y[row]);
+  }
+
+ private:
+  const WheelSinkageModel& m_;
+  const SinkageMemory& memory_;
+};
+
+}  // namespace
+
+TEST_CASE("sinkage field: the balance over the tread's reach is the balance over the whole lattice",
+          "[sinkage][balance]") {
+  // The balance evaluates only the intervals that can carry stress (within s + k z_max^n/K_e of
+  // the surface), shares powers between intervals and rows and skips unloading means that K_e·gap
+  // clips. Against it: Σ interval_stress·ΔA over EVERY interval of the lattice, its root by
+  // bisection, in §5's pit unloaded by 1 % (the tread lifts ~6 µm: unloading everywhere, less than
+  // k z_p^n/K_e, so the whole pit still pushes back).
+  const char* soil_id = GENERATE("fertile-loam", "moist-heavy-clay");
+  CAPTURE(soil_id);
+  SinkageWheel w = sinkage_wheel(soil_id);
+  step_sinkage(w.model, w.state, {}, w.W, 0.0);
+  const TreadLattice& t = w.model.lattice;
+  const int intervals = t.nodes - 1;
+  std::vector<double> plastic(std::size_t(t.nodes) * t.rows, 0.0);
+  PlainMemory plain(w.model, w.state.memory);
+  plain.fill(0, t.nodes, plastic);
+  const auto stress_of = [&](double s, int row, int j) {
+    const std::size_t node = std::size_t(row) * t.nodes + j;
+    return interval_stress(w.model.law, s - t.rise[j], s - t.rise[j + 1], plastic[node], plastic[node + 1])
+        .sigma_Pa;
+  };
+  const auto force = [&](double s) {
+    double sum = 0.0;
+    for (int row = 0; row < t.rows; ++row)
+      for (int j = 0; j < intervals; ++j) sum += stress_of(s, row, j);
+    return sum * t.spacing_m * t.row_width_m;
+  };
+  const double W = 0.99 * w.W;
+  double lo = 0.0, hi = w.model.max_sinkage_m;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (force(mid) < W ? lo : hi) = mid;
+  }
+  BalanceWorkspace workspace = make_balance_workspace(t);
+  std::vector<double> stress(std::size_t(intervals) * t.rows, 0.0);
+  const BalanceResult r = solve_vertical_balance(t, w.model.law, plain, plastic_bound(w.state.memory), W,
+                                                 w.state.sinkage_m, w.model.max_sinkage_m, workspace, stress);
+  // s: the bisection's root and the balance's tolerance (1e-12 W over a slope of ~W/s)
+  CHECK(r.sinkage_m == Approx(0.5 * (lo + hi)).epsilon(1e-11));
+  double worst = 0.0, largest = 0.0, edge = 0.0;
+  for (int row = 0; row < t.rows; ++row)
+    for (int j = 0; j < intervals; ++j) {
+      const double sigma = stress_of(r.sinkage_m, row, j);
+      largest = std::max(largest, sigma);
+      worst = std::max(worst, std::abs(stress[std::size_t(row) * intervals + j] - sigma));
+      // the interval the contact's edge crosses, the outermost the balance must visit
+      if (std::min(t.rise[j], t.rise[j + 1]) < r.sinkage_m && std::max(t.rise[j], t.rise[j + 1]) > r.sinkage_m)
+        edge = std::max(edge, sigma);
+    }
+  CHECK(worst <= 1e-12 * largest);  // the same closed forms at the same s
+  CHECK(edge > 0.0);                // the range's last interval carries stress: none may be left out
+}
