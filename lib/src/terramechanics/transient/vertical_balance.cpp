@@ -38,12 +38,14 @@ void know_nodes(const TreadLattice& t, LatticePlasticSource& source, BalanceWork
   const auto add = [&](int b, int e) {  // nodes [b, e) are new
     if (b >= e) return;
     source.fill(b, e, w.plastic);
-    for (int row = 0; row < t.rows; ++row)
-      for (int j = b; j < e; ++j) {
-        const std::size_t node = std::size_t(row) * t.nodes + j;
-        w.largest_plastic = std::max(w.largest_plastic, w.plastic[node]);
-        w.plastic_power[node] = unknown;
-      }
+    double largest = w.largest_plastic;  // (a local: the vectors' stores could alias a member)
+    for (int row = 0; row < t.rows; ++row) {
+      const std::size_t first = std::size_t(row) * t.nodes;
+      for (int j = b; j < e; ++j) largest = std::max(largest, w.plastic[first + j]);
+      std::fill(w.plastic_power.begin() + std::ptrdiff_t(first + b), w.plastic_power.begin() + std::ptrdiff_t(first + e),
+                unknown);
+    }
+    w.largest_plastic = largest;
   };
   if (w.known_begin < w.known_end) {
     add(begin, w.known_begin);
