@@ -32,7 +32,8 @@ void BM_SinkageStep(benchmark::State& state) {
     field = make_wheel_sinkage_state(w.model);
     benchmark::DoNotOptimize(step_sinkage(w.model, field, {}, w.W, 0.0));  // the first sample, in the pit
     state.ResumeTiming();
-    for (int i = 0; i < samples; ++i) benchmark::DoNotOptimize(step_sinkage(w.model, field, run.motion, w.W, dt));
+    for (int i = 0; i < samples; ++i)
+      benchmark::DoNotOptimize(step_sinkage(w.model, field, run.motion, w.W, dt));
   }
   state.counters["time_per_sample"] = benchmark::Counter(
       double(samples), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
@@ -40,7 +41,11 @@ void BM_SinkageStep(benchmark::State& state) {
                  std::to_string(options.cells_across) + "x" + std::to_string(options.subdivisions));
 }
 BENCHMARK(BM_SinkageStep)
-    ->ArgsProduct({{0, 1}, {0, 1, 2}, {1, 5}, {SinkageFieldOptions{}.cells_across}, {SinkageFieldOptions{}.subdivisions}})
+    ->ArgsProduct({{0, 1},
+                   {0, 1, 2},
+                   {1, 5},
+                   {SinkageFieldOptions{}.cells_across},
+                   {SinkageFieldOptions{}.subdivisions}})
     ->Unit(benchmark::kMillisecond);
 
 void BM_SinkageGrid(benchmark::State& state) { BM_SinkageStep(state); }

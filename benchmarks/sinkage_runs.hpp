@@ -25,9 +25,9 @@ struct SinkageRun {
 };
 inline constexpr double pivot_rate = 5.0 * std::numbers::pi / 180.0;
 inline const SinkageRun sinkage_runs[] = {
-    {"pivot", {0.0, 0.0, pivot_rate}, 6.0},                      // about C, 30°
+    {"pivot", {0.0, 0.0, pivot_rate}, 6.0},                       // about C, 30°
     {"pivot-0.30m", {pivot_rate * -0.30, 0.0, pivot_rate}, 6.0},  // about K = (0, −0.30 m), 30°
-    {"roll-2m/s", {2.0, 0.0, 0.0}, 1.0},                         // 2 m out of the pit
+    {"roll-2m/s", {2.0, 0.0, 0.0}, 1.0},                          // 2 m out of the pit
 };
 
 struct SinkageBenchWheel {

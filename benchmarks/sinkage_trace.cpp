@@ -24,8 +24,8 @@ using namespace dutycycle::bench;
 namespace {
 
 void print(const char* soil, const char* run, int dt_ms, int sample, const SinkageOutputs& out) {
-  std::printf("%s %s %d %d %.17g %.17g %d %d\n", soil, run, dt_ms, sample, out.sinkage_m, out.rolling_resistance_N,
-              out.evaluations, out.substeps);
+  std::printf("%s %s %d %d %.17g %.17g %d %d\n", soil, run, dt_ms, sample, out.sinkage_m,
+              out.rolling_resistance_N, out.evaluations, out.substeps);
 }
 
 int arc_limit(SinkageFieldOptions options) {
@@ -70,7 +70,8 @@ int main(int argc, char** argv) {
     } else if (!std::strcmp(argv[i], "--dt-ms") && has_value) {
       dts.push_back(std::atoi(argv[++i]));
     } else {
-      std::fprintf(stderr, "dutycycle_sinkage_trace: unknown argument %s (see the source's usage)\n", argv[i]);
+      std::fprintf(stderr, "dutycycle_sinkage_trace: unknown argument %s (see the source's usage)\n",
+                   argv[i]);
       return 2;
     }
   }

@@ -90,7 +90,8 @@ int main() {
   // The runs must have passed both kinds of re-map, or they prove nothing about them (on the clay's
   // longer footprint the turning grid no longer covers it: a bilinear re-map).
   if (shifts == 0 || bilinear == 0) {
-    std::printf("FAIL the runs passed %d whole-cell shifts and %d bilinear re-maps: expected both\n", shifts, bilinear);
+    std::printf("FAIL the runs passed %d whole-cell shifts and %d bilinear re-maps: expected both\n", shifts,
+                bilinear);
     ++failed;
   }
   return failed ? 1 : 0;

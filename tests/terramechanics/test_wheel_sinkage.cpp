@@ -538,8 +538,9 @@ TEST_CASE("sinkage field: z_p at the lattice's nodes, cached, is memory_value_at
     double worst = 0.0;
     for (int row = 0; row < t.rows; ++row)
       for (int j = 0; j < t.nodes; ++j)
-        worst = std::max(worst, std::abs(cached[std::size_t(row) * t.nodes + j] -
-                                         memory_value_at(w.model.grid, w.state.memory, t.x[j], t.row_y[row])));
+        worst =
+            std::max(worst, std::abs(cached[std::size_t(row) * t.nodes + j] -
+                                     memory_value_at(w.model.grid, w.state.memory, t.x[j], t.row_y[row])));
     // the same arithmetic but for u, v computed along the row (a few ulp of u in cells, times the
     // field's slope): measured 4e-15 m
     INFO("largest difference " << worst << " m");
@@ -614,7 +615,8 @@ TEST_CASE("sinkage field: the balance over the tread's reach is the balance over
       largest = std::max(largest, sigma);
       worst = std::max(worst, std::abs(stress[std::size_t(row) * intervals + j] - sigma));
       // the interval the contact's edge crosses, the outermost the balance must visit
-      if (std::min(t.rise[j], t.rise[j + 1]) < r.sinkage_m && std::max(t.rise[j], t.rise[j + 1]) > r.sinkage_m)
+      if (std::min(t.rise[j], t.rise[j + 1]) < r.sinkage_m &&
+          std::max(t.rise[j], t.rise[j + 1]) > r.sinkage_m)
         edge = std::max(edge, sigma);
     }
   CHECK(worst <= 1e-12 * largest);  // the same closed forms at the same s

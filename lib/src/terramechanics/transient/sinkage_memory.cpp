@@ -165,7 +165,9 @@ double profile_depth(const SinkageMemoryGrid& g, const std::vector<double>& fiel
     const double d2 = c - 2.0 * b + a;
     return b + 0.5 * t * (c - a) + (concave_only && d2 > 0.0 ? 0.0 : 0.5 * t * t * d2);
   };
-  const auto row_G = [&](int k) { return quadratic(profile(ic - 1, k), profile(ic, k), profile(ic + 1, k), false); };
+  const auto row_G = [&](int k) {
+    return quadratic(profile(ic - 1, k), profile(ic, k), profile(ic + 1, k), false);
+  };
   const auto row_E = [&](int k) { return quadratic(E(ic - 1, k), E(ic, k), E(ic + 1, k), true); };
   const double via_G = (1.0 - wv) * row_G(k0) + wv * row_G(k0 + 1) - rise_x;
   const double via_E = (1.0 - wv) * row_E(k0) + wv * row_E(k0 + 1);
@@ -174,7 +176,8 @@ double profile_depth(const SinkageMemoryGrid& g, const std::vector<double>& fiel
 
 /// G = depth + rise(x_n) at centre (i, k), x_n its place along the wheel's heading now; the depth is
 /// undisturbed (0) beyond the grid.
-double profile_at(const SinkageMemoryGrid& g, const std::vector<double>& field, const RigidMap& map, int i, int k) {
+double profile_at(const SinkageMemoryGrid& g, const std::vector<double>& field, const RigidMap& map, int i,
+                  int k) {
   const bool in = i >= 0 && i < g.nx && k >= 0 && k < g.ny;
   return (in ? field[std::size_t(i) * g.ny + k] : 0.0) +
          tread_rise_m(g.radius_m, map.inverse_x(centre_x(g, i), centre_y(g, k)));
@@ -283,7 +286,8 @@ void memory_values_on_lattice(const SinkageMemoryGrid& g, SinkageMemory& m, cons
       const double via_G = (1.0 - wv) * st.G0.at(tt) + wv * st.G1.at(tt) - t.rise[j];
       const double via_E = (1.0 - wv) * st.E0.at(tt) + wv * st.E1.at(tt);
       const double depth = std::min(via_G, via_E);
-      const double inside = (1.0 - wu) * ((1.0 - wv) * st.in00 + wv * st.in01) + wu * ((1.0 - wv) * st.in10 + wv * st.in11);
+      const double inside =
+          (1.0 - wu) * ((1.0 - wv) * st.in00 + wv * st.in01) + wu * ((1.0 - wv) * st.in10 + wv * st.in11);
       o[j] = inside > 0.0 ? depth : std::min(depth, 0.0);
     }
   }
@@ -342,8 +346,9 @@ bool follow_wheel(const SinkageMemoryGrid& g, SinkageMemory& m, const SoilMotion
         const double x = centre_x(g, i), y = centre_y(g, k);
         const double qx = m.wheel_to_grid.x(x, y), qy = m.wheel_to_grid.y(x, y);
         const std::size_t c = std::size_t(i) * g.ny + k;
-        m.next_depth[c] = profile_depth(g, m.depth_m, grid_u(g, qx), grid_v(g, qy), tread_rise_m(g.radius_m, x),
-                                        [&](int ii, int kk) { return profile_at(g, m.depth_m, m.wheel_to_grid, ii, kk); });
+        m.next_depth[c] =
+            profile_depth(g, m.depth_m, grid_u(g, qx), grid_v(g, qy), tread_rise_m(g.radius_m, x),
+                          [&](int ii, int kk) { return profile_at(g, m.depth_m, m.wheel_to_grid, ii, kk); });
         m.next_inside[c] = bilinear_at(g, m.inside_m, qx, qy, -band(g));
       }
     m.wheel_to_grid = {};

@@ -29,7 +29,8 @@ int active_half_count(const TreadLattice& t, double depth_m) {
 
 /// Makes z_p known at nodes [begin, end) of every row (asking the source for the missing ones), with
 /// the intervals' mean z_p and their powers marked as not yet computed.
-void know_nodes(const TreadLattice& t, LatticePlasticSource& source, BalanceWorkspace& w, int begin, int end) {
+void know_nodes(const TreadLattice& t, LatticePlasticSource& source, BalanceWorkspace& w, int begin,
+                int end) {
   if (w.known_begin < w.known_end) {
     begin = std::min(begin, w.known_begin);
     end = std::max(end, w.known_end);
@@ -42,8 +43,8 @@ void know_nodes(const TreadLattice& t, LatticePlasticSource& source, BalanceWork
     for (int row = 0; row < t.rows; ++row) {
       const std::size_t first = std::size_t(row) * t.nodes;
       for (int j = b; j < e; ++j) largest = std::max(largest, w.plastic[first + j]);
-      std::fill(w.plastic_power.begin() + std::ptrdiff_t(first + b), w.plastic_power.begin() + std::ptrdiff_t(first + e),
-                unknown);
+      std::fill(w.plastic_power.begin() + std::ptrdiff_t(first + b),
+                w.plastic_power.begin() + std::ptrdiff_t(first + e), unknown);
     }
     w.largest_plastic = largest;
   };
@@ -78,8 +79,8 @@ double held_stress(const TreadLattice& t, const SoilLoadingLaw& law, BalanceWork
   if (std::isnan(held)) {
     const std::size_t node = std::size_t(row) * t.nodes + j;
     double unused;
-    power_mean(law.modulus, law.exponent_n, w.plastic[node], w.plastic[node + 1], plastic_power_at(law, w, node),
-               plastic_power_at(law, w, node + 1), held, unused);
+    power_mean(law.modulus, law.exponent_n, w.plastic[node], w.plastic[node + 1],
+               plastic_power_at(law, w, node), plastic_power_at(law, w, node + 1), held, unused);
   }
   return held;
 }
@@ -189,8 +190,8 @@ BalanceResult solve_vertical_balance(const TreadLattice& t, const SoilLoadingLaw
   double s = std::clamp(start, 0.0, max_sinkage);
   const double tol_force = 1e-12 * W, tol_s = 1e-13 * max_sinkage;
   // How far above pressed soil the tread can still be pushed by its elastic rebound.
-  const double reach = law.modulus * positive_power(plastic_bound, law.exponent_n) /
-                       law.unloading_modulus_Pa_per_m;
+  const double reach =
+      law.modulus * positive_power(plastic_bound, law.exponent_n) / law.unloading_modulus_Pa_per_m;
   const int half = (t.nodes - 1) / 2;
   w.known_begin = w.known_end = 0;
   w.largest_plastic = 0.0;

@@ -55,9 +55,9 @@ SinkageOutputs balance_substep(const WheelSinkageModel& m, WheelSinkageState& st
   press(m.grid, st.memory, st.sinkage_m, st.sinkage_m, true);
   const TreadLattice& t = m.lattice;
   MemoryAtLattice source(m, st.memory);
-  const BalanceResult balance =
-      solve_vertical_balance(t, m.law, source, plastic_bound(st.memory), W, st.sinkage_m + st.sinkage_rate_m_per_s * dt,
-                             m.max_sinkage_m, st.balance, st.stress_Pa);
+  const BalanceResult balance = solve_vertical_balance(t, m.law, source, plastic_bound(st.memory), W,
+                                                       st.sinkage_m + st.sinkage_rate_m_per_s * dt,
+                                                       m.max_sinkage_m, st.balance, st.stress_Pa);
   const double before = st.sinkage_m;
   st.sinkage_m = balance.sinkage_m;
   st.sinkage_rate_m_per_s = dt > 0.0 ? (st.sinkage_m - before) / dt : 0.0;

@@ -20,7 +20,8 @@ struct NormalStressResistance {
 
 /// Over intervals [first_interval, end_interval) of every row (by default all; the stress is 0
 /// beyond the balance's active range).
-NormalStressResistance normal_stress_resistance(const TreadLattice& lattice, const std::vector<double>& stress,
-                                                int first_interval = 0, int end_interval = -1);
+NormalStressResistance normal_stress_resistance(const TreadLattice& lattice,
+                                                const std::vector<double>& stress, int first_interval = 0,
+                                                int end_interval = -1);
 
 }  // namespace dutycycle

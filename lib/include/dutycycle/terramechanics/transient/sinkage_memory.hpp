@@ -91,8 +91,8 @@ double memory_value_at(const SinkageMemoryGrid& grid, const SinkageMemory& memor
 /// memory_value_at at nodes [begin, end) of every row of a tread lattice, into out (row·nodes + j):
 /// the same values, with each centre's profile term computed once until the map or the field
 /// changes (a lattice of four intervals per cell asks for each centre's about two dozen times).
-void memory_values_on_lattice(const SinkageMemoryGrid& grid, SinkageMemory& memory, const TreadLattice& lattice,
-                              int begin, int end, std::vector<double>& out);
+void memory_values_on_lattice(const SinkageMemoryGrid& grid, SinkageMemory& memory,
+                              const TreadLattice& lattice, int begin, int end, std::vector<double>& out);
 
 /// An upper bound of z_p anywhere in the field (1.5 × depth_bound_m).
 double plastic_bound(const SinkageMemory& memory);
