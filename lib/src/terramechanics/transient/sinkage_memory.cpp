@@ -137,6 +137,17 @@ void start_in_pit(const SinkageMemoryGrid& g, SinkageMemory& m, double zs, doubl
 
 namespace {
 
+/// The quadratic along the grid's x through three centres a, b, c (at t = −1, 0, 1), evaluated at
+/// t; concave_only drops the curvature where it is positive (profile_depth()'s depth).
+struct Quadratic {
+  double centre = 0.0, difference = 0.0, curvature = 0.0;  ///< b, c − a, c − 2b + a
+  double at(double t) const { return centre + 0.5 * t * difference + 0.5 * t * t * curvature; }
+};
+Quadratic quadratic_through(double a, double b, double c, bool concave_only) {
+  const double d2 = c - 2.0 * b + a;
+  return {b, c - a, concave_only && d2 > 0.0 ? 0.0 : d2};
+}
+
 /// The depth at wheel-frame point (x, y), whose place in the grid is (qx, qy): G = depth +
 /// rise(x_n) interpolated, x_n each centre's place along the wheel's heading now, less rise(x);
 /// G quadratic along the grid's x through the nearest centre and its two neighbours, linear
@@ -161,14 +172,12 @@ double profile_depth(const SinkageMemoryGrid& g, const std::vector<double>& fiel
   const auto E = [&](int i, int k) {
     return i >= 0 && i < g.nx && k >= 0 && k < g.ny ? field[std::size_t(i) * g.ny + k] : 0.0;
   };
-  const auto quadratic = [&](double a, double b, double c, bool concave_only) {
-    const double d2 = c - 2.0 * b + a;
-    return b + 0.5 * t * (c - a) + (concave_only && d2 > 0.0 ? 0.0 : 0.5 * t * t * d2);
-  };
   const auto row_G = [&](int k) {
-    return quadratic(profile(ic - 1, k), profile(ic, k), profile(ic + 1, k), false);
+    return quadratic_through(profile(ic - 1, k), profile(ic, k), profile(ic + 1, k), false).at(t);
   };
-  const auto row_E = [&](int k) { return quadratic(E(ic - 1, k), E(ic, k), E(ic + 1, k), true); };
+  const auto row_E = [&](int k) {
+    return quadratic_through(E(ic - 1, k), E(ic, k), E(ic + 1, k), true).at(t);
+  };
   const double via_G = (1.0 - wv) * row_G(k0) + wv * row_G(k0 + 1) - rise_x;
   const double via_E = (1.0 - wv) * row_E(k0) + wv * row_E(k0 + 1);
   return std::min(via_G, via_E);
@@ -204,16 +213,6 @@ double memory_value_at(const SinkageMemoryGrid& g, const SinkageMemory& m, doubl
 }
 
 namespace {
-
-/// The quadratic along the grid's x through three centres, as profile_depth() evaluates it.
-struct Quadratic {
-  double centre = 0.0, difference = 0.0, curvature = 0.0;  ///< b, c − a, c − 2b + a
-  double at(double t) const { return centre + 0.5 * t * difference + 0.5 * t * t * curvature; }
-};
-Quadratic quadratic_through(double a, double b, double c, bool concave_only) {
-  const double d2 = c - 2.0 * b + a;
-  return {b, c - a, concave_only && d2 > 0.0 ? 0.0 : d2};
-}
 
 /// What memory_value() reads around a point whose stencil lies inside the grid: the quadratics of
 /// G and of the depth in rows k0 and k0 + 1 through centres ic − 1..ic + 1, and the level set at

@@ -195,7 +195,6 @@ BalanceResult solve_vertical_balance(const TreadLattice& t, const SoilLoadingLaw
   const int half = (t.nodes - 1) / 2;
   w.known_begin = w.known_end = 0;
   w.largest_plastic = 0.0;
-  int written_begin = w.stress_begin, written_end = w.stress_end;  // intervals that may be nonzero
   BalanceResult result;
   double step = 1e-3 * max_sinkage;  // outward walk until a bracket is known
   for (int iteration = 0; iteration < 200; ++iteration) {
@@ -203,10 +202,6 @@ BalanceResult solve_vertical_balance(const TreadLattice& t, const SoilLoadingLaw
     know_nodes(t, source, w, a, b + 1);
     const double held_bound = law.modulus * positive_power(w.largest_plastic, law.exponent_n);
     const BalanceEvaluation e = evaluate_balance(t, law, w, s, a, b, held_bound, stress);
-    if (a < b) {
-      written_begin = written_begin < written_end ? std::min(written_begin, a) : a;
-      written_end = std::max(written_end, b);
-    }
     result.first_interval = a;
     result.end_interval = b;
     ++result.evaluations;
@@ -239,11 +234,10 @@ BalanceResult solve_vertical_balance(const TreadLattice& t, const SoilLoadingLaw
     step *= 2.0;
     s = next;
   }
-  // The stress is the last evaluation's: clear what earlier ones (or the last balance) wrote beyond it.
-  clear_intervals(t, stress, written_begin, std::min(written_end, result.first_interval));
-  clear_intervals(t, stress, std::max(written_begin, result.end_interval), written_end);
-  w.stress_begin = result.first_interval;
-  w.stress_end = result.end_interval;
+  // The stress is the last evaluation's; beyond its intervals none (whatever an earlier evaluation
+  // or a state read back left there).
+  clear_intervals(t, stress, 0, result.first_interval);
+  clear_intervals(t, stress, result.end_interval, t.nodes - 1);
   return result;
 }
 

@@ -66,11 +66,10 @@ struct BalanceWorkspace {
   std::vector<double> tread_mean;  ///< per interval: the mean z_t at that sinkage
   std::vector<double> loading_mean, loading_slope;  ///< per interval: the virgin mean at that sinkage
   std::vector<double> plastic_mean;                 ///< per (row, interval): the mean z_p
-  std::vector<double> held;              ///< per (row, interval): the mean k·z_p^n, NaN until needed
-  std::vector<double> plastic_power;     ///< per (row, node): max(z_p, 0)^n, NaN until needed
-  int known_begin = 0, known_end = 0;    ///< the nodes whose z_p this balance has
-  double largest_plastic = 0.0;          ///< max(z_p, 0) over them
-  int stress_begin = 0, stress_end = 0;  ///< intervals whose stress may be nonzero (the others hold 0)
+  std::vector<double> held;            ///< per (row, interval): the mean k·z_p^n, NaN until needed
+  std::vector<double> plastic_power;   ///< per (row, node): max(z_p, 0)^n, NaN until needed
+  int known_begin = 0, known_end = 0;  ///< the nodes whose z_p this balance has
+  double largest_plastic = 0.0;        ///< max(z_p, 0) over them
 };
 
 BalanceWorkspace make_balance_workspace(const TreadLattice& lattice);
