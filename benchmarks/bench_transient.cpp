@@ -1,7 +1,8 @@
 // Benchmarks of the transient contact (model.md §10): one step per wheel per sample on the
 // default grid, for each surface, pivoting (V = 0) and driving (2 m/s) with a steering sine; and
-// a 10 s headland cycle of both wheels at 1 kHz (target: ≤ 20 µs per wheel and sample, which is
-// both wheels at 1 kHz within 4 % of a core; a 10 s cycle within 0.5 s).
+// a 10 s headland cycle of both wheels at 1 kHz (target of issue 21, with the shear and the sinkage
+// field: ≤ 10 µs per wheel and sample, both wheels at 1 kHz within 2 % of a core; a 10 s cycle
+// within 0.3 s).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 
 #include "bench_data.hpp"
 #include "dutycycle/io/catalogs.hpp"
+#include "dutycycle/terramechanics/transient/wheel_sinkage.hpp"
 #include "dutycycle/terramechanics/transient_shear.hpp"
 
 using namespace dutycycle;
@@ -75,5 +77,33 @@ void BM_TransientHeadlandCycle(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_TransientHeadlandCycle)->Unit(benchmark::kMillisecond);
+
+/// The sinkage field's share of the same cycle (model.md §14): both wheels' step_sinkage under
+/// each wheel's load, the soil's motion through each wheel's frame from the same kinematics.
+void BM_SinkageHeadlandCycle(benchmark::State& state) {
+  const TransientModel right = make_model(2, WheelSide::right), left = make_model(2, WheelSide::left);
+  const Soil soil = load_soil(data_dir + "/soils/fertile-loam.json");
+  const Tractor tractor = load_tractor(data_dir + "/tractors/t6-180.json");
+  const double W = 0.5 * tractor.front_axle_load_N;
+  const ContactSolution contact = solve_contact(soil, tractor.tyre, {W, std::nullopt});
+  SinkageFieldOptions options;
+  options.unloading_modulus_Pa_per_m = 2e8;
+  const WheelSinkageModel field = make_wheel_sinkage_model(soil, tractor.tyre, contact, options);
+  for (auto _ : state) {
+    WheelSinkageState r = make_wheel_sinkage_state(field), l = make_wheel_sinkage_state(field);
+    benchmark::DoNotOptimize(step_sinkage(field, r, {}, W, 0.0));
+    benchmark::DoNotOptimize(step_sinkage(field, l, {}, W, 0.0));
+    for (int s = 1; s <= 10000; ++s) {
+      const double t = s * 1e-3;
+      const double up = std::clamp(t - 1.0, 0.0, 1.5), down = std::clamp(t - 6.0, 0.0, 1.5);
+      const double gamma = 20 * deg * (up - down);
+      const double rate = (t > 1.0 && t <= 2.5) ? 20 * deg : (t > 6.0 && t <= 7.5) ? -20 * deg : 0.0;
+      const auto m = axle_wheel_motions(t6_geometry, 2.0, gamma, gamma, rate, rate);
+      benchmark::DoNotOptimize(step_sinkage(field, r, soil_motion(m[0], right.kingpin_y_m, 1e-3), W, 1e-3));
+      benchmark::DoNotOptimize(step_sinkage(field, l, soil_motion(m[1], left.kingpin_y_m, 1e-3), W, 1e-3));
+    }
+  }
+}
+BENCHMARK(BM_SinkageHeadlandCycle)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -12,9 +12,9 @@ Measured in one run on this machine (issue "Performance at the limit"):
     Debian's python3-scipy), in the same run: the ratio of the slowest case of each, the smallest
     ratio case by case (on the rigid surface SciPy has no root to find), and SciPy's deviation
     from the library;
-  * the transient contact (model.md §10): one wheel's step per sample on the default grid (each
-    surface, a pivot and 2 m/s; target 20 us) and a 10 s headland cycle of both wheels at 1 kHz
-    in-process (target 0.5 s);
+  * the transient contact (model.md §10, §14): one wheel's step per sample on the default grid
+    (each surface, a pivot and 2 m/s; target 10 us with both fields, issue 21) and a 10 s headland
+    cycle of both wheels at 1 kHz in-process (target 0.3 s);
   * the sinkage field (model.md §14): step_sinkage per sample (BM_SinkageStep: fertile loam and
     moist heavy clay, T6.180 at 27.8 kN; a pivot about the contact centre and a locked pivot
     0.30 m aside at 5 deg/s, a roll at 2 m/s; dt = 1 and 5 ms), with the default grid's accuracy
@@ -150,12 +150,18 @@ def main():
         if b["name"].startswith("BM_TransientStep") and b.get("run_type") == "iteration":
             us = b["cpu_time"] if b["time_unit"] == "us" else b["cpu_time"] / 1000.0
             transient[b["label"]] = min(us, transient.get(b["label"], float("inf")))
+    # Targets of issue 21 (the sinkage field wired in): <= 10 us per wheel and sample with both
+    # fields, <= 0.3 s for the headland cycle.
     for label, us in transient.items():
-        row("transient step, one wheel " + label, "<= 20 us", "%.1f us" % us, verdict(us <= 20))
+        row("transient step, one wheel " + label, "<= 10 us", "%.1f us" % us, verdict(us <= 10))
     cycle = [b["cpu_time"] for b in results if b["name"] == "BM_TransientHeadlandCycle" and b.get("run_type") == "iteration"]
     if cycle:
-        row("transient headland cycle 10 s at 1 kHz, both wheels", "<= 500 ms", "%.0f ms" % min(cycle),
-            verdict(min(cycle) <= 500), "in-process CPU time")
+        row("transient headland cycle 10 s at 1 kHz, both wheels", "<= 300 ms", "%.0f ms" % min(cycle),
+            verdict(min(cycle) <= 300), "in-process CPU time")
+    cycle = [b["cpu_time"] for b in results if b["name"] == "BM_SinkageHeadlandCycle" and b.get("run_type") == "iteration"]
+    if cycle:
+        row("  of it the sinkage field alone (model.md §14)", "", "%.0f ms" % min(cycle), "",
+            "step_sinkage of both wheels, fertile loam, default grid")
 
     sinkage_field(build, results)
 
