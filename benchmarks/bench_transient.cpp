@@ -25,7 +25,9 @@ constexpr double deg = std::numbers::pi / 180.0;
 const VehicleGeometry t6_geometry{2.65, 1.85};
 
 TransientModel make_model(int surface, WheelSide side, TransientGrid grid = {}) {
-  const Soil soil = load_soil(data_dir + "/soils/" + surfaces[surface] + ".json");
+  Soil soil = load_soil(data_dir + "/soils/" + surfaces[surface] + ".json");
+  // K_e where the catalog has none yet: SCM's order, as the sinkage field's tests use (model.md §14)
+  if (!soil.rigid && !soil.elastic_unloading_modulus_Pa_per_m) soil.elastic_unloading_modulus_Pa_per_m = 2e8;
   const Tractor tractor = load_tractor(data_dir + "/tractors/t6-180.json");
   const ContactSolution contact =
       solve_contact(soil, tractor.tyre, {0.5 * tractor.front_axle_load_N, std::nullopt});
