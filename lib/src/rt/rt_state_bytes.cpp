@@ -27,14 +27,16 @@ void visit(State& s, Visitor&& f) {
     f(w->layer), f(w->layer_toward), f(w->layer_inner);
     f(w->cell_capacity), f(w->cell_moment), f(w->cell_axle), f(w->capacity_ratio), f(w->axle_ratio);
     f(w->col_capacity), f(w->col_axle), f(w->col_bulldozing), f(w->capacity_scratch);
-    // The sinkage field (model.md §14): the memory's two fields, its re-map buffers, its maps
-    // and counters, the sinkage and the lattice's values (empty on a rigid surface).
+    // The sinkage field (model.md §14): the memory's two fields, its re-map buffers, its maps,
+    // counters and depth bound, the sinkage and its rate (Newton's start), the lattice's stresses
+    // (empty on a rigid surface). The balance's workspace and the memory's caches are not state:
+    // each balance refills them (the caches' stamp must not be read back, sinkage_memory.hpp).
     auto& z = w->sinkage;
     f(z.memory.depth_m), f(z.memory.inside_m), f(z.memory.next_depth), f(z.memory.next_inside);
     for (auto* map : {&z.memory.wheel_to_grid, &z.memory.last_trace})
       f(map->c), f(map->s), f(map->tx), f(map->ty);
-    f(z.memory.remaps), f(z.memory.rotations), f(z.sinkage_m), f(z.plastic_at_nodes), f(z.stress_Pa);
-    f(z.modulus);
+    f(z.memory.remaps), f(z.memory.rotations), f(z.memory.depth_bound_m), f(z.sinkage_m),
+        f(z.sinkage_rate_m_per_s), f(z.stress_Pa), f(z.modulus);
   }
   f(s.transient.started);
   f(s.transient.previous_t_s);

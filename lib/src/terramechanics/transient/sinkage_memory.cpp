@@ -56,11 +56,14 @@ double footprint_distance(const SinkageMemoryGrid& g, double x_c, double px, dou
 /// through K_e — in a pattern set by how the nodes fall between the samples. Elsewhere on the
 /// path the depth is monotone, and the ends are this press and the last.
 void press_node(const SinkageMemoryGrid& g, double s, double s_before, double x_c, double px, double py,
-                double x_before, bool crossings_only, double& depth, double& inside) {
+                double x_before, bool crossings_only, double& depth, double& inside, double& depth_bound) {
   if (std::abs(px) >= std::min(g.radius_m, x_c + band(g)) || std::abs(py) > g.tread_half_width_m + band(g))
     return;
   const bool crossed = (px > 0.0) != (x_before > 0.0) && px != x_before;
   if (crossings_only && !crossed) return;
+  // Nothing to change where the node is inside the pressed region by the whole band and already
+  // deeper than the tread reaches (at most max(s, s_before)): most of a rut, a pit at rest.
+  if (inside >= band(g) && depth >= std::max(s, s_before)) return;
   double zt = tread_depth_m(s, tread_rise_m(g.radius_m, px));
   if (crossed) zt = std::max(zt, s_before + (s - s_before) * x_before / (x_before - px));
   const double d = footprint_distance(g, x_c, px, py);
@@ -69,6 +72,7 @@ void press_node(const SinkageMemoryGrid& g, double s, double s_before, double x_
   const bool pressed = inside > 0.0, unset = !pressed && depth == 0.0;
   if (unset || (pressed ? d > 0.0 : true)) depth = unset ? zt : std::max(depth, zt);
   inside = std::max(inside, d);
+  depth_bound = std::max(depth_bound, std::abs(depth));
 }
 
 }  // namespace
@@ -109,23 +113,40 @@ SinkageMemory make_sinkage_memory(const SinkageMemoryGrid& g) {
   m.inside_m.assign(cells, -band(g));
   m.next_depth.assign(cells, 0.0);
   m.next_inside.assign(cells, 0.0);
+  m.profile.assign(cells, 0.0);
+  m.profile_stamp.assign(cells, 0);
+  m.quadratics.assign(6 * cells, 0.0);
+  m.quadratics_stamp.assign(cells, 0);
   return m;
 }
 
 void start_in_pit(const SinkageMemoryGrid& g, SinkageMemory& m, double zs, double x_s) {
   m.wheel_to_grid = {};
   m.last_trace = {};
+  ++m.stamp;
+  m.depth_bound_m = 0.0;
   std::fill(m.depth_m.begin(), m.depth_m.end(), 0.0);
   std::fill(m.inside_m.begin(), m.inside_m.end(), -band(g));
   for (int i = 0; i < g.nx; ++i)
     for (int k = 0; k < g.ny; ++k) {
       const std::size_t c = std::size_t(i) * g.ny + k;
       press_node(g, zs, zs, x_s, centre_x(g, i), centre_y(g, k), centre_x(g, i), false, m.depth_m[c],
-                 m.inside_m[c]);
+                 m.inside_m[c], m.depth_bound_m);
     }
 }
 
 namespace {
+
+/// The quadratic along the grid's x through three centres a, b, c (at t = −1, 0, 1), evaluated at
+/// t; concave_only drops the curvature where it is positive (profile_depth()'s depth).
+struct Quadratic {
+  double centre = 0.0, difference = 0.0, curvature = 0.0;  ///< b, c − a, c − 2b + a
+  double at(double t) const { return centre + 0.5 * t * difference + 0.5 * t * t * curvature; }
+};
+Quadratic quadratic_through(double a, double b, double c, bool concave_only) {
+  const double d2 = c - 2.0 * b + a;
+  return {b, c - a, concave_only && d2 > 0.0 ? 0.0 : d2};
+}
 
 /// The depth at wheel-frame point (x, y), whose place in the grid is (qx, qy): G = depth +
 /// rise(x_n) interpolated, x_n each centre's place along the wheel's heading now, less rise(x);
@@ -139,37 +160,136 @@ namespace {
 /// flat rut by as much; and a wheel at rest finds its pit exactly as it left it (z_t = z_p), where
 /// any interpolation that exceeded the profile in places would make it creep down sample after
 /// sample.
-double profile_depth(const SinkageMemoryGrid& g, const std::vector<double>& field, const RigidMap& map,
-                     double x, double qx, double qy) {
-  const double u = (qx + g.half_length_m) / g.cell_m - 0.5, v = (qy + g.half_width_m) / g.cell_m - 0.5;
+///
+/// (u, v) is the point's place in centres (grid_coordinates); `profile` gives G at a centre,
+/// `rise_x` is rise(x).
+template <class Profile>
+double profile_depth(const SinkageMemoryGrid& g, const std::vector<double>& field, double u, double v,
+                     double rise_x, const Profile& profile) {
   if (!(u > -1.0 && u < g.nx && v > -1.0 && v < g.ny)) return 0.0;
   const int ic = int(std::lround(u)), k0 = int(std::floor(v));
   const double t = u - ic, wv = v - k0;
-  const auto G = [&](int i, int k) {  // undisturbed (0) beyond the grid
-    const double cx = centre_x(g, i), cy = centre_y(g, k);
-    const bool in = i >= 0 && i < g.nx && k >= 0 && k < g.ny;
-    return (in ? field[std::size_t(i) * g.ny + k] : 0.0) + tread_rise_m(g.radius_m, map.inverse_x(cx, cy));
-  };
   const auto E = [&](int i, int k) {
     return i >= 0 && i < g.nx && k >= 0 && k < g.ny ? field[std::size_t(i) * g.ny + k] : 0.0;
   };
-  const auto quadratic = [&](double a, double b, double c, bool concave_only) {
-    const double d2 = c - 2.0 * b + a;
-    return b + 0.5 * t * (c - a) + (concave_only && d2 > 0.0 ? 0.0 : 0.5 * t * t * d2);
+  const auto row_G = [&](int k) {
+    return quadratic_through(profile(ic - 1, k), profile(ic, k), profile(ic + 1, k), false).at(t);
   };
-  const auto row_G = [&](int k) { return quadratic(G(ic - 1, k), G(ic, k), G(ic + 1, k), false); };
-  const auto row_E = [&](int k) { return quadratic(E(ic - 1, k), E(ic, k), E(ic + 1, k), true); };
-  const double via_G = (1.0 - wv) * row_G(k0) + wv * row_G(k0 + 1) - tread_rise_m(g.radius_m, x);
+  const auto row_E = [&](int k) {
+    return quadratic_through(E(ic - 1, k), E(ic, k), E(ic + 1, k), true).at(t);
+  };
+  const double via_G = (1.0 - wv) * row_G(k0) + wv * row_G(k0 + 1) - rise_x;
   const double via_E = (1.0 - wv) * row_E(k0) + wv * row_E(k0 + 1);
   return std::min(via_G, via_E);
+}
+
+/// G = depth + rise(x_n) at centre (i, k), x_n its place along the wheel's heading now; the depth is
+/// undisturbed (0) beyond the grid.
+double profile_at(const SinkageMemoryGrid& g, const std::vector<double>& field, const RigidMap& map, int i,
+                  int k) {
+  const bool in = i >= 0 && i < g.nx && k >= 0 && k < g.ny;
+  return (in ? field[std::size_t(i) * g.ny + k] : 0.0) +
+         tread_rise_m(g.radius_m, map.inverse_x(centre_x(g, i), centre_y(g, k)));
+}
+
+/// A grid-frame point's place in centres: u = i at centre x_i, v = k at centre y_k.
+double grid_u(const SinkageMemoryGrid& g, double qx) { return (qx + g.half_length_m) / g.cell_m - 0.5; }
+double grid_v(const SinkageMemoryGrid& g, double qy) { return (qy + g.half_width_m) / g.cell_m - 0.5; }
+
+/// memory_value_at with the profile G from `profile`.
+template <class Profile>
+double memory_value(const SinkageMemoryGrid& g, const SinkageMemory& m, double x, double y, double rise_x,
+                    const Profile& profile) {
+  const double qx = m.wheel_to_grid.x(x, y), qy = m.wheel_to_grid.y(x, y);
+  const double depth = profile_depth(g, m.depth_m, grid_u(g, qx), grid_v(g, qy), rise_x, profile);
+  return bilinear_at(g, m.inside_m, qx, qy, -band(g)) > 0.0 ? depth : std::min(depth, 0.0);
 }
 
 }  // namespace
 
 double memory_value_at(const SinkageMemoryGrid& g, const SinkageMemory& m, double x, double y) {
-  const double qx = m.wheel_to_grid.x(x, y), qy = m.wheel_to_grid.y(x, y);
-  const double depth = profile_depth(g, m.depth_m, m.wheel_to_grid, x, qx, qy);
-  return bilinear_at(g, m.inside_m, qx, qy, -band(g)) > 0.0 ? depth : std::min(depth, 0.0);
+  return memory_value(g, m, x, y, tread_rise_m(g.radius_m, x),
+                      [&](int i, int k) { return profile_at(g, m.depth_m, m.wheel_to_grid, i, k); });
+}
+
+namespace {
+
+/// What memory_value() reads around a point whose stencil lies inside the grid: the quadratics of
+/// G and of the depth in rows k0 and k0 + 1 through centres ic − 1..ic + 1, and the level set at
+/// the cell's four corners (i0, k0)..(i0 + 1, k0 + 1). Consecutive lattice nodes mostly share
+/// them (four intervals per cell along the heading).
+struct Stencil {
+  int ic = -2, i0 = -2, k0 = -2;
+  Quadratic G0, G1, E0, E1;
+  double in00 = 0.0, in01 = 0.0, in10 = 0.0, in11 = 0.0;
+};
+
+}  // namespace
+
+void memory_values_on_lattice(const SinkageMemoryGrid& g, SinkageMemory& m, const TreadLattice& t, int begin,
+                              int end, std::vector<double>& out) {
+  const auto profile = [&](int i, int k) {
+    if (i < 0 || i >= g.nx || k < 0 || k >= g.ny) return profile_at(g, m.depth_m, m.wheel_to_grid, i, k);
+    const std::size_t c = std::size_t(i) * g.ny + k;
+    if (m.profile_stamp[c] != m.stamp) {
+      m.profile[c] = profile_at(g, m.depth_m, m.wheel_to_grid, i, k);
+      m.profile_stamp[c] = m.stamp;
+    }
+    return m.profile[c];
+  };
+  const RigidMap& w = m.wheel_to_grid;
+  const auto at = [&](const std::vector<double>& f, int i, int k) { return f[std::size_t(i) * g.ny + k]; };
+  // The quadratics of G and of the depth along the grid's x through centres i − 1..i + 1 of row k
+  // (1 ≤ i ≤ nx − 2), each computed once and shared by the lattice rows on either side of row k.
+  const auto quadratics = [&](int i, int k, Quadratic& G, Quadratic& E) {
+    const std::size_t c = std::size_t(i) * g.ny + k;
+    double* q = &m.quadratics[6 * c];
+    if (m.quadratics_stamp[c] != m.stamp) {
+      const std::vector<double>& d = m.depth_m;
+      G = quadratic_through(profile(i - 1, k), profile(i, k), profile(i + 1, k), false);
+      E = quadratic_through(at(d, i - 1, k), at(d, i, k), at(d, i + 1, k), true);
+      q[0] = G.centre, q[1] = G.difference, q[2] = G.curvature, q[3] = E.centre, q[4] = E.difference,
+      q[5] = E.curvature;
+      m.quadratics_stamp[c] = m.stamp;
+      return;
+    }
+    G = {q[0], q[1], q[2]};
+    E = {q[3], q[4], q[5]};
+  };
+  Stencil st;
+  for (int row = 0; row < t.rows; ++row) {
+    const double y = t.row_y[row];
+    double* o = &out[std::size_t(row) * t.nodes];
+    // The node's place in centres, linear in x along the row: u = u_0 + x·du, v = v_0 + x·dv.
+    const double u0 = grid_u(g, w.x(0.0, y)), du = w.c / g.cell_m;
+    const double v0 = grid_v(g, w.y(0.0, y)), dv = w.s / g.cell_m;
+    for (int j = begin; j < end; ++j) {
+      // memory_value(), with the stencil's values reused while it stays the same
+      const double x = t.x[j], u = u0 + x * du, v = v0 + x * dv;
+      if (!(u > 0.5 && u < g.nx - 1.5 && v >= 0.0 && v < g.ny - 1.0)) {
+        o[j] = memory_value(g, m, x, y, t.rise[j], profile);  // near the grid's edge
+        continue;
+      }
+      // floor and round-half-up, u, v ≥ 0
+      const int i0 = int(u), ic = int(u + 0.5), k0 = int(v);
+      if (ic != st.ic || k0 != st.k0) {
+        quadratics(ic, k0, st.G0, st.E0);
+        quadratics(ic, k0 + 1, st.G1, st.E1);
+      }
+      if (i0 != st.i0 || k0 != st.k0) {
+        st.in00 = at(m.inside_m, i0, k0), st.in01 = at(m.inside_m, i0, k0 + 1);
+        st.in10 = at(m.inside_m, i0 + 1, k0), st.in11 = at(m.inside_m, i0 + 1, k0 + 1);
+      }
+      st.ic = ic, st.i0 = i0, st.k0 = k0;
+      const double tt = u - ic, wv = v - k0, wu = u - i0;
+      const double via_G = (1.0 - wv) * st.G0.at(tt) + wv * st.G1.at(tt) - t.rise[j];
+      const double via_E = (1.0 - wv) * st.E0.at(tt) + wv * st.E1.at(tt);
+      const double depth = std::min(via_G, via_E);
+      const double inside =
+          (1.0 - wu) * ((1.0 - wv) * st.in00 + wv * st.in01) + wu * ((1.0 - wv) * st.in10 + wv * st.in11);
+      o[j] = inside > 0.0 ? depth : std::min(depth, 0.0);
+    }
+  }
 }
 
 double plastic_sinkage_at(const SinkageMemoryGrid& g, const SinkageMemory& m, double x, double y) {
@@ -197,6 +317,7 @@ bool follow_wheel(const SinkageMemoryGrid& g, SinkageMemory& m, const SoilMotion
   // into the grid.
   m.last_trace = soil_trace_back(motion, dt);
   m.wheel_to_grid = compose(m.wheel_to_grid, m.last_trace);
+  ++m.stamp;
   const double x_c = tread_half_length_m(g.radius_m, sinkage_m);
   if (covered(g, m.wheel_to_grid, x_c)) return false;
   ++m.remaps;
@@ -224,20 +345,34 @@ bool follow_wheel(const SinkageMemoryGrid& g, SinkageMemory& m, const SoilMotion
         const double x = centre_x(g, i), y = centre_y(g, k);
         const double qx = m.wheel_to_grid.x(x, y), qy = m.wheel_to_grid.y(x, y);
         const std::size_t c = std::size_t(i) * g.ny + k;
-        m.next_depth[c] = profile_depth(g, m.depth_m, m.wheel_to_grid, x, qx, qy);
+        m.next_depth[c] =
+            profile_depth(g, m.depth_m, grid_u(g, qx), grid_v(g, qy), tread_rise_m(g.radius_m, x),
+                          [&](int ii, int kk) { return profile_at(g, m.depth_m, m.wheel_to_grid, ii, kk); });
         m.next_inside[c] = bilinear_at(g, m.inside_m, qx, qy, -band(g));
       }
     m.wheel_to_grid = {};
     ++m.rotations;
+    for (const double d : m.next_depth) m.depth_bound_m = std::max(m.depth_bound_m, std::abs(d));
   }
   m.depth_m.swap(m.next_depth);
   m.inside_m.swap(m.next_inside);
   return true;
 }
 
+double plastic_bound(const SinkageMemory& m) { return 1.5 * m.depth_bound_m; }
+
 void press(const SinkageMemoryGrid& g, SinkageMemory& m, double s, double s_before, bool crossings_only) {
+  ++m.stamp;
   const double x_c = tread_half_length_m(g.radius_m, s);
-  const double reach_x = std::min(g.radius_m, x_c + band(g)), reach_y = g.tread_half_width_m + band(g);
+  const double reach_y = g.tread_half_width_m + band(g);
+  double reach_x = std::min(g.radius_m, x_c + band(g));
+  if (crossings_only) {
+    // A node whose path crossed x = 0 is now at most its displacement over the step from it:
+    // |trace(p) − p| ≤ |t| + |R − I|·|p|, |R − I| = 2|sin(α/2)|.
+    const RigidMap& b = m.last_trace;
+    const double moved = std::hypot(b.tx, b.ty) + std::hypot(1.0 - b.c, b.s) * std::hypot(reach_x, reach_y);
+    reach_x = std::min(reach_x, moved + 1e-12);
+  }
   // The nodes inside the band's bounding box in the grid's frame.
   double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
   for (const double sx : {-reach_x, reach_x})
@@ -253,14 +388,16 @@ void press(const SinkageMemoryGrid& g, SinkageMemory& m, double s, double s_befo
   const int i_lo = index(lo_x, g.half_length_m, g.nx, false), i_hi = index(hi_x, g.half_length_m, g.nx, true);
   const int k_lo = index(lo_y, g.half_width_m, g.ny, false), k_hi = index(hi_y, g.half_width_m, g.ny, true);
   const RigidMap& w = m.wheel_to_grid;
+  double depth_bound = m.depth_bound_m;  // (a local: a member would be stored at every node)
   for (int i = i_lo; i <= i_hi; ++i)
     for (int k = k_lo; k <= k_hi; ++k) {
       const double qx = centre_x(g, i), qy = centre_y(g, k);
       const std::size_t c = std::size_t(i) * g.ny + k;
       const double px = w.inverse_x(qx, qy), py = w.inverse_y(qx, qy);
       press_node(g, s, s_before, x_c, px, py, m.last_trace.x(px, py), crossings_only, m.depth_m[c],
-                 m.inside_m[c]);
+                 m.inside_m[c], depth_bound);
     }
+  m.depth_bound_m = depth_bound;
 }
 
 }  // namespace dutycycle
