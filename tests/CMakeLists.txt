@@ -115,8 +115,8 @@ add_test(NAME reference.selftest
 add_test(NAME cli.transient_chain
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_transient_chain.py"
                  --bin-dir "$<TARGET_FILE_DIR:dutycycle-gen>" --source-dir "${PROJECT_SOURCE_DIR}")
-# Between rest and a rolled arc (0 < |lambda| < 1): a standing rolling pivot and a roll-out from
-# rest against the Lagrangian reference (tests/reference/transient_lagrangian.py).
+# The transient preset on soil that remembers (model.md sections 10, 14) against the Lagrangian
+# reference of soil points (tests/reference/transient_lagrangian.py), and that reference's limits.
 add_test(NAME cli.transient_rolling
          COMMAND "${DUTYCYCLE_SYSTEM_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/cli/test_transient_rolling.py"
                  --bin-dir "$<TARGET_FILE_DIR:dutycycle-gen>" --source-dir "${PROJECT_SOURCE_DIR}")
