@@ -12,44 +12,54 @@ pass over it. The wheel's pose over the ground (contact centre C, heading psi) i
 sample interval (`ChainMotion`: the vehicle's arc at the sample's yaw rate, the hub's angle
 linear), and each interval is cut into sub-steps over which the tread moves at most h.
 
-Per sub-step (t0 -> t1), with the points' wheel-frame places (x, y) at the end pose:
-  * crossings: a point whose x changed sign (it passed under the axle) is pressed to the sinkage
-    there, with the last s before the balance and the interpolated s after it;
-  * the vertical balance sum sigma dA = W for the tread's sinkage s (brentq, bracketed from the last
-    s): each point stands for its cell (h x h, as a square along the wheel's axes), and its stress
-    is the cell's mean in closed form (`cell_stress`): the tread's depth z_t = s - rise(x) linear
-    across the cell; loading (z_t > z_p at the point, or virgin soil) k max(z_t, 0)^n, unloading
-    max(0, k P^n - K_e (z_p - z_t)) with the pressed depth P parallel to the tread across the cell
-    (exact in the pit at rest). The two agree where z_t = z_p, so the balance is continuous in s,
-    and a contact edge inside a cell moves it smoothly (a point rule locks onto the depths at which
-    new points touch). Across the width, the share of the cell inside |y| <= b/2;
-  * pressing: z_p := max(z_p, z_t) for the points under the tread;
-  * the shear (model.md section 10): where sigma > 0, j += v_s dt with the slip of the tread over
-    the ground point at mid-step, v_s = v_C + psi_dot z x (p - C) - omega r cos(theta) x_hat
-    (sin theta = x/r), in the ground frame (a point not under stress keeps its j); the stress
-    f = -tau_max(sigma) (1 - exp(-|j|/K_s)) j/|j| per tread area dA/cos(theta), tau_max = min(mu sigma,
-    c + sigma tan phi) (mu sigma on a rigid surface);
-  * the free wheel's omega: the root (brentq) of the shear's moment about the axle,
-    sum f_x r cos(theta) dA = 0 (j is affine in omega within a sub-step); omega = 0 when locked;
+Per sub-step (t0 -> t1), with the points' wheel-frame places (x, y) at both ends:
+  * the vertical balance sum sigma dA = W for the tread's sinkage s (safeguarded Newton from the
+    last s on the closed-form derivative): each point stands for its cell (h x h, a square along
+    the wheel's axes), and its stress is the cell's mean in closed form (`CellStress`): the
+    tread's depth z_t = s - rise(x) linear across the cell; loading (z_t > z_p at the point, or
+    virgin soil) k max(z_t, 0)^n, unloading max(0, k P^n - K_e (z_p - z_t)) with the pressed depth
+    P parallel to the tread across the cell (exact in the pit at rest). The two agree where
+    z_t = z_p, so the balance is continuous in s, and a contact edge inside a cell moves it
+    smoothly (a point rule locks onto the depths at which new points touch). Across the width,
+    the share of the cell inside |y| <= b/2;
+  * pressing: z_p := max(z_p, the deepest the tread reached at the point over the sub-step)
+    (`path_max`: s and x linear over it; a point that passed under the axle peaks inside the
+    sub-step), with the last s before the balance and with s interpolated after it;
+  * the shear (model.md section 10): j += v_s dt over the part of the sub-step the point's cell is
+    under stress (`_margin`, `positive_part`), with the slip of the tread over the ground point at
+    mid-step, v_s = v_C + psi_dot z x (p - C) - omega r cos(theta) x_hat (sin theta = x/r), in the
+    ground frame (a point not under stress keeps its j, as model.md section 14 says); the stress
+    f = -tau_max(sigma) (1 - exp(-|j|/K_s)) j/|j| per tread area dA/cos(theta) (section 6's
+    r dtheta dy), tau_max = min(mu sigma, c + sigma tan phi) (mu sigma on a rigid surface);
+  * the free wheel's omega: the root (`_free_wheel`, safeguarded Newton) of the shear's moment
+    about the axle, sum f_x r cos(theta) dA = 0 (j is affine in omega within a sub-step; the roll
+    over the sub-step is the mean of omega at its ends); omega = 0 when locked;
   * the moments about the kingpin's ground point K = (0, -side d): M_sh = -sum((p - K) x f)_z; the
     rolling resistance R = sum sigma dA tan(theta) (the horizontal part of the normal stress, along
-    -x_hat) and its moment M_roll; the bulldozing M_bu of model.md section 6/10's side faces at the
-    tread's depth at the sides, by Gauss-Legendre along x with the sign of each face's lateral
-    velocity regularised as section 10 writes; the hub torque cos(delta) (M_sh + M_roll + M_bu) +
-    M_lift.
+    -x_hat) and its moment about K, M_roll = -sum (y - K_y) sigma dA tan(theta); the bulldozing M_bu
+    of model.md section 6/10's side faces at the tread's depth at the sides, z = s - rise(x), by
+    Gauss-Legendre along x with the sign of each face's lateral velocity regularised as section
+    10 writes; the hub torque cos(delta) (M_sh + M_roll + M_bu) + M_lift (section 6's exact lift).
 
 On a rigid surface (asphalt) there is no field: the static patch of section 5 (uniform pressure
-over |x| <= r sin theta_s) carries the shear, tau_max = mu sigma, and R = f_r W.
+over |x| <= r sin theta_s) carries the shear, tau_max = mu sigma, R = f_r W and M_roll = K_y R
+tanh(omega r/(omega_eps d)) as section 10.
 
 Its error: first order in h where a contact edge or a fresh layer of soil crosses the lattice,
-second order elsewhere; `run` is called twice by the tests (h and 2h, each with its sub-steps)
-and the difference is taken as the finer run's error.
+second order elsewhere (measured: a roll-out's M_sh at h = 10, 5, 2.5 mm changes by 0.58 and
+0.28 N m, its s and R by < 3e-4); the tests call `run` twice (h and 2h, each with its sub-steps)
+and take the difference as the finer run's error.
 """
+import functools
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
+
+
+@functools.lru_cache(maxsize=None)
+def gauss_legendre(n):
+    return np.polynomial.legendre.leggauss(n)
 
 
 def rise(r, x):
@@ -166,37 +176,103 @@ class ChainMotion:
         cp, sp = math.cos(psi), math.sin(psi)
         return K[0] + sp * self.Ky, K[1] - cp * self.Ky, psi
 
-    def hub_angle(self, i):
-        return self.g[i]
+    def at(self, T):
+        """(interval i, fraction) of the time T (t_0 <= T <= t_N)."""
+        i = int(np.searchsorted(self.t, T, side="left"))
+        if i == 0:
+            return 0, 0.0
+        i = min(i, self.t.size - 1)
+        return i, (T - self.t[i - 1]) / (self.t[i] - self.t[i - 1])
+
+    def pose_at(self, T):
+        return self.pose(*self.at(T))
+
+    def gamma_at(self, T):
+        i, f = self.at(T)
+        return self.g[0] if i == 0 else self.g[i - 1] + f * (self.g[i] - self.g[i - 1])
 
 
-def cell_stress(w, s, zp, kzp_n, rise_a, rise_b, rise_c):
-    """The mean normal stress over each point's cell (see the module's docstring): z_t linear
-    across the cell from s - rise_a to s - rise_b; loading where z_t(centre) > z_p or the soil is
-    virgin (P = z_t, no gap), else unloading with the gap z_p - z_t(centre) and P = z_t + gap."""
-    gap = zp - (s - rise_c)
-    unloading = (gap > 0) & (zp > 0)
-    gap = np.where(unloading, gap, 0.0)
-    pa, pb = s - rise_a + gap, s - rise_b + gap
-    lo, hi = np.minimum(pa, pb), np.maximum(pa, pb)
-    drop = w.K_e * gap
-    # P below which k P^n <= K_e gap (the stress has fallen to 0): the threshold on P
+class CellStress:
+    """The mean normal stress over each point's cell as a function of the tread's sinkage s (see
+    the module's docstring), and its derivative in s, for one sub-step's points: z_t linear across
+    the cell from s - rise_a to s - rise_b; loading where z_t(centre) > z_p or the soil is virgin,
+    k max(z_t, 0)^n; else unloading, max(0, k P^n - K_e gap) with the gap z_p - z_t(centre) and
+    P = z_t + gap = z_p - (rise - rise_c), which does not depend on s. Closed form per cell: the
+    integral of a power of a linear depth, split where the stress reaches zero."""
+
+    def __init__(self, w, zp, rise_a, rise_b, rise_c):
+        self.w, self.zp, self.rc = w, zp, rise_c
+        self.ra, self.rb = rise_a, rise_b
+        self.span = np.abs(rise_b - rise_a)
+        self.flat = self.span <= 1e-13  # a cell across which the depth does not change
+        self.pressed = zp > 0
+        pa, pb = zp - (rise_a - rise_c), zp - (rise_b - rise_c)
+        self.p_lo, self.p_hi = np.minimum(pa, pb), np.maximum(pa, pb)
+        n1 = w.n + 1.0
+        self.p_hi_pos = np.maximum(self.p_hi, 0.0)
+        self.p_hi_n1 = self.p_hi_pos ** n1
+        self.inv_span = 1.0 / np.where(self.flat, 1.0, self.span)
+
+    def loading(self, s):
+        return ~self.pressed | (s - self.rc > self.zp)
+
+    def __call__(self, s):
+        """(sigma, d sigma/d s) per cell at sinkage s."""
+        w, n, n1 = self.w, self.w.n, self.w.n + 1.0
+        sigma = np.zeros_like(self.zp)
+        slope = np.zeros_like(self.zp)
+        L = self.loading(s)
+        # loading: the mean of k max(z, 0)^n for z linear from s - rise_a to s - rise_b
+        za, zb = s - self.ra[L], s - self.rb[L]
+        lo, hi = np.maximum(np.minimum(za, zb), 0.0), np.maximum(np.maximum(za, zb), 0.0)
+        inv = self.inv_span[L]
+        flat = self.flat[L]
+        zm = np.maximum(0.5 * (za + zb), 0.0)
+        hn, ln = hi ** n, lo ** n
+        sigma[L] = np.where(flat, w.k * zm ** n, w.k * (hi * hn - lo * ln) / n1 * inv)
+        slope[L] = np.where(flat, np.where(zm > 0, w.k * n * zm ** (n - 1.0) if n != 1.0 else w.k, 0.0),
+                            w.k * (hn - ln) * inv)
+        U = ~L
+        if U.any():
+            drop = w.K_e * (self.zp[U] - s + self.rc[U])
+            pstar = (drop / w.k) ** (1.0 / n)
+            p_lo, p_hi = self.p_lo[U], self.p_hi_pos[U]
+            u = np.maximum(np.maximum(p_lo, pstar), 0.0)
+            live = p_hi > u
+            inv = self.inv_span[U]
+            mean = (w.k * (self.p_hi_n1[U] - u ** n1) / n1 - drop * (p_hi - u)) * inv
+            fraction = (p_hi - u) * inv
+            pm = np.maximum(0.5 * (self.p_lo[U] + self.p_hi[U]), 0.0)
+            point = w.k * pm ** n - drop
+            flat = self.flat[U]
+            sigma[U] = np.where(flat, np.maximum(point, 0.0), np.where(live, mean, 0.0))
+            slope[U] = np.where(flat, np.where(point > 0, w.K_e, 0.0), np.where(live, w.K_e * fraction, 0.0))
+        return np.maximum(sigma, 0.0), slope
+
+
+
+def path_max(r, s0, s1, x0, x1):
+    """The largest tread depth s(t) - rise(x(t)) a point meets over a sub-step with s and its x
+    linear from (s0, x0) to (s1, x1): concave in t, so the larger end or the interior point where
+    rise'(x) = x/sqrt(r^2 - x^2) equals (s1 - s0)/(x1 - x0), x* = r q/sqrt(1 + q^2)."""
+    ends = np.maximum(s0 - rise(r, x0), s1 - rise(r, x1))
+    dx = x1 - x0
     with np.errstate(divide="ignore", invalid="ignore"):
-        pstar = np.where(drop > 0, (drop / w.k) ** (1.0 / w.n), 0.0)
-    u = np.maximum(np.maximum(lo, pstar), 0.0)
-    n1 = w.n + 1.0
-    span = hi - lo
-    live = hi > u
-    hi_p = np.maximum(hi, 0.0)
-    integral = w.k * (hi_p ** n1 - u ** n1) / n1 - drop * (hi_p - u)
+        q = np.where(dx != 0, (s1 - s0) / np.where(dx != 0, dx, 1.0), 0.0)
+        xs = r * q / np.sqrt(1 + q * q)
+        t = np.where(dx != 0, (xs - x0) / np.where(dx != 0, dx, 1.0), -1.0)
+    inside = (t > 0) & (t < 1)
+    peak = s0 + (s1 - s0) * np.clip(t, 0, 1) - rise(r, xs)
+    return np.where(inside, np.maximum(ends, peak), ends)
+
+
+def positive_part(a0, a1):
+    """The interval [lo, hi] of [0, 1] where a(t) = a0 + t (a1 - a0) > 0 (empty: lo >= hi)."""
     with np.errstate(divide="ignore", invalid="ignore"):
-        mean = np.where(span > 1e-12 * np.maximum(hi_p, 1e-300), integral / span, 0.0)
-    # a cell across which the depth does not change (under the axle): the point value
-    mid = 0.5 * (lo + hi)
-    point = np.where(mid > 0, w.k * np.maximum(mid, 0.0) ** w.n - drop, 0.0)
-    point = np.maximum(point, 0.0)
-    out = np.where(span > 1e-12 * np.maximum(hi_p, 1e-300), np.where(live, mean, 0.0), point)
-    return np.maximum(out, 0.0)
+        cross = np.where(a0 != a1, a0 / (a0 - a1), 0.0)
+    lo = np.where(a0 > 0, 0.0, np.where(a1 > 0, cross, 1.0))
+    hi = np.where(a1 > 0, 1.0, np.where(a0 > 0, cross, 0.0))
+    return lo, hi
 
 
 @dataclass
@@ -216,7 +292,7 @@ class Sample:
 class Lagrangian:
     """One wheel's soil points and the run over a motion (see the module's docstring)."""
 
-    def __init__(self, w, motion, h, s_cap=None, offset=(0.37, 0.29)):
+    def __init__(self, w, motion, h, s_cap=None, offset=(0.37, 0.29), press_iterations=1):
         self.w, self.m, self.h = w, motion, h
         r, b = w.r, w.b
         # the deepest the lattice and the balance allow (the clay's one-sided arc lies deep: model.md section 10)
@@ -236,7 +312,9 @@ class Lagrangian:
         self.jy = np.zeros((self.nx, self.ny))
         self.s = w.zs
         self.max_gain = 0.02
+        self.press_iterations = press_iterations
         self.omega = 0.0
+        self.rolled = False  # a sub-step has set omega
         self.pose = motion.pose(0, 0.0)
         if not w.rigid:  # section 5's pit under the start pose
             sl, X, Y = self._local(self.pose)
@@ -248,11 +326,15 @@ class Lagrangian:
     def _local(self, pose):
         """The lattice block around the pose and its points' wheel-frame coordinates."""
         Cx, Cy, psi = pose
-        h, E = self.h, self.extent
-        i0 = max(0, int(math.floor((Cx - E - self.x0) / h)))
-        i1 = min(self.nx, int(math.ceil((Cx + E - self.x0) / h)) + 1)
-        j0 = max(0, int(math.floor((Cy - E - self.y0) / h)))
-        j1 = min(self.ny, int(math.ceil((Cy + E - self.y0) / h)) + 1)
+        h = self.h
+        # the bounding box of the tread's reach (at the most the next balance may sink), turned
+        Lx, Ly = self._reach_bound() + 2 * h, self.w.b / 2 + 2 * h
+        c, s = abs(math.cos(psi)), abs(math.sin(psi))
+        Ex, Ey = c * Lx + s * Ly, s * Lx + c * Ly
+        i0 = max(0, int(math.floor((Cx - Ex - self.x0) / h)))
+        i1 = min(self.nx, int(math.ceil((Cx + Ex - self.x0) / h)) + 1)
+        j0 = max(0, int(math.floor((Cy - Ey - self.y0) / h)))
+        j1 = min(self.ny, int(math.ceil((Cy + Ey - self.y0) / h)) + 1)
         if i0 == 0 or j0 == 0 or i1 == self.nx or j1 == self.ny:
             raise ValueError("the tread left the reference's lattice")
         gx = (self.x0 + h * np.arange(i0, i1))[:, None] - Cx
@@ -269,39 +351,55 @@ class Lagrangian:
             return self.w.xs
         return tread_reach(self.w.r, min(self.w.r, self.s + self.max_gain))
 
+    def _margin(self, zt, zp):
+        """How far the tread at depth zt reaches below where the point's stress vanishes: z_t on
+        virgin soil, z_t - (z_p - k z_p^n/K_e) on pressed soil (its elastic rebound); the point
+        value of the law is K_e times it where it unloads. Positive iff the point is under stress."""
+        w = self.w
+        pressed = zp > 0
+        rebound = np.where(pressed, w.k * np.maximum(zp, 0.0) ** w.n / w.K_e, 0.0)
+        return zt - np.where(pressed, zp, 0.0) + rebound
+
     # -- the balance ---------------------------------------------------------------------------
     def _balance(self, zp, ra, rb, rc, area):
+        """The sinkage s with sum sigma dA = W: Newton from the last s on the closed-form derivative,
+        kept inside the bracket it learns (bisection where Newton leaves it); to 1e-12 W."""
         w = self.w
-        kzp = w.k * np.maximum(zp, 0.0) ** w.n
+        law = CellStress(w, zp, ra, rb, rc)
 
         def load(s):
-            return float(np.sum(cell_stress(w, s, zp, kzp, ra, rb, rc) * area)) - w.W
+            sigma, slope = law(s)
+            return float(np.dot(sigma, area)) - w.W, float(np.dot(slope, area))
 
-        step = 2e-4
-        lo, hi = max(0.0, self.s - step), self.s + step
-        flo, fhi = load(lo), load(hi)
-        while flo > 0:
-            if lo == 0.0:
-                raise ValueError("no sinkage carries less than W")
-            step *= 2
-            lo = max(0.0, lo - step)
-            flo = load(lo)
-        while fhi < 0:
-            step *= 2
-            hi += step
-            if hi > self.s_cap or hi > self.s + self.max_gain:
-                raise ValueError("the wheel sinks past the reference's cap %.3f m, or by more than %g m "
-                                 "in a sub-step" % (self.s_cap, self.max_gain))
-            fhi = load(hi)
-        return brentq(load, lo, hi, xtol=1e-13, rtol=1e-13, maxiter=200)
+        lo, hi = 0.0, min(self.s_cap, self.s + self.max_gain)
+        s = self.s
+        for _ in range(200):
+            f, df = load(s)
+            if abs(f) <= 1e-12 * w.W:
+                return s
+            if f < 0:
+                lo = s
+            else:
+                hi = s
+            nxt = s - f / df if df > 0 else 0.5 * (lo + hi)
+            if not lo < nxt < hi:
+                nxt = 0.5 * (lo + hi)
+            if hi - lo <= 1e-15:
+                break
+            s = nxt
+        if f < 0 and hi >= min(self.s_cap, self.s + self.max_gain) - 1e-15:
+            raise ValueError("the wheel sinks past the reference's cap %.3f m, or by more than %g m "
+                             "in a sub-step" % (self.s_cap, self.max_gain))
+        return s
 
     # -- one sub-step --------------------------------------------------------------------------
-    def substep(self, i, f0, f1, gamma_rate):
+    def substep(self, T0, T1):
+        """Advances the soil points from time T0 to T1 (the tread moving at most about h)."""
         w, h, r, b = self.w, self.h, self.w.r, self.w.b
-        p0, p1, pm = self.m.pose(i, f0), self.m.pose(i, f1), self.m.pose(i, 0.5 * (f0 + f1))
-        dt = (f1 - f0) * (self.m.t[i] - self.m.t[i - 1])
+        p0, p1, pm = self.m.pose_at(T0), self.m.pose_at(T1), self.m.pose_at(0.5 * (T0 + T1))
+        dt = T1 - T0
         sl, X, Y = self._local(p1)
-        _, X0, _ = self._local_at(sl, p0)
+        _, X0, Y0 = self._local_at(sl, p0)
         _, Xm, Ym = self._local_at(sl, pm)
         zp = self.zp[sl]
         jx, jy = self.jx[sl], self.jy[sl]
@@ -314,26 +412,51 @@ class Lagrangian:
         # centre outside, is pressed where it is covered: left virgin it would load again behind the
         # axle, a rear-facing stress the rut does not have)
         under = wy > 0
+        X0n, Y0n = X0[near], Y0[near]
         if w.rigid:
             # the static patch as a cell mean along x too: the share of the cell inside |x| <= xs
             wx = np.clip((w.xs - np.abs(Xn)) / h + 0.5, 0.0, 1.0)
             sigma = np.where(wy > 0, w.W / (b * 2 * w.xs), 0.0) * wx
             s_new = 0.0
+            margin0, margin1 = w.xs + h / 2 - np.abs(X0n), w.xs + h / 2 - np.abs(Xn)
         else:
             ra, rb, rc = rise(r, Xn - h / 2), rise(r, Xn + h / 2), rise(r, Xn)
-            X0n = X0[near]
-            crossed = under & (X0n * Xn < 0)
             zpn = zp[near]
-            zpn = np.where(crossed, np.maximum(zpn, s_last), zpn)  # pressed on the way, before the balance
-            self.s = s_new = self._balance(zpn, ra, rb, rc, area)
-            kzp = w.k * np.maximum(zpn, 0.0) ** w.n
-            sigma = cell_stress(w, s_new, zpn, kzp, ra, rb, rc)
-            pressed = np.where(under & (np.abs(Xn) < r), np.maximum(zpn, s_new - rc), zpn)
-            frac = np.where(crossed, X0n / np.where(crossed, X0n - Xn, 1.0), 0.0)
-            pressed = np.where(crossed, np.maximum(pressed, s_last + (s_new - s_last) * frac), pressed)
+            # (the margins at the cell's deepest point, the one nearest the axle)
+            margin0 = self._margin(s_last - rise(r, np.maximum(np.abs(X0n) - h / 2, 0.0)), zpn)
+            # Pressed on the way: the deepest the tread reached at each point during the sub-step,
+            # with s linear and x linear over it (`path_max`: a point that passed under the axle,
+            # and one at the back of a pit the wheel sinks in as it leaves it, peak inside the
+            # sub-step). Before the balance with the last s, after it with s interpolated.
+            # The balance and the path's pressing are solved together (a fixed point: the pressing
+            # with the balance's s, the balance on what that pressing left, until s stands): a
+            # point that passed under the axle during the sub-step is unloading at its end.
+            zp_before = zpn
+            s_new = s_last
+            for _ in range(self.press_iterations):
+                zpn = np.where(under, np.maximum(zp_before, path_max(r, s_last, s_new, X0n, Xn)), zp_before)
+                s_prev, s_new = s_new, self._balance(zpn, ra, rb, rc, area)
+                if abs(s_new - s_prev) <= 1e-12 * s_new:
+                    break
+            self.s = s_new
+            sigma = CellStress(w, zpn, ra, rb, rc)(s_new)[0]
+            pressed = np.where(under, np.maximum(zpn, path_max(r, s_last, s_new, X0n, Xn)), zpn)
             zp[near] = pressed
-        # the shear: j += v_s dt where sigma > 0, v_s at mid-step in the ground frame
-        live = sigma > 0
+            margin1 = self._margin(s_new - rise(r, np.maximum(np.abs(Xn) - h / 2, 0.0)), zp_before)
+        # The shear: j += v_s dt over the part of the sub-step the point's cell spends under stress
+        # (any part of it: the cells whose stress carries capacity are the cells that slip; counted
+        # from the centre alone, a cell across the tread's side or the pit's rim would carry
+        # capacity and no slip, a first-order loss of the shear: 1.3 % at h = 5 mm in the K_s -> 0
+        # limit), v_s at the centre at mid-step in the ground frame. The part: where both its
+        # margin in depth (`_margin`, at the cell's deepest point, linear over the sub-step) and its
+        # margin across the width are positive, so that a cell enters and leaves the contact at the
+        # right time to first order in the sub-step (counted from the end of the sub-step it
+        # entered in, it would enter half a sub-step late on average). The margin is taken on the
+        # state the cell had over the sub-step: the pressing at its end would change its scale
+        # (from z_t to the rebound, for virgin soil).
+        lo_d, hi_d = positive_part(margin0, margin1)
+        lo_y, hi_y = positive_part(b / 2 + h / 2 - np.abs(Y0n), b / 2 + h / 2 - np.abs(Yn))
+        share = np.maximum(0.0, np.minimum(hi_d, hi_y) - np.maximum(lo_d, lo_y))
         cos_t_end = np.sqrt(np.maximum(0.0, 1 - (Xn / r) ** 2))
         dA = area if w.shear_area == "projected" else area / np.maximum(cos_t_end, 1e-12)
         sig = sigma
@@ -353,10 +476,16 @@ class Lagrangian:
         gx, gy = cm * Xmn - sm * Ymn, sm * Xmn + cm * Ymn
         vx, vy = vCx - psid * gy, vCy + psid * gx
         roll = -r * np.sqrt(np.maximum(0.0, 1 - (Xmn / r) ** 2)) * dt  # d(v_s dt)/d omega along the heading
-        ax = jx[near] + np.where(live, vx * dt, 0.0)
-        ay = jy[near] + np.where(live, vy * dt, 0.0)
-        bx = np.where(live, roll * cm, 0.0)
-        by = np.where(live, roll * sm, 0.0)
+        ax = jx[near] + share * vx * dt
+        ay = jy[near] + share * vy * dt
+        # The roll over the sub-step is the mean of omega at its ends (the trapezoid: omega(t) is
+        # smooth, and the end value alone would be first order in the sub-step); the first
+        # sub-step, where the wheel starts rolling at once, takes the end value.
+        weight = 0.5 if self.rolled else 1.0
+        ax = ax + (1.0 - weight) * self.omega * share * roll * cm
+        ay = ay + (1.0 - weight) * self.omega * share * roll * sm
+        bx = weight * share * roll * cm
+        by = weight * share * roll * sm
         c1, s1 = math.cos(psi1), math.sin(psi1)
         inv_K = 1.0 / w.K_s
 
@@ -370,26 +499,12 @@ class Lagrangian:
             jxw, jyw = c1 * ux + s1 * uy, -s1 * ux + c1 * uy
             return jxw, jyw, q, g, G
 
-        def axle(om):  # the shear's moment about the axle, / (-r)
-            jxw, _, _, _, G = fields(om)
-            return float(np.sum(T * G * jxw * cos_t_end))
-
         omega = 0.0
         if not w.locked and np.any(T > 0) and dt > 0:
-            guess = self.omega if self.omega != 0.0 else (c1 * vCx + s1 * vCy) / r
-            scale = max(abs(guess), w.K_s / (r * dt), 1e-6)
-            lo, hi = guess - 0.1 * scale, guess + 0.1 * scale
-            flo, fhi = axle(lo), axle(hi)
-            for _ in range(80):
-                if flo * fhi <= 0:
-                    break
-                width = hi - lo
-                lo, hi = lo - width, hi + width
-                flo, fhi = axle(lo), axle(hi)
-            else:
-                raise ValueError("no free-wheel root")
-            omega = brentq(axle, lo, hi, xtol=1e-14 * scale, rtol=1e-14, maxiter=200)
+            omega = self._free_wheel(T, cos_t_end, ax, ay, bx, by, c1, s1, inv_K,
+                                     (c1 * vCx + s1 * vCy) / r, w.K_s / (r * dt))
         self.omega = omega
+        self.rolled = True
         ux, uy = ax + omega * bx, ay + omega * by
         jx[near], jy[near] = ux, uy
         jxw, jyw, q, g, G = fields(omega)
@@ -400,7 +515,7 @@ class Lagrangian:
         self.pose = p1
         out = Sample(s=self.s, M_sh=M_sh, mobilised=mobilised, omega=omega)
         out.W = float(np.sum(sigma * area))
-        vKy = -s1 * vCx + c1 * vCy  # the kingpin's lateral velocity in the wheel frame (= C's)
+        vKy = -sm * vCx + cm * vCy  # the kingpin's lateral velocity in the wheel frame (= C's), at mid-step
         if w.rigid:
             out.R = w.f_r * w.W
             out.M_roll = Ky * out.R * (math.tanh(omega * r / (w.omega_eps * w.d)) if w.d > 0 else 0.0)
@@ -413,9 +528,56 @@ class Lagrangian:
             # torque its opposite
             out.M_roll = -float(np.sum((Yn - Ky) * horizontal))
             out.M_bu = self.bulldozing(vKy, psid)
-        out.M = w.cos_delta * (out.M_sh + out.M_roll + out.M_bu) + w.lift_amplitude * math.sin(
-            self.m.g[i - 1] + f1 * (self.m.g[i] - self.m.g[i - 1]))
+        out.M = w.cos_delta * (out.M_sh + out.M_roll + out.M_bu) + w.lift_amplitude * math.sin(self.m.gamma_at(T1))
         return out
+
+    def _free_wheel(self, T, cos_t, ax, ay, bx, by, c1, s1, inv_K, rolling_guess, scale):
+        """The free wheel's omega: the root of F = sum T G(|u|) u_x cos(theta), the shear's moment
+        about the axle divided by -r, with u = a + omega b (ground frame) and u_x along the end
+        pose's heading: Newton on its derivative from the last sub-step's omega, inside the
+        bracket it learns (bisection where Newton leaves it), to 1e-13 of the scale of omega."""
+        on = T > 0
+        T, cos_t = T[on], cos_t[on]
+        ax, ay, bx, by = ax[on], ay[on], bx[on], by[on]
+        bxw = c1 * bx + s1 * by
+
+        def F(om):
+            ux, uy = ax + om * bx, ay + om * by
+            q = np.hypot(ux, uy)
+            e = np.exp(-q * inv_K)
+            qs = np.where(q > 0, q, 1.0)
+            G = np.where(q * inv_K > 1e-8, (1.0 - e) / qs, inv_K)
+            dG = np.where(q * inv_K > 1e-8, (e * inv_K - G) / qs, -0.5 * inv_K * inv_K)
+            jxw = c1 * ux + s1 * uy
+            dq = np.where(q > 0, (ux * bx + uy * by) / qs, 0.0)
+            f = float(np.sum(T * cos_t * G * jxw))
+            df = float(np.sum(T * cos_t * (G * bxw + jxw * dG * dq)))
+            return f, df
+
+        om = self.omega if self.rolled else rolling_guess
+        scale = max(abs(om), abs(rolling_guess), scale, 1e-6)
+        lo, hi = -math.inf, math.inf
+        for _ in range(100):
+            f, df = F(om)
+            if f == 0.0:
+                return om
+            if f > 0:  # F falls as omega grows (b_x points backward)
+                lo = om
+            else:
+                hi = om
+            if hi - lo <= 1e-13 * scale:
+                return 0.5 * (lo + hi)
+            nxt = om - f / df if df < 0 else math.nan
+            if not (lo < nxt < hi):
+                if math.isfinite(lo) and math.isfinite(hi):
+                    nxt = 0.5 * (lo + hi)
+                else:  # no bracket yet: walk outward
+                    nxt = om + (scale if f > 0 else -scale)
+                    scale *= 2
+            if abs(nxt - om) <= 1e-13 * max(abs(om), 1e-6):
+                return nxt
+            om = nxt
+        raise ValueError("no free-wheel root")
 
     def _local_at(self, sl, pose):
         Cx, Cy, psi = pose
@@ -433,7 +595,7 @@ class Lagrangian:
         a = tread_reach(w.r, self.s)
         if a == 0:
             return 0.0
-        xg, wg = np.polynomial.legendre.leggauss(nodes)
+        xg, wg = gauss_legendre(nodes)
         breaks = [-a, 0.0, a]
         if psid != 0:
             x_star = -vKy / psid
@@ -450,9 +612,12 @@ class Lagrangian:
         return total
 
     def run(self, samples_out, max_move=None):
-        """Runs the motion's intervals 1..N; returns the Sample at each index in samples_out (0 the
-        start at rest in the pit, after its balance)."""
-        w, m = self.w, self.m
+        """Runs the motion from its start to the last of the samples `samples_out` (indices into its
+        times; 0 is the start at rest in the pit, after its balance) and returns the Sample at each.
+        Sub-steps over which the tread moves at most max_move (default h): a sample interval that
+        moves it further is split, intervals that move it less are joined up to a sample that is
+        asked for (the pose stays closed form per interval within a sub-step)."""
+        m = self.m
         max_move = self.h if max_move is None else max_move
         want = set(samples_out)
         results = {}
@@ -460,12 +625,34 @@ class Lagrangian:
             results[0] = self.start()
         corner = self.extent
         last = max(samples_out)
+        pending, start = 0.0, m.t[0]
+
+        def advance(T0, T1, n):
+            out = None
+            for k in range(n):
+                out = self.substep(T0 + (T1 - T0) * k / n, T0 + (T1 - T0) * (k + 1) / n)
+            return out
+
         for i in range(1, last + 1):
             p0, p1 = m.pose(i, 0.0), m.pose(i, 1.0)
             move = math.hypot(p1[0] - p0[0], p1[1] - p0[1]) + abs(p1[2] - p0[2]) * corner
-            n = max(1, int(math.ceil(move / max_move)))
-            for k in range(n):
-                out = self.substep(i, k / n, (k + 1) / n, None)
+            if pending > 0 and pending + move > max_move:
+                out = advance(start, m.t[i - 1], 1)
+                pending, start = 0.0, m.t[i - 1]
+            if move > max_move or i == 1:
+                n = max(1, int(math.ceil(move / max_move)))
+                if i == 1:
+                    # the start: from rest to the sample's speed at once, the back of the pit
+                    # unloads within a millimetre (K_e): finer sub-steps there (measured: the
+                    # first sample's R 1.5 % short with one 5 mm sub-step, converged with 8)
+                    n *= 8
+                out = advance(start, m.t[i], n)
+                pending, start = 0.0, m.t[i]
+            else:
+                pending += move
+                if i in want or i == last:
+                    out = advance(start, m.t[i], 1)
+                    pending, start = 0.0, m.t[i]
             if i in want:
                 results[i] = out
         return [results[i] for i in samples_out]
@@ -486,7 +673,7 @@ class Lagrangian:
         ra, rb, rc = rise(r, Xn - h / 2), rise(r, Xn + h / 2), rise(r, Xn)
         zpn = self.zp[sl][near]
         self.s = self._balance(zpn, ra, rb, rc, area)
-        sigma = cell_stress(w, self.s, zpn, w.k * np.maximum(zpn, 0) ** w.n, ra, rb, rc)
+        sigma = CellStress(w, zpn, ra, rb, rc)(self.s)[0]
         out.s, out.W = self.s, float(np.sum(sigma * area))
         out.R = float(np.sum(sigma * (rb - ra) * h * wy))
         return out
