@@ -29,6 +29,7 @@ import json
 import math
 import os
 import sys
+import tempfile
 
 import numpy as np
 
@@ -263,27 +264,90 @@ class Checks:
 
         return with_error(make, picks, h)
 
-    def compare(self, label, soil, args, picks_of, centre=False, quantities=None, report=None):
-        soil_path, tractor_path = self.catalogs(soil, centre)
+    def case_rows(self, case, soil, grid=None):
+        """dutycycle-gen's rows for a case, the catalogs it ran with and the rows compared."""
+        soil_path, tractor_path = self.catalogs(soil, case == "centre")
+        args = list(CASES[case]["args"])
+        if case == "roll-out":
+            log = os.path.join(self.tmp, "roll-out.csv")
+            with open(log, "w") as f:
+                f.write("t_s,wheel_angle_deg,v_m_per_s\n0,300,1\n0.2,300,1\n")
+            args += ["--input", log]
+        if grid:
+            args += ["--transient-grid", grid]
         rows, soil_path = self.gen(soil_path, tractor_path, args)
-        picks = picks_of(rows)
-        lines = []
+        return rows, soil_path, tractor_path, CASES[case]["picks"](rows)
+
+    def comparisons(self, case, soil, grids=("32x16",)):
+        """Per wheel, picked row and quantity: (grid values, the reference's, its estimated error)."""
+        out = []
+        runs = {g: self.case_rows(case, soil, g) for g in grids}
+        rows, soil_path, tractor_path, picks = runs[grids[0]]
+        for g in grids[1:]:
+            if [r["gamma_R_deg"] for r in runs[g][0]] != [r["gamma_R_deg"] for r in rows]:
+                raise Failure("the grids' runs sample different hub angles")
         for side, name in ((1, "R"), (-1, "L")):
             fine, coarse = self.reference(soil_path, tractor_path, rows, side, picks)
             for i, f, c in zip(picks, fine, coarse):
-                row = rows[i]
-                got = {"M_sh": float(row["M_sh_%s_Nm" % name]), "mobilised": float(row["mobilised_%s" % name]),
-                       "M": float(row["M_%s_Nm" % name])}
-                for key, col in (("s", "sinkage_%s_m"), ("M_roll", "M_roll_%s_Nm"), ("M_bu", "M_bu_%s_Nm")):
-                    if col % name in row:
-                        got[key] = float(row[col % name])
-                line = "%s %s t=%s g=%.2f" % (label, name, row["t_s"], float(row["gamma_%s_deg" % name]))
-                for key, value in got.items():
-                    ref, err = getattr(f, key), abs(getattr(f, key) - getattr(c, key))
-                    line += " | %s %.5g ref %.5g (%+.3g%%, err %.2g)" % (
-                        key, value, ref, 100 * (value - ref) / (abs(ref) + 1e-300), err)
-                lines.append(line)
-        return lines
+                for key, column in COLUMNS:
+                    if column % name not in rows[i]:
+                        continue  # a tool without the column (the CSV's sinkage columns)
+                    got = {g: float(runs[g][0][i][column % name]) for g in grids}
+                    ref = getattr(f, key)
+                    out.append(dict(side=name, t=rows[i]["t_s"], gamma=float(rows[i]["gamma_%s_deg" % name]),
+                                    key=key, got=got, ref=ref, err=abs(ref - getattr(c, key))))
+        return out
+
+    def report(self, case, soil, grids):
+        for c in self.comparisons(case, soil, grids):
+            print("%s %s %s t=%s gamma=%.2f %s: ref %.6g (err %.2g) %s" % (
+                case, soil, c["side"], c["t"], c["gamma"], c["key"], c["ref"], c["err"],
+                " ".join("%s %.6g (%+.3g %%)" % (g, v, 100 * (v - c["ref"]) / (abs(c["ref"]) + 1e-300))
+                         for g, v in c["got"].items())))
+
+
+# The quantities compared and dutycycle-gen's columns (%s: R or L): the shear's moment about K,
+# the capacity-weighted mobilised fraction, the hub torque cos(delta) (M_sh + M_roll + M_bu) +
+# M_lift (model.md section 10), and where the CSV has them (section 14) the sinkage and the
+# moments of the rolling resistance and of the bulldozing.
+COLUMNS = (("M_sh", "M_sh_%s_Nm"), ("mobilised", "mobilised_%s"), ("M", "M_%s_Nm"), ("s", "sinkage_%s_m"),
+           ("M_roll", "M_roll_%s_Nm"), ("M_bu", "M_bu_%s_Nm"))
+
+
+def nearest_hub_angles(targets):
+    def picks(rows):
+        return [min(range(len(rows)), key=lambda i: abs(float(rows[i]["gamma_R_deg"]) - t)) for t in targets]
+    return picks
+
+
+def at_times(times):
+    def picks(rows):
+        out = [i for i, r in enumerate(rows) if float(r["t_s"]) in times]
+        if len(out) != len(times):
+            raise Failure("the run does not sample t = %s s" % (times,))
+        return out
+    return picks
+
+
+# The cases (T4.75.4RM, half the front load per wheel, 200 Hz):
+#   pivot     V = 0, a free wheel turning about its kingpin's ground point K from rest in its pit
+#             (ramp-hold of the steering wheel at 180 deg/s to 30 deg of hub angle): it rolls
+#             back along its arc; compared at 1, 3, 6, 10, 20, 30 deg;
+#   centre    the same ramp on a copy of the tractor with e = 0 and delta = 0: K is the contact
+#             centre, the pivot about the centre (no roll by symmetry, no lift);
+#   roll-out  the tractor starts at 1 m/s with the hub angles held (300 deg of steering wheel):
+#             each wheel rolls out of its pit while the vehicle turns; at 0.05-0.2 s;
+#   lock-to-lock  at 2 m/s, the steering wheel from the left stop at 720 deg/s: the hubs sweep
+#             from -28/-33 deg through straight ahead; at 0.1, 0.5, 1.0 s (2 m of rolling).
+CASES = {
+    "pivot": dict(args=["--maneuver", "ramp-hold", "--target-deg", "800", "--hold-s", "0", "--sample-rate-hz", "200"],
+                  picks=nearest_hub_angles((1, 3, 6, 10, 20, 30))),
+    "centre": dict(args=["--maneuver", "ramp-hold", "--target-deg", "800", "--hold-s", "0", "--sample-rate-hz", "200"],
+                   picks=nearest_hub_angles((1, 3, 6, 10, 20, 30))),
+    "roll-out": dict(args=["--maneuver", "file", "--sample-rate-hz", "200"], picks=at_times((0.05, 0.1, 0.15, 0.2))),
+    "lock-to-lock": dict(args=["--maneuver", "lock-to-lock", "--wheel-rate-deg-per-s", "720", "--speed-m-per-s", "2",
+                               "--sample-rate-hz", "200"], picks=at_times((0.1, 0.5, 1.0))),
+}
 
 
 def main():
@@ -291,8 +355,17 @@ def main():
     parser.add_argument("--bin-dir", required=True)
     parser.add_argument("--source-dir", required=True)
     parser.add_argument("--reference-only", action="store_true")
+    parser.add_argument("--report", nargs="+", metavar="CASE:SOIL",
+                        help="print every comparison of these cases (e.g. pivot:fertile-loam) on --grids")
+    parser.add_argument("--grids", default="32x16")
     args = parser.parse_args()
-    c = Checks(os.path.abspath(args.bin_dir), os.path.abspath(args.source_dir), None)
+    tmp = tempfile.TemporaryDirectory()
+    c = Checks(os.path.abspath(args.bin_dir), os.path.abspath(args.source_dir), tmp.name)
+    if args.report:
+        for item in args.report:
+            case, soil = item.split(":")
+            c.report(case, soil, args.grids.split(","))
+        return 0
     checks = [
         ("reference: first sample = section 5's sinkage", c.check_first_sample),
         ("reference: K_s -> 0 = the extended preset's shear terms", c.check_shear_limits),

@@ -266,6 +266,14 @@ def path_max(r, s0, s1, x0, x1):
     return np.where(inside, np.maximum(ends, peak), ends)
 
 
+def positive_share(d0, d1, y0, y1):
+    """The share of a sub-step over which both margins (linear from d0 to d1, y0 to y1) are
+    positive."""
+    lo_d, hi_d = positive_part(d0, d1)
+    lo_y, hi_y = positive_part(y0, y1)
+    return np.maximum(0.0, np.minimum(hi_d, hi_y) - np.maximum(lo_d, lo_y))
+
+
 def positive_part(a0, a1):
     """The interval [lo, hi] of [0, 1] where a(t) = a0 + t (a1 - a0) > 0 (empty: lo >= hi)."""
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -308,8 +316,11 @@ class Lagrangian:
         self.nx = int(math.ceil((cx.max() + self.extent - self.x0) / h)) + 4
         self.ny = int(math.ceil((cy.max() + self.extent - self.y0) / h)) + 4
         self.zp = np.zeros((self.nx, self.ny))
+        # two slip paths per point: of the cell's centre (j) and from the cell's first touch (k)
         self.jx = np.zeros((self.nx, self.ny))
         self.jy = np.zeros((self.nx, self.ny))
+        self.kx = np.zeros((self.nx, self.ny))
+        self.ky = np.zeros((self.nx, self.ny))
         self.s = w.zs
         self.max_gain = 0.02
         self.press_iterations = press_iterations
@@ -403,6 +414,7 @@ class Lagrangian:
         _, Xm, Ym = self._local_at(sl, pm)
         zp = self.zp[sl]
         jx, jy = self.jx[sl], self.jy[sl]
+        kx, ky = self.kx[sl], self.ky[sl]
         s_last = self.s
         near = (np.abs(Y) < b / 2 + h) & (np.abs(X) < self._reach_bound() + h)
         Xn, Yn = X[near], Y[near]
@@ -418,12 +430,14 @@ class Lagrangian:
             wx = np.clip((w.xs - np.abs(Xn)) / h + 0.5, 0.0, 1.0)
             sigma = np.where(wy > 0, w.W / (b * 2 * w.xs), 0.0) * wx
             s_new = 0.0
-            margin0, margin1 = w.xs + h / 2 - np.abs(X0n), w.xs + h / 2 - np.abs(Xn)
+            centre0, centre1 = w.xs - np.abs(X0n), w.xs - np.abs(Xn)
+            margin0, margin1 = centre0 + h / 2, centre1 + h / 2
         else:
             ra, rb, rc = rise(r, Xn - h / 2), rise(r, Xn + h / 2), rise(r, Xn)
             zpn = zp[near]
             # (the margins at the cell's deepest point, the one nearest the axle)
             margin0 = self._margin(s_last - rise(r, np.maximum(np.abs(X0n) - h / 2, 0.0)), zpn)
+            centre0 = self._margin(s_last - rise(r, X0n), zpn)
             # Pressed on the way: the deepest the tread reached at each point during the sub-step,
             # with s linear and x linear over it (`path_max`: a point that passed under the axle,
             # and one at the back of a pit the wheel sinks in as it leaves it, peak inside the
@@ -443,20 +457,24 @@ class Lagrangian:
             pressed = np.where(under, np.maximum(zpn, path_max(r, s_last, s_new, X0n, Xn)), zpn)
             zp[near] = pressed
             margin1 = self._margin(s_new - rise(r, np.maximum(np.abs(Xn) - h / 2, 0.0)), zp_before)
-        # The shear: j += v_s dt over the part of the sub-step the point's cell spends under stress
-        # (any part of it: the cells whose stress carries capacity are the cells that slip; counted
-        # from the centre alone, a cell across the tread's side or the pit's rim would carry
-        # capacity and no slip, a first-order loss of the shear: 1.3 % at h = 5 mm in the K_s -> 0
-        # limit), v_s at the centre at mid-step in the ground frame. The part: where both its
-        # margin in depth (`_margin`, at the cell's deepest point, linear over the sub-step) and its
-        # margin across the width are positive, so that a cell enters and leaves the contact at the
-        # right time to first order in the sub-step (counted from the end of the sub-step it
-        # entered in, it would enter half a sub-step late on average). The margin is taken on the
-        # state the cell had over the sub-step: the pressing at its end would change its scale
-        # (from z_t to the rebound, for virgin soil).
-        lo_d, hi_d = positive_part(margin0, margin1)
-        lo_y, hi_y = positive_part(b / 2 + h / 2 - np.abs(Y0n), b / 2 + h / 2 - np.abs(Yn))
-        share = np.maximum(0.0, np.minimum(hi_d, hi_y) - np.maximum(lo_d, lo_y))
+            centre1 = self._margin(s_new - rc, zp_before)
+        # The shear. Each point's slip j += v_s dt over the part of the sub-step its centre is under
+        # stress (v_s at the centre at mid-step, in the ground frame): the part where both its
+        # margin in depth (`_margin`, linear over the sub-step, taken on the state the point had
+        # over it: the pressing at its end would change the margin's scale, from z_t to the
+        # rebound for virgin soil) and its margin across the width are positive, so that a point
+        # enters and leaves the contact at the right time to second order in the sub-step (counted
+        # from the end of the sub-step it entered in, it would enter half a sub-step late on
+        # average). A cell whose centre is not under stress but some of it is (across the tread's
+        # side, the pit's rim, a contact edge) carries capacity: it takes half the slip k since
+        # any of it was first under stress (the same margins at its deepest point and its inner
+        # side), the mean of a layer that entered at an even rate (counted as zero, such cells
+        # would carry capacity without slip: 1.3 % of the K_s -> 0 limit at h = 5 mm; counted from
+        # the first touch, every cell behind an entry edge would carry half a cell's slip too
+        # much, first order).
+        share = positive_share(margin0, margin1, b / 2 + h / 2 - np.abs(Y0n), b / 2 + h / 2 - np.abs(Yn))
+        share_c = positive_share(centre0, centre1, b / 2 - np.abs(Y0n), b / 2 - np.abs(Yn))
+        centre_on = (centre1 > 0) & (np.abs(Yn) < b / 2)
         cos_t_end = np.sqrt(np.maximum(0.0, 1 - (Xn / r) ** 2))
         dA = area if w.shear_area == "projected" else area / np.maximum(cos_t_end, 1e-12)
         sig = sigma
@@ -476,16 +494,22 @@ class Lagrangian:
         gx, gy = cm * Xmn - sm * Ymn, sm * Xmn + cm * Ymn
         vx, vy = vCx - psid * gy, vCy + psid * gx
         roll = -r * np.sqrt(np.maximum(0.0, 1 - (Xmn / r) ** 2)) * dt  # d(v_s dt)/d omega along the heading
-        ax = jx[near] + share * vx * dt
-        ay = jy[near] + share * vy * dt
         # The roll over the sub-step is the mean of omega at its ends (the trapezoid: omega(t) is
         # smooth, and the end value alone would be first order in the sub-step); the first
         # sub-step, where the wheel starts rolling at once, takes the end value.
         weight = 0.5 if self.rolled else 1.0
-        ax = ax + (1.0 - weight) * self.omega * share * roll * cm
-        ay = ay + (1.0 - weight) * self.omega * share * roll * sm
-        bx = weight * share * roll * cm
-        by = weight * share * roll * sm
+
+        def path(jx0, jy0, part):
+            """(a, b) with the slip at the sub-step's end a + omega b."""
+            a_x = jx0 + part * (vx * dt + (1.0 - weight) * self.omega * roll * cm)
+            a_y = jy0 + part * (vy * dt + (1.0 - weight) * self.omega * roll * sm)
+            return a_x, a_y, weight * part * roll * cm, weight * part * roll * sm
+
+        jax, jay, jbx, jby = path(jx[near], jy[near], share_c)
+        kax, kay, kbx, kby = path(kx[near], ky[near], share)
+        # the slip that carries each cell's stress: its centre's, or half its first touch's
+        ax, ay = np.where(centre_on, jax, 0.5 * kax), np.where(centre_on, jay, 0.5 * kay)
+        bx, by = np.where(centre_on, jbx, 0.5 * kbx), np.where(centre_on, jby, 0.5 * kby)
         c1, s1 = math.cos(psi1), math.sin(psi1)
         inv_K = 1.0 / w.K_s
 
@@ -505,8 +529,8 @@ class Lagrangian:
                                      (c1 * vCx + s1 * vCy) / r, w.K_s / (r * dt))
         self.omega = omega
         self.rolled = True
-        ux, uy = ax + omega * bx, ay + omega * by
-        jx[near], jy[near] = ux, uy
+        jx[near], jy[near] = jax + omega * jbx, jay + omega * jby
+        kx[near], ky[near] = kax + omega * kbx, kay + omega * kby
         jxw, jyw, q, g, G = fields(omega)
         Ky = w.Ky
         M_sh = float(np.sum(T * G * (Xn * jyw - (Yn - Ky) * jxw)))
@@ -515,7 +539,6 @@ class Lagrangian:
         self.pose = p1
         out = Sample(s=self.s, M_sh=M_sh, mobilised=mobilised, omega=omega)
         out.W = float(np.sum(sigma * area))
-        vKy = -sm * vCx + cm * vCy  # the kingpin's lateral velocity in the wheel frame (= C's), at mid-step
         if w.rigid:
             out.R = w.f_r * w.W
             out.M_roll = Ky * out.R * (math.tanh(omega * r / (w.omega_eps * w.d)) if w.d > 0 else 0.0)
@@ -527,7 +550,13 @@ class Lagrangian:
             # the soil's moment of -horizontal x_hat about K is sum (y - Ky) horizontal; the linkage's
             # torque its opposite
             out.M_roll = -float(np.sum((Yn - Ky) * horizontal))
-            out.M_bu = self.bulldozing(vKy, psid)
+            # the faces' velocities at the sub-step's end (the sample's, where it ends one): the
+            # pose's backward difference over 1e-6 of the sub-step (the tanh of the faces' signs
+            # is steep where a face's lateral velocity changes sign)
+            eps = 1e-6 * dt
+            q0 = self.m.pose_at(T1 - eps)
+            ex, ey = (Cx1 - q0[0]) / eps, (Cy1 - q0[1]) / eps
+            out.M_bu = self.bulldozing(-s1 * ex + c1 * ey, (psi1 - q0[2]) / eps)
         out.M = w.cos_delta * (out.M_sh + out.M_roll + out.M_bu) + w.lift_amplitude * math.sin(self.m.gamma_at(T1))
         return out
 
