@@ -37,6 +37,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "reference"))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "support"))
+import entry_angle_lagrangian as entry_angle  # noqa: E402
 import transient_lagrangian as lagrangian  # noqa: E402
 from check_runner import Failure, run_checks  # noqa: E402
 from model import Reference  # noqa: E402
@@ -187,6 +188,46 @@ class Checks:
                               % (soil, b_.R, closed, s_, err + 2e-4 * closed))
             notes.append("%s s %.4f cm, R %.2f N (closed form %+.1g)" % (soil, 100 * s_, b_.R, b_.R / closed - 1))
         return "; ".join(notes)
+
+    def check_static_patch(self):
+        """On asphalt (the static patch of model.md section 10) a free wheel pivoting at V = 0 about
+        its kingpin's ground point K from rest, 1-30 deg: M_sh and the mobilised fraction against
+        tests/reference/entry_angle_lagrangian.py, which follows each soil element back along its
+        circle about K to its entry angle in closed form and integrates its slip along the path
+        (no lattice)."""
+        s, t = self.ref.soil("asphalt"), self.ref.tractor(TRACTOR)
+        k, _ = self.ref.contact("asphalt", TRACTOR, preset="extended", wheel="rolling")
+        ks = json.load(open(os.path.join(self.src, "soils", "asphalt.json")))["shear_deformation_modulus_m"]
+        degrees = (1, 3, 6, 10, 20, 30)
+        angles = [a * RAD for a in degrees]
+        paths = {}
+        for step, panels in ((0.2, 4), (0.1, 8)):
+            paths[step] = entry_angle.rolling_run(s, t, k, ks, 1, (0.0, -k.d), -k.d, angles, step * RAD, panels)[0]
+        time = np.linspace(0.0, 6.0, 601)  # 5 deg/s: every degree a sample
+        g = 5 * RAD * time
+
+        def make(h):
+            w = lagrangian.wheel_from_contact(s, t, k, K_s=ks, K_e=K_E)
+            return lagrangian.Lagrangian(w, lagrangian.ChainMotion(time, g, g, 0.0, 2.1, 1.45, 1, k.d), h)
+
+        fine, coarse = with_error(make, [20 * a for a in degrees])
+        notes = []
+        for a, f, c, e1, e2 in zip(degrees, fine, coarse, paths[0.1], paths[0.2]):
+            for name, got, err, ref, ref_err in (("M_sh", f.M_sh, abs(f.M_sh - c.M_sh), e1[0], abs(e1[0] - e2[0])),
+                                                 ("mobilised", f.mobilised, abs(f.mobilised - c.mobilised), e1[1],
+                                                  abs(e1[1] - e2[1]))):
+                # Each reference's estimated error (this one's change at 2h, the entry-angle one's
+                # at twice its angle step and half its panels) + 2.5e-3: the static patch's sides
+                # hold the same soil through the pivot, where a lattice cell across the side takes
+                # half the slip since its first touch (the mean of an entering layer; here the whole
+                # of it would be right): measured -3.1e-3 at 1 deg, -1.9e-3 at 3 deg falling to
+                # 1e-4 at 20-30 deg on h = 5 mm, first order (-2.2e-3 and -1.2e-3 on 2.5 mm).
+                tol = err + ref_err + 2.5e-3 * abs(ref)
+                if not abs(got - ref) <= tol:
+                    raise Failure("%s at %d deg: %.6g against the entry-angle reference's %.6g (tolerance %.3g)"
+                                  % (name, a, got, ref, tol))
+            notes.append("%+.1g" % (f.M_sh / e1[0] - 1))
+        return "M_sh relative at 1-30 deg: " + ", ".join(notes)
 
     def check_mirror(self):
         """A roll out at 1 m/s with the hubs held at 10 deg right (the right wheel) and its mirror
@@ -371,6 +412,7 @@ def main():
         ("reference: K_s -> 0 = the extended preset's shear terms", c.check_shear_limits),
         ("reference: straight roll's R = Bekker less the rebound", c.check_straight_roll),
         ("reference: mirror of the wheels", c.check_mirror),
+        ("reference: asphalt's static patch = the entry-angle reference", c.check_static_patch),
         ("reference: pivot about the centre, model.md section 14's sinkages", c.check_pivot_figures),
     ]
     return run_checks(checks)

@@ -230,8 +230,8 @@ class CellStress:
         zm = np.maximum(0.5 * (za + zb), 0.0)
         hn, ln = hi ** n, lo ** n
         sigma[L] = np.where(flat, w.k * zm ** n, w.k * (hi * hn - lo * ln) / n1 * inv)
-        slope[L] = np.where(flat, np.where(zm > 0, w.k * n * zm ** (n - 1.0) if n != 1.0 else w.k, 0.0),
-                            w.k * (hn - ln) * inv)
+        zm_safe = np.where(zm > 0, zm, 1.0)
+        slope[L] = np.where(flat, np.where(zm > 0, w.k * n * zm_safe ** (n - 1.0), 0.0), w.k * (hn - ln) * inv)
         U = ~L
         if U.any():
             drop = w.K_e * (self.zp[U] - s + self.rc[U])
@@ -300,7 +300,7 @@ class Sample:
 class Lagrangian:
     """One wheel's soil points and the run over a motion (see the module's docstring)."""
 
-    def __init__(self, w, motion, h, s_cap=None, offset=(0.37, 0.29), press_iterations=1):
+    def __init__(self, w, motion, h, s_cap=None, offset=(0.37, 0.29), press_iterations=1, forget_outside=True):
         self.w, self.m, self.h = w, motion, h
         r, b = w.r, w.b
         # the deepest the lattice and the balance allow (the clay's one-sided arc lies deep: model.md section 10)
@@ -324,6 +324,7 @@ class Lagrangian:
         self.s = w.zs
         self.max_gain = 0.02
         self.press_iterations = press_iterations
+        self.forget_outside = forget_outside
         self.omega = 0.0
         self.rolled = False  # a sub-step has set omega
         self.pose = motion.pose(0, 0.0)
@@ -531,6 +532,15 @@ class Lagrangian:
         self.rolled = True
         jx[near], jy[near] = jax + omega * jbx, jay + omega * jby
         kx[near], ky[near] = kax + omega * kbx, kay + omega * kby
+        if self.forget_outside:
+            # soil outside the tread's outline (beyond its reach or its sides) forgets its slip, as
+            # a field that covers the contact does (model.md section 10: soil that leaves it and
+            # comes back enters fresh); under the outline but not under stress (a pivot's corner
+            # lifted out of the pit, the end of the elastic zone) it keeps it (section 14)
+            reach = w.xs if w.rigid else tread_reach(r, self.s)
+            outside = (np.abs(Y) > b / 2 + h / 2) | (np.abs(X) > reach + h / 2)
+            for field in (jx, jy, kx, ky):
+                field[outside] = 0.0
         jxw, jyw, q, g, G = fields(omega)
         Ky = w.Ky
         M_sh = float(np.sum(T * G * (Xn * jyw - (Yn - Ky) * jxw)))
