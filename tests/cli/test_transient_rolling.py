@@ -336,8 +336,37 @@ class Checks:
                     got = {g: float(runs[g][0][i][column % name]) for g in grids}
                     ref = getattr(f, key)
                     out.append(dict(side=name, t=rows[i]["t_s"], gamma=float(rows[i]["gamma_%s_deg" % name]),
-                                    key=key, got=got, ref=ref, err=abs(ref - getattr(c, key))))
+                                    key=key, got=got, ref=ref, err=abs(ref - getattr(c, key)), sample=f))
         return out
+
+    def check_case(self, case, soil):
+        """dutycycle-gen --model transient against the reference for a case of CASES, both wheels, at
+        the picked rows: each quantity within the library's share (TOLERANCES: its grids'
+        measured error, with the reason) + the reference's estimated error + the printed digits."""
+        misses, worst, compared = [], {}, 0
+        shares = TOLERANCES[(case, "rigid" if self.ref.soil(soil).rigid else "soil")]
+        for c in self.comparisons(case, soil):
+            key, ref, got = c["key"], c["ref"], c["got"]["32x16"]
+            if key == "M":
+                # the hub torque cos(delta) (M_sh + M_roll + M_bu) + M_lift: its terms' shares (the
+                # lift is closed form on both sides)
+                share = sum(shares[k] * abs(getattr(c["sample"], k)) for k in ("M_sh", "M_roll", "M_bu"))
+            else:
+                share = shares[key] * abs(ref)
+            # the reference's error: its change at 2h, at least 1e-3 of it (where the convergence
+            # is not monotone the change can vanish by accident: once measured, 2e-5 against 7e-4
+            # from h = 2.5 mm, a lock-to-lock's M_sh at 1.5 s)
+            err = max(c["err"], 1e-3 * abs(ref))
+            tol = share + err + PRINTED[key]
+            compared += 1
+            worst[key] = max(worst.get(key, 0.0), abs(got - ref) / max(abs(ref), 1e-300))
+            if not abs(got - ref) <= tol:
+                misses.append("%s %s at t = %s s (hub %.2f deg): %.6g, reference %.6g (%+.3g %%, tolerance %.3g)"
+                              % (c["side"], key, c["t"], c["gamma"], got, ref, 100 * (got - ref) / (abs(ref) + 1e-300),
+                                 tol))
+        if misses:
+            raise Failure("%d of %d off: %s" % (len(misses), compared, "; ".join(misses)))
+        return "largest deviations: " + ", ".join("%s %.2g %%" % (k, 100 * v) for k, v in sorted(worst.items()))
 
     def report(self, case, soil, grids):
         for c in self.comparisons(case, soil, grids):
@@ -380,6 +409,25 @@ def at_times(times):
 #             each wheel rolls out of its pit while the vehicle turns; at 0.05-0.2 s;
 #   lock-to-lock  at 2 m/s, the steering wheel from the left stop at 720 deg/s: the hubs sweep
 #             from -28/-33 deg through straight ahead; at 0.1, 0.5, 1.0 s (2 m of rolling).
+# The library's share of each tolerance (relative to the reference's value), per case and surface,
+# with what it was measured against (dutycycle-gen on its default 32 x 16 shear grid, the
+# reference at h = 2.5 mm and the library on 128 x 64 where noted).
+TOLERANCES = {
+    # Asphalt keeps section 10's static patch: the shear field alone. Pivots: 0.5 % (model.md
+    # section 10's grid study: pivots within 0.5 % of the finest grid; measured here <= 0.28 % for
+    # M_sh, 0.19 % for the fraction); driving: section 10's rolling field on asphalt, first order
+    # where fresh layers are thinner than a cell, 1-3 % of the torque on the default grid: the
+    # roll-out 1 % (measured <= 0.52 %), the lock-to-lock at 2 m/s 2 % (measured 1.5 %, M_sh at
+    # 0.5 s, where the reference at 2.5 and 1.25 mm moves toward the library by 0.1 %). The
+    # rolling resistance's moment on a rigid surface is f_r W d tanh(.) on both sides: exact.
+    ("pivot", "rigid"): dict(M_sh=5e-3, mobilised=5e-3, M_roll=0.0, M_bu=0.0),
+    ("roll-out", "rigid"): dict(M_sh=1e-2, mobilised=1e-2, M_roll=0.0, M_bu=0.0),
+    ("lock-to-lock", "rigid"): dict(M_sh=2e-2, mobilised=2e-2, M_roll=0.0, M_bu=0.0),
+}
+
+# The printed resolution of each column (6 decimals of N m, 9 of the fraction and of m).
+PRINTED = dict(M_sh=1e-6, mobilised=1e-9, M=1e-6, s=1e-9, M_roll=1e-6, M_bu=1e-6)
+
 CASES = {
     "pivot": dict(args=["--maneuver", "ramp-hold", "--target-deg", "800", "--hold-s", "0", "--sample-rate-hz", "200"],
                   picks=nearest_hub_angles((1, 3, 6, 10, 20, 30))),
@@ -415,6 +463,9 @@ def main():
         ("reference: asphalt's static patch = the entry-angle reference", c.check_static_patch),
         ("reference: pivot about the centre, model.md section 14's sinkages", c.check_pivot_figures),
     ]
+    if not args.reference_only:
+        checks += [("dutycycle-gen: %s on %s" % (case, soil), (lambda case=case, soil=soil: c.check_case(case, soil)))
+                   for case, soil in (("pivot", "asphalt"), ("roll-out", "asphalt"), ("lock-to-lock", "asphalt"))]
     return run_checks(checks)
 
 
