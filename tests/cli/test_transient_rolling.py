@@ -328,7 +328,7 @@ class Checks:
             if [r["gamma_R_deg"] for r in runs[g][0]] != [r["gamma_R_deg"] for r in rows]:
                 raise Failure("the grids' runs sample different hub angles")
         for side, name in ((1, "R"), (-1, "L")):
-            fine, coarse = self.reference(soil_path, tractor_path, rows, side, picks)
+            fine, coarse = self.reference(soil_path, tractor_path, rows, side, picks, h=CASES[case].get("h", H))
             for i, f, c in zip(picks, fine, coarse):
                 for key, column in COLUMNS:
                     if column % name not in rows[i]:
@@ -421,6 +421,7 @@ TOLERANCES = {
     # 0.5 s, where the reference at 2.5 and 1.25 mm moves toward the library by 0.1 %). The
     # rolling resistance's moment on a rigid surface is f_r W d tanh(.) on both sides: exact.
     ("pivot", "rigid"): dict(M_sh=5e-3, mobilised=5e-3, M_roll=0.0, M_bu=0.0),
+    ("centre", "rigid"): dict(M_sh=5e-3, mobilised=5e-3, M_roll=0.0, M_bu=0.0),
     ("roll-out", "rigid"): dict(M_sh=1e-2, mobilised=1e-2, M_roll=0.0, M_bu=0.0),
     ("lock-to-lock", "rigid"): dict(M_sh=2e-2, mobilised=2e-2, M_roll=0.0, M_bu=0.0),
 }
@@ -434,8 +435,10 @@ CASES = {
     "centre": dict(args=["--maneuver", "ramp-hold", "--target-deg", "800", "--hold-s", "0", "--sample-rate-hz", "200"],
                    picks=nearest_hub_angles((1, 3, 6, 10, 20, 30))),
     "roll-out": dict(args=["--maneuver", "file", "--sample-rate-hz", "200"], picks=at_times((0.05, 0.1, 0.15, 0.2))),
+    # (2 m of rolling: the reference's lattice at 7.5 mm, 15 mm for its error, to keep the run
+    # short; measured at 10, 5, 2.5 mm its M_sh moves 0.4 % and 0.1 %)
     "lock-to-lock": dict(args=["--maneuver", "lock-to-lock", "--wheel-rate-deg-per-s", "720", "--speed-m-per-s", "2",
-                               "--sample-rate-hz", "200"], picks=at_times((0.1, 0.5, 1.0))),
+                               "--sample-rate-hz", "200"], picks=at_times((0.1, 0.5, 1.0)), h=0.0075),
 }
 
 
@@ -465,7 +468,8 @@ def main():
     ]
     if not args.reference_only:
         checks += [("dutycycle-gen: %s on %s" % (case, soil), (lambda case=case, soil=soil: c.check_case(case, soil)))
-                   for case, soil in (("pivot", "asphalt"), ("roll-out", "asphalt"), ("lock-to-lock", "asphalt"))]
+                   for case, soil in (("pivot", "asphalt"), ("centre", "asphalt"), ("roll-out", "asphalt"),
+                                      ("lock-to-lock", "asphalt"))]
     return run_checks(checks)
 
 
