@@ -300,7 +300,7 @@ class Sample:
 class Lagrangian:
     """One wheel's soil points and the run over a motion (see the module's docstring)."""
 
-    def __init__(self, w, motion, h, s_cap=None, offset=(0.37, 0.29), press_iterations=1, forget_outside=True):
+    def __init__(self, w, motion, h, s_cap=None, offset=(0.37, 0.29), press_iterations=1, slip_rule="columns"):
         self.w, self.m, self.h = w, motion, h
         r, b = w.r, w.b
         # the deepest the lattice and the balance allow (the clay's one-sided arc lies deep: model.md section 10)
@@ -324,7 +324,8 @@ class Lagrangian:
         self.s = w.zs
         self.max_gain = 0.02
         self.press_iterations = press_iterations
-        self.forget_outside = forget_outside
+        self.slip_rule = slip_rule
+        self.region = (-w.xs, w.xs)  # the contact's stretch along the heading: the pit's at rest
         self.omega = 0.0
         self.rolled = False  # a sub-step has set omega
         self.pose = motion.pose(0, 0.0)
@@ -473,9 +474,41 @@ class Lagrangian:
         # would carry capacity without slip: 1.3 % of the K_s -> 0 limit at h = 5 mm; counted from
         # the first touch, every cell behind an entry edge would carry half a cell's slip too
         # much, first order).
-        share = positive_share(margin0, margin1, b / 2 + h / 2 - np.abs(Y0n), b / 2 + h / 2 - np.abs(Yn))
-        share_c = positive_share(centre0, centre1, b / 2 - np.abs(Y0n), b / 2 - np.abs(Yn))
-        centre_on = (centre1 > 0) & (np.abs(Yn) < b / 2)
+        if self.slip_rule == "columns":
+            # model.md section 14 (the wiring): every point of the contact's stretch along the
+            # heading takes the slip, across the whole width, also one whose stress is zero (a
+            # corner lifted out of the pit); beyond it soil is unsheared. The stretch: its edges
+            # where the points' margins vanish, each point within a cell of its zero placing it
+            # along the tread's slope (exact on virgin soil, whose margin is z_t, and over a flat
+            # rut bottom), the points under stress inside it.
+            if w.rigid:
+                region = (-w.xs, w.xs)
+            else:
+                rows = np.abs(Yn) < b / 2
+                slope = np.maximum(np.abs(Xn) / np.sqrt(np.maximum(r * r - Xn ** 2, 1e-300)), 1e-9)
+                near_zero = rows & (np.abs(centre1) < h * slope)
+                on = rows & (centre1 > 0)
+                front = Xn + centre1 / slope
+                rear = Xn - centre1 / slope
+                lo = [float(np.min(Xn[on]))] if on.any() else []
+                hi = [float(np.max(Xn[on]))] if on.any() else []
+                ahead, behind = near_zero & (Xn > 0), near_zero & (Xn < 0)
+                if ahead.any():
+                    hi.append(float(np.max(front[ahead])))
+                if behind.any():
+                    lo.append(float(np.min(rear[behind])))
+                region = (min(lo), max(hi)) if lo and hi else (0.0, 0.0)
+            last = self.region
+            in0 = np.minimum(X0n - last[0], last[1] - X0n)
+            in1 = np.minimum(Xn - region[0], region[1] - Xn)
+            self.region = region
+            share = positive_share(in0 + h / 2, in1 + h / 2, b / 2 + h / 2 - np.abs(Y0n), b / 2 + h / 2 - np.abs(Yn))
+            share_c = positive_share(in0, in1, b / 2 - np.abs(Y0n), b / 2 - np.abs(Yn))
+            centre_on = (in1 > 0) & (np.abs(Yn) < b / 2)
+        else:  # "stress": SCM's rule, the slip only where the point is under stress
+            share = positive_share(margin0, margin1, b / 2 + h / 2 - np.abs(Y0n), b / 2 + h / 2 - np.abs(Yn))
+            share_c = positive_share(centre0, centre1, b / 2 - np.abs(Y0n), b / 2 - np.abs(Yn))
+            centre_on = (centre1 > 0) & (np.abs(Yn) < b / 2)
         cos_t_end = np.sqrt(np.maximum(0.0, 1 - (Xn / r) ** 2))
         dA = area if w.shear_area == "projected" else area / np.maximum(cos_t_end, 1e-12)
         sig = sigma
@@ -532,15 +565,15 @@ class Lagrangian:
         self.rolled = True
         jx[near], jy[near] = jax + omega * jbx, jay + omega * jby
         kx[near], ky[near] = kax + omega * kbx, kay + omega * kby
-        if self.forget_outside:
-            # soil outside the tread's outline (beyond its reach or its sides) forgets its slip, as
-            # a field that covers the contact does (model.md section 10: soil that leaves it and
-            # comes back enters fresh); under the outline but not under stress (a pivot's corner
-            # lifted out of the pit, the end of the elastic zone) it keeps it (section 14)
+        if self.slip_rule == "columns":
+            outside = (np.abs(Y) >= b / 2 + h / 2) | (X <= self.region[0] - h / 2) | (X >= self.region[1] + h / 2)
+        else:
+            # soil outside the tread's outline (beyond its reach or its sides) forgets its slip;
+            # under it, not under stress, it keeps it
             reach = w.xs if w.rigid else tread_reach(r, self.s)
             outside = (np.abs(Y) > b / 2 + h / 2) | (np.abs(X) > reach + h / 2)
-            for field in (jx, jy, kx, ky):
-                field[outside] = 0.0
+        for field in (jx, jy, kx, ky):
+            field[outside] = 0.0
         jxw, jyw, q, g, G = fields(omega)
         Ky = w.Ky
         M_sh = float(np.sum(T * G * (Xn * jyw - (Yn - Ky) * jxw)))
