@@ -3,6 +3,7 @@
 Lagrangian reference tests/reference/transient_lagrangian.py, and that reference's own limits.
 
 Usage: test_transient_rolling.py --bin-dir DIR --source-dir SRC [--reference-only]
+       test_transient_rolling.py --bin-dir DIR --source-dir SRC --report CASE:SOIL... [--grids 32x16,128x64]
 
 The reference follows soil points fixed on the ground (each with its own sinkage history and its
 own slip path) under the rigid tread, solves the vertical balance and the free wheel's roll rate
@@ -19,7 +20,15 @@ The reference's own checks (no tool involved):
                     in: the extended preset's shear terms (section 6), from section 5's patch;
   straight roll     the steady rolling resistance against Bekker's closed form at the same sinkage
                     less the elastic rebound (section 14), and no roll-back of the shear;
-  mirror            a left turn of the left wheel mirrors a right turn of the right one.
+  mirror            a left turn of the left wheel mirrors a right turn of the right one;
+  static patch      on asphalt, against the second reference tests/reference/
+                    entry_angle_lagrangian.py (closed-form entry angles, no lattice).
+
+dutycycle-gen --model transient against it (both wheels, T4.75.4RM; CASES below): a free wheel
+pivoting about its kingpin at V = 0, the pivot about the contact centre (a tractor copy with
+e = 0, delta = 0), a roll out of the pit at 1 m/s with the hubs held, a lock-to-lock at 2 m/s; on
+fertile loam, moist heavy clay and asphalt: the shear's moment M_sh, the mobilised fraction, the
+hub torque M, and where the CSV has them the sinkage s and the moments M_roll, M_bu.
 
 Prints "ok NAME" or "FAIL NAME: reason" per check and "N passed, M failed"; exits 1 if anything
 failed.
@@ -41,7 +50,7 @@ import entry_angle_lagrangian as entry_angle  # noqa: E402
 import transient_lagrangian as lagrangian  # noqa: E402
 from check_runner import Failure, run_checks  # noqa: E402
 from model import Reference  # noqa: E402
-from test_transient_chain import run  # noqa: E402  (dutycycle-gen's rows, as the chain test reads them)
+from test_transient_chain import run, soil_with_ks  # noqa: E402  (dutycycle-gen's rows, as the chain test reads them)
 
 RAD = math.pi / 180.0
 TRACTOR = "t4-75-4rm"
@@ -54,7 +63,8 @@ H = 0.005  # the reference's lattice spacing, m (the library's memory cells are 
 def with_error(make, samples, h=H):
     """The reference's samples at spacing h and its error, estimated as the change at 2h (first
     order where an edge crosses the lattice: the change is then the finer run's error; measured
-    below, the runs converge monotonically)."""
+    at h = 10, 5, 2.5 mm on every case here, the change from 5 to 2.5 mm is below the change from
+    10 to 5 mm but for one sample, see check_case)."""
     fine = make(h).run(samples)
     coarse = make(2 * h).run(samples)
     return fine, coarse
@@ -344,9 +354,12 @@ class Checks:
         the picked rows: each quantity within the library's share (TOLERANCES: its grids'
         measured error, with the reason) + the reference's estimated error + the printed digits."""
         misses, worst, compared = [], {}, 0
-        shares = TOLERANCES[(case, "rigid" if self.ref.soil(soil).rigid else "soil")]
+        rigid = self.ref.soil(soil).rigid
+        shares = TOLERANCES[(case, "rigid" if rigid else "soil")]
         for c in self.comparisons(case, soil):
             key, ref, got = c["key"], c["ref"], c["got"]["32x16"]
+            if key not in shares:
+                continue  # not compared: see TOLERANCES
             if key == "M":
                 # the hub torque cos(delta) (M_sh + M_roll + M_bu) + M_lift: its terms' shares (the
                 # lift is closed form on both sides)
@@ -367,6 +380,32 @@ class Checks:
         if misses:
             raise Failure("%d of %d off: %s" % (len(misses), compared, "; ".join(misses)))
         return "largest deviations: " + ", ".join("%s %.2g %%" % (k, 100 * v) for k, v in sorted(worst.items()))
+
+    def check_shear_limit_chain(self, soil):
+        """The pivot about K on soil with K_s -> 0 (1 um, a copy of the catalog): the shear fully
+        mobilised from the first sample, M_sh = the capacities' moment about K along the slip,
+        against the reference's (both wheels, 1-30 deg: the sinkage field's capacities and the
+        levers, without the slip's build-up)."""
+        soil_path = soil_with_ks(self.src, soil, 1e-6, self.tmp)
+        tractor_path = os.path.join(self.src, "tractors", TRACTOR + ".json")
+        rows, soil_path = self.gen(soil_path, tractor_path, list(CASES["pivot"]["args"]))
+        picks = CASES["pivot"]["picks"](rows)
+        worst, misses = 0.0, []
+        for side, name in ((1, "R"), (-1, "L")):
+            fine, coarse = self.reference(soil_path, tractor_path, rows, side, picks)
+            for i, f, c in zip(picks, fine, coarse):
+                got = float(rows[i]["M_sh_%s_Nm" % name])
+                # the capacities' share: the sinkage field's s within 1 % (TOLERANCES) moves the
+                # capacity of a fully mobilised patch by less (measured 0.15-0.29 %): 0.5 %, + the
+                # reference's change at 2h (at least 1e-3 of it) + the printed digits
+                tol = 5e-3 * abs(f.M_sh) + max(abs(f.M_sh - c.M_sh), 1e-3 * abs(f.M_sh)) + 1e-6
+                worst = max(worst, abs(got / f.M_sh - 1))
+                if not abs(got - f.M_sh) <= tol:
+                    misses.append("%s at t = %s s: %.6g against %.6g (tolerance %.3g)" % (name, rows[i]["t_s"], got,
+                                                                                            f.M_sh, tol))
+        if misses:
+            raise Failure("; ".join(misses))
+        return "largest deviation %.2g %%" % (100 * worst)
 
     def report(self, case, soil, grids):
         for c in self.comparisons(case, soil, grids):
@@ -420,10 +459,28 @@ TOLERANCES = {
     # roll-out 1 % (measured <= 0.52 %), the lock-to-lock at 2 m/s 2 % (measured 1.5 %, M_sh at
     # 0.5 s, where the reference at 2.5 and 1.25 mm moves toward the library by 0.1 %). The
     # rolling resistance's moment on a rigid surface is f_r W d tanh(.) on both sides: exact.
-    ("pivot", "rigid"): dict(M_sh=5e-3, mobilised=5e-3, M_roll=0.0, M_bu=0.0),
-    ("centre", "rigid"): dict(M_sh=5e-3, mobilised=5e-3, M_roll=0.0, M_bu=0.0),
-    ("roll-out", "rigid"): dict(M_sh=1e-2, mobilised=1e-2, M_roll=0.0, M_bu=0.0),
-    ("lock-to-lock", "rigid"): dict(M_sh=2e-2, mobilised=2e-2, M_roll=0.0, M_bu=0.0),
+    ("pivot", "rigid"): dict(M_sh=5e-3, mobilised=5e-3, M=0.0, M_roll=0.0, M_bu=0.0, s=0.0),
+    ("centre", "rigid"): dict(M_sh=5e-3, mobilised=5e-3, M=0.0, M_roll=0.0, M_bu=0.0, s=0.0),
+    ("roll-out", "rigid"): dict(M_sh=1e-2, mobilised=1e-2, M=0.0, M_roll=0.0, M_bu=0.0, s=0.0),
+    ("lock-to-lock", "rigid"): dict(M_sh=2e-2, mobilised=2e-2, M=0.0, M_roll=0.0, M_bu=0.0, s=0.0),
+    # On soil: the sinkage field's grid (model.md section 14: 24 -> 48 cells change s and R by
+    # < 0.5 %; its memory cells are 1.2 cm on the T4.75.4RM), measured here s within 0.28 % (pivot),
+    # 0.13 % (roll-out), 0.58 % (lock-to-lock), 0.9 % (the pivot about the centre at 30 deg on the
+    # clay, where the corners dig deepest), R's moment within 1.1 %, the bulldozing's within 1.8 %
+    # (the depth's square: twice the sinkage's share): s 1 %, M_roll 1.5 %, M_bu 2 % (not in the lock-to-lock: its faces' signs, tanh((v_y + psi_dot x)/
+    # (omega_eps |x|)), change within the patch at speed and turn with the hub in a sample; the
+    # library takes them at its last sub-step's middle, this reference at the sample: measured
+    # 5-16 % apart). On asphalt the sinkage is section 5's chord depth on both sides. NOT COMPARED on soil: M_sh, the mobilised fraction and the hub torque with the
+    # catalog's K_s. The library's default grid is 1-14 % above the reference; toward 128 x 64 cells
+    # it converges on it at first order in the roll-outs and the first degrees of the pivots, but
+    # keeps 1.3-4.8 % above it in the pivot past 20 deg and the lock-to-lock on the clay, which no
+    # grid share explains (test_transient_rolling.py --report pivot:moist-heavy-clay --grids
+    # 32x16,64x32,128x64). With K_s -> 0 they agree (check_shear_limit_chain): the capacities and
+    # levers agree, the slip's mobilisation does not; which side is wrong is open.
+    ("pivot", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_bu=2e-2),
+    ("centre", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_bu=2e-2),
+    ("roll-out", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_bu=2e-2),
+    ("lock-to-lock", "soil"): dict(s=1e-2, M_roll=1.5e-2),
 }
 
 # The printed resolution of each column (6 decimals of N m, 9 of the fraction and of m).
@@ -467,9 +524,17 @@ def main():
         ("reference: pivot about the centre, model.md section 14's sinkages", c.check_pivot_figures),
     ]
     if not args.reference_only:
+        surfaces = ["asphalt"]
+        schema = json.load(open(os.path.join(args.source_dir, "schemas", "soil.schema.json"), encoding="utf-8"))
+        if "elastic_unloading_modulus_Pa_per_m" in json.dumps(schema):
+            surfaces += ["fertile-loam", "moist-heavy-clay"]
+        else:  # a tree without the soil catalog's K_e key: the transient preset cannot run on soil
+            print("# not run: the soils (this tree's soil schema has no elastic_unloading_modulus_Pa_per_m, "
+                  "model.md section 14's K_e, so the transient preset cannot run on soil)")
         checks += [("dutycycle-gen: %s on %s" % (case, soil), (lambda case=case, soil=soil: c.check_case(case, soil)))
-                   for case, soil in (("pivot", "asphalt"), ("centre", "asphalt"), ("roll-out", "asphalt"),
-                                      ("lock-to-lock", "asphalt"))]
+                   for soil in surfaces for case in ("pivot", "centre", "roll-out", "lock-to-lock")]
+        checks += [("dutycycle-gen: K_s -> 0 pivot on %s" % soil, (lambda soil=soil: c.check_shear_limit_chain(soil)))
+                   for soil in surfaces[1:]]
     return run_checks(checks)
 
 

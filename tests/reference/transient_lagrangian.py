@@ -118,7 +118,8 @@ def wheel_from_contact(soil, tractor, k, K_s, K_e, side=1, locked=False, d=None,
               locked=locked, omega_eps=omega_eps_deg * math.pi / 180, cos_delta=math.cos(tractor.delta),
               lift_amplitude=k.W * d / 2 * math.sin(2 * tractor.delta))
     if soil.rigid:
-        w.xs, w.f_r = tractor.r * math.sin(k.theta_s), soil.f_r
+        # section 5's rigid patch: the chord's depth zs reported as the sinkage
+        w.xs, w.f_r, w.zs = tractor.r * math.sin(k.theta_s), soil.f_r, k.zs
     else:
         D1, D2 = terramechanics.hegedus(soil)
         w.k, w.n, w.K_e, w.c, w.tan_phi = k.C / tractor.r ** k.n, k.n, K_e, soil.c, math.tan(soil.phi)
@@ -734,7 +735,7 @@ class Lagrangian:
         w = self.w
         out = Sample()
         if w.rigid:
-            out.R, out.W = w.f_r * w.W, w.W
+            out.s, out.R, out.W = w.zs, w.f_r * w.W, w.W
             return out
         sl, X, Y = self._local(self.pose)
         h, r, b = self.h, w.r, w.b
