@@ -3,7 +3,7 @@
 presets and samples, the same status bits, each double equal to REL relative (or both within
 ABS of 0: a set-point that is 0 in one build is 0 in the other). Prints, per preset, how many
 samples agree bit for bit and the largest relative difference.
-Usage: compare_traces.py [--rel 1e-12] [--abs 1e-9] --run-a "CMD ARGS" --run-b "CMD ARGS"  (run, stdout read)
+Usage: compare_traces.py [--rel 1e-12] [--rel-for PRESET=REL ...] [--abs 1e-9] --run-a "CMD ARGS" --run-b "CMD ARGS"  (run, stdout read)
        compare_traces.py [--rel 1e-12] A.txt B.txt
 Exit 0 when they agree, 1 otherwise."""
 import argparse
@@ -25,6 +25,8 @@ def read(source):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rel", type=float, default=1e-12)
+    parser.add_argument("--rel-for", action="append", default=[], metavar="PRESET=REL",
+                        help="another relative tolerance for one preset (the reason goes where it is given)")
     parser.add_argument("--abs", type=float, default=1e-9, help="N or bar: what counts as 0")
     parser.add_argument("--run-a", help="a command line (words split as by a shell)")
     parser.add_argument("--run-b")
@@ -37,6 +39,13 @@ def main():
     if len(a) != len(b) or not a:
         print(f"FAIL: {len(a)} against {len(b)} lines")
         return 1
+    tolerance = {}
+    for item in args.rel_for:
+        preset, _, value = item.partition("=")
+        try:
+            tolerance[preset] = float(value)
+        except ValueError:
+            parser.error(f"--rel-for {item}: expected PRESET=REL")
     bad, stats = 0, {}
     for la, lb in zip(a, b):
         fa, fb = la.split(), lb.split()
@@ -54,10 +63,11 @@ def main():
             rel = abs(x - y) / max(abs(x), abs(y))
             if not (abs(x) <= args.abs and abs(y) <= args.abs):
                 worst = max(worst, rel)
-                if rel > args.rel:
+                allowed = tolerance.get(preset, args.rel)
+                if rel > allowed:
                     bad += 1
                     if bad <= 5:
-                        print(f"FAIL: {la!r} against {lb!r}: relative difference {rel:.3g} > {args.rel:g}")
+                        print(f"FAIL: {la!r} against {lb!r}: relative difference {rel:.3g} > {allowed:g}")
         stats[preset] = [same + (fa[2:5] == fb[2:5]), worst]
     counts = {}
     for line in a:

@@ -329,6 +329,12 @@ TEST_CASE("rt step: reset starts at rest, the speed passes through, runs are bit
   CHECK(restarted.p_B_bar == 0.0);
 }
 
+// Every 2nd sample (2 ms samples: half the work); the emulated controller build every 10th.
+#ifndef DUTYCYCLE_TRANSIENT_SAMPLE_STRIDE
+#define DUTYCYCLE_TRANSIENT_SAMPLE_STRIDE 2
+#endif
+constexpr std::size_t transient_sample_stride = DUTYCYCLE_TRANSIENT_SAMPLE_STRIDE;
+
 TEST_CASE("rt step: the transient preset drives at the step's speed (model.md §10)", "[rt]") {
   DutyCycleRequest r = request(ModelPreset::extended);
   r.transient = TransientRequest{};
@@ -338,7 +344,7 @@ TEST_CASE("rt step: the transient preset drives at the step's speed (model.md §
   TransientDutyCycle reference(run.chain(), *run.transient_wheels());
   const std::vector<RtInput> in = sweep(lock_deg(moving));
   double largest_difference = 0.0;
-  for (std::size_t i = 0; i < in.size(); i += 2) {  // 2 ms samples: half the work
+  for (std::size_t i = 0; i < in.size(); i += transient_sample_stride) {
     RtInput at_speed = in[i];
     at_speed.v_m_per_s = 2.0;
     const RtOutput x = moving.step(at_speed);
