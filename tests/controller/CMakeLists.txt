@@ -18,10 +18,11 @@ add_test(NAME rt.c_api COMMAND rt_c_api_test)
 add_executable(rt_step_allocations "${tests}/rt/rt_step_allocations.cpp")
 target_link_libraries(rt_step_allocations PRIVATE dutycycle_rt)
 target_compile_definitions(rt_step_allocations PRIVATE DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
-# 1000 steps a preset instead of 20000: under the emulator a transient step on soil takes about
-# 10 ms (the sinkage field of model.md §14); 1000 steps at 1.5 m/s still roll 1.5 m, through the
-# sinkage memory's whole-cell shifts (every half margin, about 0.15 m), where an allocation would show.
-add_test(NAME rt.step_allocates_nothing COMMAND rt_step_allocations 1000)
+# 2000 steps a preset (the program's least) instead of 20000: under the emulator a transient step
+# on soil takes milliseconds (the sinkage field of model.md §14); 2000 steps at 1.5 m/s roll 3 m,
+# through the sinkage memory's whole-cell shifts (every half margin, about 0.15 m), where an
+# allocation would show.
+add_test(NAME rt.step_allocates_nothing COMMAND rt_step_allocations 2000)
 
 add_executable(rt_step_tests "${tests}/rt/test_rt_step.cpp" catch_main.cpp)
 target_link_libraries(rt_step_tests PRIVATE dutycycle)
