@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -61,6 +62,15 @@ BENCHMARK(BM_TransientStep)
     ->ArgsProduct({{0, 1, 2, 3}, {0, 2}, {TransientGrid{}.cells_x}, {TransientGrid{}.cells_y}})
     ->Unit(benchmark::kMicrosecond);
 
+/// Both wheels' motion at t (s) of the 10 s headland cycle: 2 m/s, steer to 30° at 20°/s from
+/// t = 1 s, hold, steer back from t = 6 s.
+std::array<WheelMotion, 2> headland_motions(double t) {
+  const double up = std::clamp(t - 1.0, 0.0, 1.5), down = std::clamp(t - 6.0, 0.0, 1.5);
+  const double gamma = 20 * deg * (up - down);
+  const double rate = (t > 1.0 && t <= 2.5) ? 20 * deg : (t > 6.0 && t <= 7.5) ? -20 * deg : 0.0;
+  return axle_wheel_motions(t6_geometry, 2.0, gamma, gamma, rate, rate);
+}
+
 /// A 10 s headland cycle at 1 kHz, both wheels: drive at 2 m/s, steer to 30° at 20°/s, hold,
 /// steer back.
 void BM_TransientHeadlandCycle(benchmark::State& state) {
@@ -69,10 +79,7 @@ void BM_TransientHeadlandCycle(benchmark::State& state) {
     TransientState r = make_transient_state(right), l = make_transient_state(left);
     for (int s = 1; s <= 10000; ++s) {
       const double t = s * 1e-3;
-      const double up = std::clamp(t - 1.0, 0.0, 1.5), down = std::clamp(t - 6.0, 0.0, 1.5);
-      const double gamma = 20 * deg * (up - down);
-      const double rate = (t > 1.0 && t <= 2.5) ? 20 * deg : (t > 6.0 && t <= 7.5) ? -20 * deg : 0.0;
-      const auto m = axle_wheel_motions(t6_geometry, 2.0, gamma, gamma, rate, rate);
+      const auto m = headland_motions(t);
       benchmark::DoNotOptimize(step(right, r, m[0], 1e-3));
       benchmark::DoNotOptimize(step(left, l, m[1], 1e-3));
     }
@@ -97,10 +104,7 @@ void BM_SinkageHeadlandCycle(benchmark::State& state) {
     benchmark::DoNotOptimize(step_sinkage(field, l, {}, W, 0.0));
     for (int s = 1; s <= 10000; ++s) {
       const double t = s * 1e-3;
-      const double up = std::clamp(t - 1.0, 0.0, 1.5), down = std::clamp(t - 6.0, 0.0, 1.5);
-      const double gamma = 20 * deg * (up - down);
-      const double rate = (t > 1.0 && t <= 2.5) ? 20 * deg : (t > 6.0 && t <= 7.5) ? -20 * deg : 0.0;
-      const auto m = axle_wheel_motions(t6_geometry, 2.0, gamma, gamma, rate, rate);
+      const auto m = headland_motions(t);
       benchmark::DoNotOptimize(step_sinkage(field, r, soil_motion(m[0], right.kingpin_y_m, 1e-3), W, 1e-3));
       benchmark::DoNotOptimize(step_sinkage(field, l, soil_motion(m[1], left.kingpin_y_m, 1e-3), W, 1e-3));
     }

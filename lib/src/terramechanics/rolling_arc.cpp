@@ -11,6 +11,19 @@
 
 namespace dutycycle {
 
+std::optional<double> load_balance_angle(double C, double n, double b, double r, double W, double sides) {
+  const auto carried = [&](double theta) { return sides * b * r * C * load_integral(theta, n); };
+  constexpr double half_pi = std::numbers::pi / 2.0;
+  const double capacity = carried(half_pi);
+  if (!(W <= capacity)) return std::nullopt;
+  // carried() rises monotonically from 0 at θ = 0: TOMS 748 on (0, π/2].
+  std::uintmax_t iterations = 200;
+  const auto root = boost::math::tools::toms748_solve(
+      [&](double theta) { return carried(theta) - W; }, 0.0, half_pi, -W, capacity - W,
+      boost::math::tools::eps_tolerance<double>(52), iterations);
+  return 0.5 * (root.first + root.second);
+}
+
 RollingArc solve_rolling_arc(const Soil& soil, const Tyre& tyre, double W, const std::string& where) {
   const std::string prefix = message_prefix(where);
   if (soil.rigid)
@@ -20,21 +33,16 @@ RollingArc solve_rolling_arc(const Soil& soil, const Tyre& tyre, double W, const
     throw_data(fmt::format("{}wheel load {} N: expected a positive, finite load", prefix, W));
   const double b = tyre.width_m, r = tyre.radius_m, n = soil.n;
   const double C = (soil.k_c / b + soil.k_phi) * std::pow(r, n);  // Eq. 3.11
-  const auto carried = [&](double theta_f) { return b * r * C * load_integral(theta_f, n); };
-  constexpr double half_pi = std::numbers::pi / 2.0;
-  const double capacity = carried(half_pi);
-  if (W > capacity)
+  const std::optional<double> theta_f = load_balance_angle(C, n, b, r, W, 1.0);
+  if (!theta_f) {
+    const double capacity = b * r * C * load_integral(std::numbers::pi / 2.0, n);
     throw_data(
         fmt::format("{}wheel load {} N exceeds the {:.1f} N that \"{}\" carries on a rolling arc of "
                     "90 degrees: a rolling wheel would sink past its axle (expected W <= {:.1f} N)",
                     prefix, W, capacity, soil.id, capacity));
-  // carried() rises monotonically from 0 at θ_f = 0: TOMS 748 on (0, π/2].
-  std::uintmax_t iterations = 200;
-  const auto root = boost::math::tools::toms748_solve(
-      [&](double theta) { return carried(theta) - W; }, 0.0, half_pi, -W, capacity - W,
-      boost::math::tools::eps_tolerance<double>(52), iterations);
+  }
   RollingArc arc;
-  arc.theta_f_rad = 0.5 * (root.first + root.second);
+  arc.theta_f_rad = *theta_f;
   const double half = std::sin(arc.theta_f_rad / 2.0);
   arc.sinkage_m = 2.0 * r * half * half;  // r(1 − cos θ_f) without cancellation
   arc.arc_length_m = r * std::sin(arc.theta_f_rad);

@@ -1,11 +1,11 @@
 #include "dutycycle/terramechanics/transient/scm_conventions.hpp"
 
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
 #include "dutycycle/core/error.hpp"
+#include "dutycycle/terramechanics/rolling_arc.hpp"
 
 namespace dutycycle {
 
@@ -28,24 +28,19 @@ double loaded_patch_effective_width(const TreadLattice& t, const std::vector<dou
 
 ContactSolution scm_start_contact(const Soil& soil, const Tyre& tyre, double W, const std::string& where) {
   const double r = tyre.radius_m, b = tyre.width_m, n = soil.n;
-  constexpr double half_pi = std::numbers::pi / 2.0;
   const auto modulus_C = [&](double theta) {
     const double L = 2.0 * r * std::sin(theta);
     return scm_modulus(soil.k_c, soil.k_phi, L * b / (L + b)) * std::pow(r, n);
   };
-  // θs for a given C by bisection on the monotone Eq. 3.9.
+  // θs for a given C from the symmetric pit's Eq. 3.9.
   const auto theta_for = [&](double C) {
-    if (2.0 * b * r * C * load_integral(half_pi, n) < W)
+    const std::optional<double> theta = load_balance_angle(C, n, b, r, W, 2.0);
+    if (!theta)
       throw_data(
           fmt::format("{}wheel load {} N: the soil \"{}\" cannot carry it at a contact angle of 90 "
                       "degrees with SCM's k_c/b_eff (scm conventions, model.md §14)",
                       message_prefix(where), W, soil.id));
-    double lo = 0.0, hi = half_pi;
-    for (int i = 0; i < 80; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (2.0 * b * r * C * load_integral(mid, n) < W ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
+    return *theta;
   };
   // The fixed point: a longer pit is wider in b_eff, k smaller, the pit deeper; a contraction.
   double theta = theta_for(scm_modulus(soil.k_c, soil.k_phi, b / 2.0) * std::pow(r, n));

@@ -2,29 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
 #include "dutycycle/core/error.hpp"
+#include "dutycycle/terramechanics/rolling_arc.hpp"
 #include "dutycycle/terramechanics/transient/tread_depth.hpp"
 
 namespace dutycycle {
 namespace {
 
 /// The sinkage of the one-sided arc with this wheel's k (model.md §10's rolling arc, where the
-/// minimal imprint's rescaled C stands for Bekker's): θ_f from W = b·r·C·I_n(θ_f) by bisection;
-/// r when even θ_f = 90° cannot carry W.
+/// minimal imprint's rescaled C stands for Bekker's); r when even θ_f = 90° cannot carry W.
 double one_sided_arc_sinkage(const ContactSolution& contact, double r, double b) {
-  const double C = contact.pressure_coefficient_Pa, n = contact.exponent_n, W = contact.wheel_load_N;
-  constexpr double half_pi = std::numbers::pi / 2.0;
-  if (b * r * C * load_integral(half_pi, n) <= W) return r;
-  double lo = 0.0, hi = half_pi;
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (b * r * C * load_integral(mid, n) < W ? lo : hi) = mid;
-  }
-  return r * (1.0 - std::cos(0.5 * (lo + hi)));
+  const std::optional<double> theta_f = load_balance_angle(
+      contact.pressure_coefficient_Pa, contact.exponent_n, b, r, contact.wheel_load_N, 1.0);
+  return theta_f ? r * (1.0 - std::cos(*theta_f)) : r;
 }
 
 void check_sinkage_input(double value, const char* what) {
