@@ -9,6 +9,10 @@
       soil-sinkage's filter mode on random rows (n, k_c, k_phi, c, phi and W varying per row)
       through both builds; each row whose output differs is run again through both as a single
       case in JSON (full double precision), which shows the unrounded difference behind it.
+  compare_outputs.py transient OLD_BIN NEW_BIN [--tractor t4-75-4rm]
+      dutycycle-gen --model transient through both builds on every soil of the catalog, each
+      a pivot (lock-to-lock standing, free and locked wheel) and a headland turn at 2 m/s, in
+      both conventions (paper, scm), at 1 kHz: the transient step's outputs over whole runs.
 
 Prints, per column (CSV/TSV) or per file, the largest relative difference, and how many
 numbers differ in their printed last digit only (a flip: the tools print fixed decimals, so two
@@ -196,6 +200,35 @@ def explain_flips(options, lines, outputs, args, env):
                 [d for c, d in zip(a.split(","), b.split(",")) if c != d], worst, where))
 
 
+TRANSIENT_RUNS = [("pivot", []), ("pivot-locked", ["--wheel", "locked"]),
+                  ("headland-2m_s", ["--maneuver", "headland", "--speed-m-per-s", "2"])]
+
+
+def transient(options):
+    # Both builds read the same catalogs (the provenance names their paths): this checkout's by default.
+    source = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    env = dict(os.environ, LC_ALL="C", DUTYCYCLE_DATA_DIR=os.environ.get("DUTYCYCLE_DATA_DIR", source))
+    soils = sorted(name[:-5] for name in os.listdir(os.path.join(env.get("DUTYCYCLE_DATA_DIR", "."), "soils"))
+                   if name.endswith(".json"))
+    stats = Stats()
+    ok = True
+    for soil in soils:
+        for conventions in ("paper", "scm"):
+            for label, extra in TRANSIENT_RUNS:
+                if conventions == "scm" and "--wheel" in extra:
+                    continue  # the scm conventions' comparison runs are of a free wheel
+                args = ["--model", "transient", "--soil", soil, "--tractor", options.tractor,
+                        "--conventions", conventions] + extra
+                outputs = [subprocess.run([os.path.join(binary, "dutycycle-gen")] + args, capture_output=True,
+                                          check=True, env=env).stdout for binary in (options.old, options.new)]
+                run = "%s/%s/%s" % (soil, conventions, label)
+                print("  %-44s %s" % (run, "identical" if outputs[0] == outputs[1] else "differs"))
+                # per column over all runs (the provenance's numbers under "#")
+                ok = compare_text("all runs", outputs[0], outputs[1], stats) and ok
+    print("transient: %s against %s" % (options.new, options.old))
+    return stats.report(options.tolerance) and ok
+
+
 def numbers(a, b, path=""):
     """(path, x, y) for the numbers at the same place of two JSON documents, provenance left out."""
     if isinstance(a, dict):
@@ -223,10 +256,15 @@ def main():
     f.add_argument("--wheel", default="rolling", choices=["rolling", "locked"])
     f.add_argument("--tractor", default="t4-75-4rm")
     f.add_argument("--seed", type=int, default=12)
-    for p in (t, f):
+    r = sub.add_parser("transient")
+    r.add_argument("old", help="directory holding the old dutycycle-gen")
+    r.add_argument("new", help="directory holding the new dutycycle-gen")
+    r.add_argument("--tractor", default="t4-75-4rm")
+    for p in (t, f, r):
         p.add_argument("--tolerance", type=float, default=1e-12)
     options = parser.parse_args()
-    return 0 if (tables(options) if options.mode == "tables" else filter_rows(options)) else 1
+    mode = {"tables": tables, "filter": filter_rows, "transient": transient}[options.mode]
+    return 0 if mode(options) else 1
 
 
 if __name__ == "__main__":

@@ -6,7 +6,9 @@
 //   - free to roll, about a kingpin 0.30 m aside,
 // with the torque about the pivot (M_sh + M_roll + M_bu, without cos δ and the lift, as SCM
 // reports it) and the sinkage at 1, 2, 5, 10, 20, 30°; and a towed wheel driving straight at
-// 0.25, 0.5, 1 m/s: its sinkage and rolling resistance over the distance driven.
+// 0.25, 0.5, 1 m/s: its sinkage, the normal stress's rolling resistance R and the shear's drag
+// −F_sh,x over the distance driven (the drag is their sum; under scm R = 0 and the shear carries
+// it all, model.md §14).
 // Prints Markdown tables (model.md §14 quotes them). Nothing is fitted: the soils' catalog values.
 //
 // Usage: scm_comparison [--conventions paper|scm] [--rate-hz F]
@@ -84,8 +86,8 @@ void pivot_row(const Setup& s, const char* label, WheelFreedom wheel, double off
   std::fflush(stdout);
 }
 
-/// A towed wheel driving straight from rest in its pit: sinkage and rolling resistance after
-/// each distance.
+/// A towed wheel driving straight from rest in its pit: sinkage, rolling resistance and the
+/// shear's drag after each distance.
 void towed_row(const Setup& s, double speed, ContactConventions c, double rate_hz) {
   const TransientModel m = model_of(s, WheelFreedom::rolling, 0.0, c);
   TransientState st = make_transient_state(m);
@@ -100,8 +102,8 @@ void towed_row(const Setup& s, double speed, ContactConventions c, double rate_h
     const long until = std::lround(x / speed * rate_hz);
     for (; n < until; ++n) out = step(m, st, motion, dt);
     char cell[64];
-    std::snprintf(cell, sizeof cell, " %.2f / %.2f |", 100.0 * out.sinkage_m,
-                  1e-3 * out.rolling_resistance_N);
+    std::snprintf(cell, sizeof cell, " %.2f / %.2f / %.2f |", 100.0 * out.sinkage_m,
+                  1e-3 * out.rolling_resistance_N, -1e-3 * out.shear_force_x_N);
     cells += cell;
   }
   std::printf("| %s | %.2f m/s |%s\n", s.soil.id.c_str(), speed, cells.c_str());
@@ -138,7 +140,9 @@ int main(int argc, char** argv) try {
     pivot_row(s, "locked, 0.30 m from the pivot", WheelFreedom::locked, 0.30, conventions, rate_hz);
     pivot_row(s, "rolling, 0.30 m from the pivot", WheelFreedom::rolling, 0.30, conventions, rate_hz);
   }
-  std::printf("\nTowed wheel, straight: sinkage cm / rolling resistance kN after\n\n");
+  std::printf(
+      "\nTowed wheel, straight: sinkage cm / rolling resistance R kN / the shear's drag -F_sh,x kN "
+      "after\n\n");
   std::printf(
       "| soil | speed | 0.25 m | 0.5 m | 1 m | 2 m | 4 m | 8 m |\n|---|---|---|---|---|---|---|---|\n");
   for (const char* id : soils)

@@ -150,7 +150,9 @@ if(NOT DUTYCYCLE_PORTABLE_RT)
 endif()
 
 # The contact model's quadrature node loops (model.md §8) vectorise only where sqrt need not set
-# errno (the library never reads errno); the results are the same bits either way.
+# errno (the library never reads errno); the results are the same bits either way. So does the
+# free wheel's per-cell pass of the transient contact (model.md §10).
 set_source_files_properties(
   src/terramechanics/contact.cpp src/terramechanics/edge_pressure.cpp src/terramechanics/hub_torque.cpp
+  src/terramechanics/transient/free_wheel_balance.cpp
   PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

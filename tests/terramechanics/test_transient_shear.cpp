@@ -887,3 +887,96 @@ TEST_CASE("scm conventions: the vertical stress's moment about the axle enters t
   const double moment = vertical_stress_axle_moment(scm.model.sinkage->lattice, scm.state.sinkage.stress_Pa);
   CHECK(moment > 0.0);
 }
+
+namespace {
+
+/// The shear's force along the heading recomputed from the state's field after a step, in long
+/// double from model.md §10's stress law: per cell −T·g(|j|)·ĵ_x, g(q) = 1 − e^{−q/K_s}; a cell
+/// with a fresh layer along a face as its two halves, the face side's g the mean over the
+/// layer's profile (1 − f)·g(q) + f·(1 − K_s·g(q)/q), f = min(2·share, 1), the inner one at j
+/// interpolated toward the next cell inward. Also Σ over the cells of the same force with the
+/// axle moment's weight ∫τ cos θ dA (the balance about the axle), and Σ T·g (the mobilised
+/// capacity, a scale).
+struct FieldForce {
+  ld force_x = 0, axle_balance = 0, mobilised = 0;
+};
+FieldForce recompute_field_force(const TransientModel& m, const TransientState& st) {
+  const ld K = m.shear_modulus_m;
+  const auto g_over_q = [&](ld jx, ld jy, ld share) {  // g/q of a half (share 0: the plain cell)
+    const ld q = std::sqrt(jx * jx + jy * jy);
+    if (q == 0) return ld(1) / K;
+    const ld g = -std::expm1(-q / K), f = std::min(2 * share, ld(1));
+    return ((1 - f) * g + f * (1 - K * g / q)) / q;
+  };
+  FieldForce out;
+  for (int c = 0; c < m.nx * m.ny; ++c) {
+    const ld T = st.cell_capacity[c], A = st.cell_axle[c];
+    if (T == 0) continue;
+    const ld jx = st.jx[c], jy = st.jy[c];
+    ld fx = 0, g = 0;  // per unit capacity
+    if (st.layer[c] == 0.0) {
+      fx = -g_over_q(jx, jy, 0) * jx;
+      g = g_over_q(jx, jy, 0) * std::sqrt(jx * jx + jy * jy);
+    } else {
+      const int n = st.layer_inner[c];
+      const ld t = st.layer_toward[c];
+      const ld ix = jx + t * (st.jx[n] - jx), iy = jy + t * (st.jy[n] - jy);
+      fx = -0.5L * (g_over_q(jx, jy, st.layer[c]) * jx + g_over_q(ix, iy, 0) * ix);
+      g = 0.5L * (g_over_q(jx, jy, st.layer[c]) * std::sqrt(jx * jx + jy * jy) +
+                  g_over_q(ix, iy, 0) * std::sqrt(ix * ix + iy * iy));
+    }
+    out.force_x += T * fx;
+    out.axle_balance += A * fx;
+    out.mobilised += T * g;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("transient: the shear's longitudinal force is the field's Σ f_x ΔA", "[transient][scm]") {
+  SECTION("a locked pivot: the field at ω = 0, no root") {
+    Wheel w = make_wheel("fertile-loam", "t6-180", WheelFreedom::locked);
+    step(w.model, w.state, WheelMotion{}, 0.0);
+    const TransientOutputs out = pivot(w, 0.0, 10 * deg, 5 * deg, 5e-3);
+    const FieldForce ref = recompute_field_force(w.model, w.state);
+    INFO("F_sh,x " << out.shear_force_x_N << " N, recomputed " << double(ref.force_x) << " N; mobilised "
+                   << double(ref.mobilised) << " N");
+    // The same field and law, summed in another order and precision: round-off of 512 terms.
+    CHECK_THAT(out.shear_force_x_N, WithinAbs(double(ref.force_x), 1e-12 * double(ref.mobilised)));
+    CHECK(ref.mobilised > 0);
+  }
+  SECTION("scm: a towed wheel's drag is the shear's, its moment the vertical stress's") {
+    Wheel w = make_scm_wheel("fertile-loam", WheelFreedom::rolling);
+    step(w.model, w.state, WheelMotion{}, 0.0);
+    WheelMotion m;
+    m.kingpin_velocity_x_m_per_s = m.vehicle_speed_m_per_s = 1.0;
+    TransientOutputs out;
+    for (int s = 0; s < 200; ++s) out = step(w.model, w.state, m, 5e-3);  // 1 m: a steady roll (§14)
+    REQUIRE(!out.skidding);
+    const FieldForce ref = recompute_field_force(w.model, w.state);
+    const double r = w.model.radius_m;
+    const double moment = vertical_stress_axle_moment(w.model.sinkage->lattice, w.state.sinkage.stress_Pa);
+    // The tread's farthest loaded cell face: every cell's ∫τ cos θ dA is at least cos θ_max of its T.
+    double x_max = 0.0;
+    for (int i = 0; i < w.model.nx; ++i)
+      if (w.state.col_capacity[i] > 0.0)
+        x_max = std::max({x_max, std::abs(w.model.x_faces[i]), std::abs(w.model.x_faces[i + 1])});
+    const double cos_max = std::sqrt(1.0 - x_max * x_max / (r * r));
+    const double drag = -out.shear_force_x_N;
+    INFO("drag " << drag << " N, recomputed " << -double(ref.force_x) << " N; Σσ·x·ΔA/r " << moment / r
+                 << " N, the recomputed shear's " << -double(ref.axle_balance) << " N; cos θ_max " << cos_max
+                 << "; mobilised " << double(ref.mobilised) << " N");
+    // The free wheel's last Newton step may be followed linearly (model.md §10): it changes G by
+    // 1e-3 at most and the linear model by 1e-6 of the stress: 1e-5 of the mobilised capacity.
+    CHECK_THAT(out.shear_force_x_N, WithinAbs(double(ref.force_x), 1e-5 * double(ref.mobilised)));
+    // The balance the free wheel solves, F + Σσ·x·ΔA/r = 0, recomputed from the field (the same
+    // 1e-5; the root's own tolerance is 1e-10 W).
+    CHECK_THAT(-double(ref.axle_balance), WithinAbs(moment / r, 1e-5 * double(ref.mobilised)));
+    // So the drag is the vertical stress's moment over r, but for the levers: each cell's
+    // horizontal stress acts r cos θ below the axle, so |D − Σσ·x·ΔA/r| ≤ (1 − cos θ_max)·Σ T·g.
+    CHECK(std::abs(drag - moment / r) <= (1.0 - cos_max) * double(ref.mobilised));
+    CHECK(drag > 0.0);  // it brakes
+    CHECK(out.rolling_resistance_N == 0.0);
+  }
+}

@@ -24,10 +24,9 @@ inline void mobilisation(double q, double inv_K, double& G, double& dG) {
 /// For the face-side half of a cell next to a face where soil enters, the mean of g over the
 /// profile OldField reconstructs: a fresh layer j = κ s of width w and the older soil beyond,
 /// (1 − 2w/h)·g(q) + (2w/h)·ḡ(q), with ḡ(q) = 1 − K·g(q)/q the mean of g over a ramp from 0 to q
-/// (w ≥ h/2: the whole half is the ramp). As G = mean/q and dG/dq; the layer's share w/h is
-/// fixed over a step, so the mean rises with q like g.
+/// (w ≥ h/2: the whole half is the ramp). As G = mean/q and dG/dq, from mobilisation()'s G and
+/// dG on entry; the layer's share w/h is fixed over a step, so the mean rises with q like g.
 inline void layer_mobilisation(double q, double inv_K, double share, double& G, double& dG) {
-  mobilisation(q, inv_K, G, dG);
   if (q == 0.0) return;  // G → 1/K for both: a ramp mobilises like its end in the linear range
   const double f = std::min(2.0 * share, 1.0), K = 1.0 / inv_K;
   const double g = G * q, dg = dG * q + G, mean = 1.0 - K * G, dmean = -K * dG;
@@ -36,51 +35,105 @@ inline void layer_mobilisation(double q, double inv_K, double share, double& G, 
   dG = (dface - G) / q;
 }
 
+/// j = j_next + ω·b per cell of [begin, end), |j| and d|j|/dω (0 where j = 0: there |j| is 0 and
+/// the max gives the least double, elsewhere it leaves |j| as it is), and 1/|j|.
+void trial_displacements(const double* __restrict jxn, const double* __restrict jyn, const double* __restrict bx,
+                         const double* __restrict by, double* __restrict ux, double* __restrict uy,
+                         double* __restrict q, double* __restrict dq, double* __restrict inv_q, int begin,
+                         int end, double omega) {
+  for (int c = begin; c < end; ++c) {
+    const double gx = jxn[c] + omega * bx[c], gy = jyn[c] + omega * by[c];
+    const double qq = std::sqrt(gx * gx + gy * gy);
+    ux[c] = gx;
+    uy[c] = gy;
+    q[c] = qq;
+    dq[c] = (gx * bx[c] + gy * by[c]) / std::max(qq, std::numeric_limits<double>::denorm_min());
+    inv_q[c] = 1.0 / qq;
+  }
+}
+
+/// mobilisation() per cell from e = e^{−q/K} (`G` holds it on entry) and 1/q: both branches
+/// computed and one taken.
+void mobilisations(const double* __restrict q, const double* __restrict inv_q, double* __restrict G,
+                   double* __restrict dG, int begin, int end, double inv_K) {
+  for (int c = begin; c < end; ++c) {
+    const double s = q[c] * inv_K, e = G[c];
+    const double G_series = inv_K * (1.0 - s / 2.0 + s * s / 6.0), dG_series = inv_K * inv_K * (-0.5 + s / 3.0);
+    const double G_closed = (1.0 - e) * inv_q[c], dG_closed = (e * inv_K - G_closed) * inv_q[c];
+    G[c] = s < 1e-4 ? G_series : G_closed;
+    dG[c] = s < 1e-4 ? dG_series : dG_closed;
+  }
+}
+
 }  // namespace
 
-ShearBalance evaluate_shear(const TransientModel& m, const TransientState& st, double omega) {
+ShearBalance evaluate_shear(const TransientModel& m, TransientState& st, double omega) {
   const double inv_K = 1.0 / m.shear_modulus_m, Ky = m.kingpin_y_m;
   ShearBalance e;
+  if (st.field_lo > st.field_hi) return e;
+  // In passes over the columns in contact: j = j_next + ω·b, |j|, d|j|/dω and 1/|j| per cell; the
+  // exponentials (a loop of exp alone); G and dG/dq; the fresh layers' profiles; then the sums,
+  // cell by cell in the order of one loop. The first and third have no call, no branch and no
+  // aliasing: they vectorise. Interleaved in one loop, the chain sqrt → exp → division of one
+  // cell stalled the next; the formulas are the same, so are the bits.
+  const int begin = field_index(m, st.field_lo, 0), end = field_index(m, st.field_hi + 1, 0);
+  const double *jxn = st.jx_next.data(), *jyn = st.jy_next.data(), *bx = st.bx.data(), *by = st.by.data();
+  double *ux = st.shear_ux.data(), *uy = st.shear_uy.data(), *q = st.shear_q.data(), *dq = st.shear_dq.data();
+  double *G = st.shear_G.data(), *dG = st.shear_dG.data(), *inv_q = st.shear_inv_q.data();
+  trial_displacements(jxn, jyn, bx, by, ux, uy, q, dq, inv_q, begin, end, omega);
+  // A cell that carries no stress (capacity, moments and ratios 0, out of contact or a corner
+  // lifted from its pit) adds exact zeros: skipped.
+  const auto idle = [&](int c) {
+    return st.cell_capacity[c] == 0.0 && st.cell_moment[c] == 0.0 && st.axle_ratio[c] == 0.0;
+  };
+  for (int c = begin; c < end; ++c) {
+    const double s = q[c] * inv_K;
+    G[c] = !idle(c) && s < 745.0 ? std::exp(-s) : 0.0;  // below e^−745 a double is 0 (and glibc slow)
+  }
+  mobilisations(q, inv_q, G, dG, begin, end, inv_K);
+  for (int c = begin; c < end; ++c)
+    if (st.layer[c] != 0.0) layer_mobilisation(q[c], inv_K, st.layer[c], G[c], dG[c]);
   for (int i = st.field_lo; i <= st.field_hi; ++i) {
     double F = 0.0, dF = 0.0, shear = 0.0, mobilised = 0.0, d_shear = 0.0, d_mobilised = 0.0, cells = 0.0;
+    double force = 0.0, d_force = 0.0;
     const int c0 = field_index(m, i, 0);
     for (int k = 0; k < m.ny; ++k) {
       const int c = c0 + k;
-      const double bx = st.bx[c], by = st.by[c];
-      const double ux = st.jx_next[c] + omega * bx, uy = st.jy_next[c] + omega * by;
-      // The cell's stress is −T·g·ĵ = −T·G·u; F collects −G u_x, dF its ω-derivative, each cell
-      // weighted by its share of the column's largest axle moment (and the mobilisation by its
-      // share of the largest capacity). A cell with a fresh layer along a face is two halves: the
-      // face side over its profile, the inner one at its midpoint, a quarter of the way to the
-      // next centre inward, each along its own j.
-      const double X = st.cell_moment[c], lever_y = st.cell_capacity[c] * (m.y[k] - Ky);
       const double ra = st.axle_ratio[c], rt = st.capacity_ratio[c];
       cells += rt;
-      const auto add = [&](double weight, double gx, double gy, double hx, double hy, bool layer_half) {
-        const double qq = std::sqrt(gx * gx + gy * gy);
-        double G, dG;
-        if (layer_half)
-          layer_mobilisation(qq, inv_K, st.layer[c], G, dG);
-        else
-          mobilisation(qq, inv_K, G, dG);
-        const double dq = qq > 0.0 ? (gx * hx + gy * hy) / qq : 0.0, dG_domega = dG * dq;
+      if (idle(c)) continue;
+      // The cell's stress is −T·g·ĵ = −T·G·u; F collects −G u_x, dF its ω-derivative, each cell
+      // weighted by its share of the column's largest axle moment (and the mobilisation and the
+      // force by its share of the largest capacity). A cell with a fresh layer along a face is
+      // two halves: the face side over its profile, the inner one at its midpoint, a quarter of
+      // the way to the next centre inward, each along its own j.
+      const double X = st.cell_moment[c], lever_y = st.cell_capacity[c] * (m.y[k] - Ky);
+      const auto add = [&](double weight, double gx, double gy, double hx, double hy, double qq, double Gc,
+                           double dGc, double dqc) {
+        const double dG_domega = dGc * dqc;
         const double wa = weight * ra, wt = weight * rt;
-        F -= wa * G * gx;
-        dF -= wa * (G * hx + gx * dG_domega);
-        shear += weight * G * (X * gy - lever_y * gx);
-        d_shear += weight * (dG_domega * (X * gy - lever_y * gx) + G * (X * hy - lever_y * hx));
-        mobilised += wt * G * qq;
-        d_mobilised += wt * (dG_domega * qq + G * dq);
+        F -= wa * Gc * gx;
+        dF -= wa * (Gc * hx + gx * dG_domega);
+        shear += weight * Gc * (X * gy - lever_y * gx);
+        d_shear += weight * (dG_domega * (X * gy - lever_y * gx) + Gc * (X * hy - lever_y * hx));
+        mobilised += wt * Gc * qq;
+        d_mobilised += wt * (dG_domega * qq + Gc * dqc);
+        force -= wt * Gc * gx;
+        d_force -= wt * (Gc * hx + gx * dG_domega);
       };
       if (st.layer[c] == 0.0) {
-        add(1.0, ux, uy, bx, by, false);
+        add(1.0, ux[c], uy[c], bx[c], by[c], q[c], G[c], dG[c], dq[c]);
       } else {
+        add(0.5, ux[c], uy[c], bx[c], by[c], q[c], G[c], dG[c], dq[c]);
         const int n = st.layer_inner[c];
         const double t = st.layer_toward[c];
-        add(0.5, ux, uy, bx, by, true);
-        add(0.5, ux + t * (st.jx_next[n] + omega * st.bx[n] - ux),
-            uy + t * (st.jy_next[n] + omega * st.by[n] - uy), bx + t * (st.bx[n] - bx),
-            by + t * (st.by[n] - by), false);
+        const double gx = ux[c] + t * (jxn[n] + omega * bx[n] - ux[c]),
+                     gy = uy[c] + t * (jyn[n] + omega * by[n] - uy[c]);
+        const double hx = bx[c] + t * (bx[n] - bx[c]), hy = by[c] + t * (by[n] - by[c]);
+        const double qq = std::sqrt(gx * gx + gy * gy);
+        double Gi, dGi;
+        mobilisation(qq, inv_K, Gi, dGi);
+        add(0.5, gx, gy, hx, hy, qq, Gi, dGi, qq > 0.0 ? (gx * hx + gy * hy) / qq : 0.0);
       }
     }
     const double T = st.col_capacity[i];
@@ -91,11 +144,13 @@ ShearBalance evaluate_shear(const TransientModel& m, const TransientState& st, d
     e.mobilised_N += T * mobilised;
     e.d_mobilised += T * d_mobilised;
     e.capacity_N += T * cells;
+    e.force_x_N += T * force;
+    e.d_force_x += T * d_force;
   }
   return e;
 }
 
-ShearBalance solve_free_wheel(const TransientModel& m, const TransientState& st, double& omega, double scale,
+ShearBalance solve_free_wheel(const TransientModel& m, TransientState& st, double& omega, double scale,
                               double total_weight, double displacement_per_omega,
                               const FreeWheelLimits& limits, bool& skidding) {
   const double tol_F = 1e-10 * total_weight;
@@ -122,6 +177,7 @@ ShearBalance solve_free_wheel(const TransientModel& m, const TransientState& st,
       const double d = next - omega;
       e.shear_Nm += e.d_shear * d;
       e.mobilised_N += e.d_mobilised * d;
+      e.force_x_N += e.d_force_x * d;
       e.F = -limits.offset_N;
       omega = next;
       return e;

@@ -24,6 +24,7 @@ ShearCapacityMap make_shear_capacity_map(const TreadLattice& t, double r, const 
   m.limit = limit;
   const auto theta = [&](double x) { return std::asin(std::clamp(x / r, -1.0, 1.0)); };
   for (int j = 0; j < m.intervals; ++j) {
+    m.piece_begin.push_back(int(m.pieces.size()));
     const double xa = t.x[j], xb = t.x[j + 1];
     for (int i = 0; i < m.columns; ++i) {
       const double lo = std::max(xa, faces[i]), hi = std::min(xb, faces[i + 1]);
@@ -32,6 +33,7 @@ ShearCapacityMap make_shear_capacity_map(const TreadLattice& t, double r, const 
       m.pieces.push_back({j, i, r * (tb - ta), r * r * (std::cos(ta) - std::cos(tb)), hi - lo});
     }
   }
+  m.piece_begin.push_back(int(m.pieces.size()));
   const double hy = b / shear_rows;
   for (int row = 0; row < t.rows; ++row) {
     m.share_begin.push_back(int(m.shares.size()));
@@ -54,21 +56,28 @@ void shear_capacity(const ShearCapacityMap& m, const std::vector<double>& stress
   double* rx = rt + m.columns;
   double* ra = rx + m.columns;
   for (int row = 0; row < m.lattice_rows; ++row) {
-    std::fill_n(rt, 3 * m.columns, 0.0);
     const double* sigma = &stress[std::size_t(row) * m.intervals];
-    bool any = false;
-    for (const auto& p : m.pieces) {
-      const double tau = m.limit(sigma[p.interval]);
+    // Only the row's loaded intervals and the columns they touch: elsewhere τ = 0, and the sums
+    // below would add exact zeros.
+    int first = 0, last = m.intervals - 1;
+    while (first <= last && !(sigma[first] > 0.0)) ++first;
+    while (last >= first && !(sigma[last] > 0.0)) --last;
+    if (first > last) continue;
+    std::fill_n(rt, 3 * m.columns, 0.0);
+    int lo = m.columns, hi = -1;
+    for (int p = m.piece_begin[first]; p < m.piece_begin[last + 1]; ++p) {
+      const auto& piece = m.pieces[p];
+      const double tau = m.limit(sigma[piece.interval]);
       if (tau == 0.0) continue;
-      any = true;
-      rt[p.column] += tau * p.area_m;
-      rx[p.column] += tau * p.first_moment_m2;
-      ra[p.column] += tau * p.axle_m;
+      lo = std::min(lo, piece.column);
+      hi = std::max(hi, piece.column);
+      rt[piece.column] += tau * piece.area_m;
+      rx[piece.column] += tau * piece.first_moment_m2;
+      ra[piece.column] += tau * piece.axle_m;
     }
-    if (!any) continue;
     for (int s = m.share_begin[row]; s < m.share_begin[row + 1]; ++s) {
       const auto& share = m.shares[s];
-      for (int i = 0; i < m.columns; ++i) {
+      for (int i = lo; i <= hi; ++i) {
         const int c = i * m.shear_rows + share.shear_row;
         T[c] += share.width_m * rt[i];
         X[c] += share.width_m * rx[i];

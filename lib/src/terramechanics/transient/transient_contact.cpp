@@ -217,7 +217,8 @@ TransientState make_transient_state(const TransientModel& m) {
   const std::size_t cells = std::size_t(m.nx) * std::size_t(m.ny);
   for (auto* v : {&st.jx, &st.jy, &st.jx_next, &st.jy_next, &st.bx, &st.by, &st.layer, &st.layer_toward,
                   &st.xx_jx, &st.xx_jy, &st.yy_jx, &st.yy_jy, &st.cell_capacity, &st.cell_moment,
-                  &st.cell_axle, &st.capacity_ratio, &st.axle_ratio})
+                  &st.cell_axle, &st.capacity_ratio, &st.axle_ratio, &st.shear_ux, &st.shear_uy, &st.shear_q,
+                  &st.shear_dq, &st.shear_inv_q, &st.shear_G, &st.shear_dG})
     v->assign(cells, 0.0);
   st.layer_inner.assign(cells, 0);
   for (auto* v : {&st.col_capacity, &st.col_axle, &st.col_bulldozing}) v->assign(m.nx, 0.0);
@@ -329,6 +330,7 @@ TransientOutputs substep(const TransientModel& m, TransientState& st, const Whee
 
   TransientOutputs out;
   out.shear_Nm = e.shear_Nm;
+  out.shear_force_x_N = e.force_x_N;
   rolling_resistance(m, sinkage, omega, out);
   out.bulldozing_Nm = bulldozing_moment(m, st, w);
   out.lift_Nm = lift_torque_Nm(m.static_terms, gamma);

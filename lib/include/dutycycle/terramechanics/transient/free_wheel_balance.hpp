@@ -9,16 +9,18 @@
 namespace dutycycle {
 
 /// One evaluation of the field at a trial ω: the balance about the axle F = Σ A·(−G u_x) (the
-/// tread's shear moment about the axle, divided by r), its derivative in ω, and the shear moment
-/// and mobilisation that go with it.
+/// tread's shear moment about the axle, divided by r), its derivative in ω, and the shear moment,
+/// mobilisation and longitudinal force that go with it.
 struct ShearBalance {
   double F = 0.0, dF = 0.0;
   double shear_Nm = 0.0, mobilised_N = 0.0, capacity_N = 0.0;
-  double d_shear = 0.0, d_mobilised = 0.0;  ///< ω-derivatives, to follow a last Newton step
+  double force_x_N = 0.0;  ///< Σ T·(−G u_x): the shear's force on the tread along the heading
+  double d_shear = 0.0, d_mobilised = 0.0, d_force_x = 0.0;  ///< ω-derivatives, to follow a last Newton step
 };
 
-/// The field's stress and moments at ω over the columns in contact [field_lo, field_hi].
-ShearBalance evaluate_shear(const TransientModel& model, const TransientState& state, double omega);
+/// The field's stress and moments at ω over the columns in contact [field_lo, field_hi]. Writes
+/// only the state's evaluation workspace (shear_ux … shear_dG).
+ShearBalance evaluate_shear(const TransientModel& model, TransientState& state, double omega);
 
 /// What else acts about the axle, and where ω may go.
 struct FreeWheelLimits {
@@ -34,7 +36,7 @@ struct FreeWheelLimits {
 /// `omega` receives the root. Where no ω within the limits balances the axle (the shear's capacity
 /// falls short of the offset) the ω of least moment, the limit it runs into, and `skidding`.
 /// Returns the evaluation at ω.
-ShearBalance solve_free_wheel(const TransientModel& model, const TransientState& state, double& omega,
+ShearBalance solve_free_wheel(const TransientModel& model, TransientState& state, double& omega,
                               double scale, double total_weight, double displacement_per_omega,
                               const FreeWheelLimits& limits, bool& skidding);
 

@@ -46,7 +46,8 @@ struct ShearCapacityMap {
     int shear_row = 0;
     double width_m = 0.0;  ///< of the lattice row inside the shear row
   };
-  std::vector<Piece> pieces;
+  std::vector<Piece> pieces;       ///< by interval: interval j's from piece_begin[j] to piece_begin[j + 1]
+  std::vector<int> piece_begin;
   std::vector<RowShare> shares;  ///< per lattice row, from share_begin[row] to share_begin[row + 1]
   std::vector<int> share_begin;
   int columns = 0, shear_rows = 0, lattice_rows = 0, intervals = 0;

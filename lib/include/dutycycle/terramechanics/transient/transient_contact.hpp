@@ -124,6 +124,8 @@ struct TransientState {
   /// on a rigid surface, where every cell of a column is alike).
   std::vector<double> cell_capacity, cell_moment, cell_axle, capacity_ratio, axle_ratio;
   std::vector<double> col_capacity, col_axle, col_bulldozing, capacity_scratch;
+  /// The free wheel's evaluation per cell at a trial ω: j, |j|, d|j|/dω, 1/|j|, G and dG/d|j|.
+  std::vector<double> shear_ux, shear_uy, shear_q, shear_dq, shear_inv_q, shear_G, shear_dG;
 };
 
 TransientState make_transient_state(const TransientModel& model);
@@ -138,6 +140,9 @@ struct TransientOutputs {
   double bulldozing_Nm = 0.0;         ///< M_bu
   double lift_Nm = 0.0;               ///< M_lift (extended's exact form)
   double rolling_resistance_N = 0.0;  ///< R along −x̂ (model.md §14; f_r·W on a rigid surface)
+  /// The shear's force on the tread along the heading x̂, Σ f_x ΔA over the cells (model.md §10):
+  /// a towed wheel's drag is −(this) + R; under the scm conventions (R = 0) it alone.
+  double shear_force_x_N = 0.0;
   double sinkage_m = 0.0;             ///< s, the tread's lowest point below the undisturbed surface
   /// Fraction of the available shear that is mobilised: Σ T·(1 − e^{−|j|/K_s}) / Σ T.
   double mobilised_fraction = 0.0;
