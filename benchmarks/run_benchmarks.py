@@ -14,7 +14,9 @@ Measured in one run on this machine (issue "Performance at the limit"):
     from the library;
   * the transient contact (model.md §10, §14): one wheel's step per sample on the default grid
     (each surface, a pivot and 2 m/s; target 10 us with both fields, issue 21) and a 10 s headland
-    cycle of both wheels at 1 kHz in-process (target 0.3 s);
+    cycle of both wheels at 1 kHz in-process (target 0.3 s), each next to the accuracy it was
+    reached at: the hub torque of a like run through dutycycle-gen (a steering sine at the same
+    speed, T6.180, 1 kHz) on the default shear grid against twice as many cells each way;
   * the sinkage field (model.md §14): step_sinkage per sample (BM_SinkageStep: fertile loam and
     moist heavy clay, T6.180 at 27.8 kN; a pivot about the contact centre and a locked pivot
     0.30 m aside at 5 deg/s, a roll at 2 m/s; dt = 1 and 5 ms), with the default grid's accuracy
@@ -151,13 +153,23 @@ def main():
             us = b["cpu_time"] if b["time_unit"] == "us" else b["cpu_time"] / 1000.0
             transient[b["label"]] = min(us, transient.get(b["label"], float("inf")))
     # Targets of issue 21 (the sinkage field wired in): <= 10 us per wheel and sample with both
-    # fields, <= 0.3 s for the headland cycle.
-    for label, us in transient.items():
-        row("transient step, one wheel " + label, "<= 10 us", "%.1f us" % us, verdict(us <= 10))
-    cycle = [b["cpu_time"] for b in results if b["name"] == "BM_TransientHeadlandCycle" and b.get("run_type") == "iteration"]
-    if cycle:
-        row("transient headland cycle 10 s at 1 kHz, both wheels", "<= 300 ms", "%.0f ms" % min(cycle),
-            verdict(min(cycle) <= 300), "in-process CPU time")
+    # fields, <= 0.3 s for the headland cycle; each next to the shear grid's accuracy at the
+    # default grid (the sinkage grid's is in the sinkage field's rows below).
+    with tempfile.TemporaryDirectory() as tmp:
+        for label, us in transient.items():
+            soil, motion = label.split("/")[0], label.split("/")[1]
+            speed = "0" if motion == "pivot" else "2"
+            error = transient_grid_error(apps, env, tmp, ["--soil", soil, "--maneuver", "sine", "--cycles", "1",
+                                                          "--speed-m-per-s", speed])
+            row("transient step, one wheel " + label, "<= 10 us (both fields)", "%.1f us" % us, verdict(us <= 10),
+                error)
+        cycle = [b["cpu_time"] for b in results
+                 if b["name"] == "BM_TransientHeadlandCycle" and b.get("run_type") == "iteration"]
+        if cycle:
+            error = transient_grid_error(apps, env, tmp, ["--soil", "fertile-loam", "--maneuver", "headland",
+                                                          "--speed-m-per-s", "2"])
+            row("transient headland cycle 10 s at 1 kHz, both wheels", "<= 300 ms", "%.0f ms" % min(cycle),
+                verdict(min(cycle) <= 300), "in-process CPU time; " + error)
     cycle = [b["cpu_time"] for b in results if b["name"] == "BM_SinkageHeadlandCycle" and b.get("run_type") == "iteration"]
     if cycle:
         row("  of it the sinkage field alone (model.md §14)", "", "%.0f ms" % min(cycle), "",
@@ -269,6 +281,29 @@ def main():
     controller(build, source, env, options)
     print("load average %.1f at the end" % os.getloadavg()[0])
     return 0
+
+
+TRANSIENT_FINE_GRID = "64x32"  # twice the default shear grid (32 x 16) each way
+
+
+def transient_grid_error(apps, env, tmp, args):
+    """The shear grid's accuracy at the default grid for a run like a benchmark's (dutycycle-gen,
+    T6.180, 1 kHz): the largest difference of the hub torque M_R against TRANSIENT_FINE_GRID's
+    over the run (where the torque turns fast, a small lag is a large difference) and that of the
+    peaks, both relative to the fine grid's largest |M_R|."""
+    columns = []
+    for grid in ([], ["--transient-grid", TRANSIENT_FINE_GRID]):
+        path = os.path.join(tmp, "grid.csv")
+        subprocess.run([os.path.join(apps, "dutycycle-gen"), "--model", "transient", "--tractor", "t6-180", "-o",
+                        path] + args + grid, check=True, env=env)
+        lines = [line for line in open(path) if not line.startswith("#")]
+        index = lines[0].strip().split(",").index("M_R_Nm")
+        columns.append([float(line.split(",")[index]) for line in lines[1:]])
+    scale = max(abs(m) for m in columns[1])
+    worst = max(abs(a - b) for a, b in zip(*columns))
+    peak = abs(max(abs(m) for m in columns[0]) - scale)
+    return "M vs %s shear grid: max diff %.2f %%, peak %.2f %% of max|M|" % (
+        TRANSIENT_FINE_GRID, 100.0 * worst / scale, 100.0 * peak / scale)
 
 
 def sinkage_field(build, results):

@@ -100,10 +100,14 @@ void towed_row(const Setup& s, double speed, ContactConventions c, double rate_h
   TransientOutputs out;
   for (const double x : distances) {
     const long until = std::lround(x / speed * rate_hz);
-    for (; n < until; ++n) out = step(m, st, motion, dt);
+    bool skidded = false;
+    for (; n < until; ++n) {
+      out = step(m, st, motion, dt);
+      skidded = skidded || out.skidding;
+    }
     char cell[64];
-    std::snprintf(cell, sizeof cell, " %.2f / %.2f / %.2f |", 100.0 * out.sinkage_m,
-                  1e-3 * out.rolling_resistance_N, -1e-3 * out.shear_force_x_N);
+    std::snprintf(cell, sizeof cell, " %.2f / %.2f / %.2f%s |", 100.0 * out.sinkage_m,
+                  1e-3 * out.rolling_resistance_N, -1e-3 * out.shear_force_x_N, skidded ? " (skids)" : "");
     cells += cell;
   }
   std::printf("| %s | %.2f m/s |%s\n", s.soil.id.c_str(), speed, cells.c_str());
@@ -142,7 +146,7 @@ int main(int argc, char** argv) try {
   }
   std::printf(
       "\nTowed wheel, straight: sinkage cm / rolling resistance R kN / the shear's drag -F_sh,x kN "
-      "after\n\n");
+      "after (skids: the shear could not balance the axle in some sample since the last column)\n\n");
   std::printf(
       "| soil | speed | 0.25 m | 0.5 m | 1 m | 2 m | 4 m | 8 m |\n|---|---|---|---|---|---|---|---|\n");
   for (const char* id : soils)

@@ -25,6 +25,8 @@ ShearCapacityMap make_shear_capacity_map(const TreadLattice& t, double r, const 
   const auto theta = [&](double x) { return std::asin(std::clamp(x / r, -1.0, 1.0)); };
   for (int j = 0; j < m.intervals; ++j) {
     m.piece_begin.push_back(int(m.pieces.size()));
+  m.column_end.assign(m.columns, 0);
+  for (std::size_t p = 0; p < m.pieces.size(); ++p) m.column_end[m.pieces[p].column] = int(p) + 1;
     const double xa = t.x[j], xb = t.x[j + 1];
     for (int i = 0; i < m.columns; ++i) {
       const double lo = std::max(xa, faces[i]), hi = std::min(xb, faces[i + 1]);
@@ -34,6 +36,8 @@ ShearCapacityMap make_shear_capacity_map(const TreadLattice& t, double r, const 
     }
   }
   m.piece_begin.push_back(int(m.pieces.size()));
+  m.column_end.assign(m.columns, 0);
+  for (std::size_t p = 0; p < m.pieces.size(); ++p) m.column_end[m.pieces[p].column] = int(p) + 1;
   const double hy = b / shear_rows;
   for (int row = 0; row < t.rows; ++row) {
     m.share_begin.push_back(int(m.shares.size()));
@@ -55,6 +59,7 @@ void shear_capacity(const ShearCapacityMap& m, const std::vector<double>& stress
   double* rt = scratch.data();
   double* rx = rt + m.columns;
   double* ra = rx + m.columns;
+  double* tau = ra + m.columns;
   for (int row = 0; row < m.lattice_rows; ++row) {
     const double* sigma = &stress[std::size_t(row) * m.intervals];
     // Only the row's loaded intervals and the columns they touch: elsewhere τ = 0, and the sums
@@ -63,18 +68,29 @@ void shear_capacity(const ShearCapacityMap& m, const std::vector<double>& stress
     while (first <= last && !(sigma[first] > 0.0)) ++first;
     while (last >= first && !(sigma[last] > 0.0)) --last;
     if (first > last) continue;
+    const int begin = m.piece_begin[first], end = m.piece_begin[last + 1];
+    if (begin == end) continue;
     std::fill_n(rt, 3 * m.columns, 0.0);
-    int lo = m.columns, hi = -1;
-    for (int p = m.piece_begin[first]; p < m.piece_begin[last + 1]; ++p) {
-      const auto& piece = m.pieces[p];
-      const double tau = m.limit(sigma[piece.interval]);
-      if (tau == 0.0) continue;
-      lo = std::min(lo, piece.column);
-      hi = std::max(hi, piece.column);
-      rt[piece.column] += tau * piece.area_m;
-      rx[piece.column] += tau * piece.first_moment_m2;
-      ra[piece.column] += tau * piece.axle_m;
+    // τ per interval first (no call, a select: it vectorises), then the pieces.
+    const ShearLimit limit = m.limit;
+    for (int j = first; j <= last; ++j) tau[j] = limit(sigma[j]);
+    // The pieces run along x, so that a column's are consecutive: per column its sums in
+    // registers, in the pieces' order. An unloaded interval inside adds τ = 0, an exact zero.
+    for (int p = begin; p < end;) {
+      const int column = m.pieces[p].column, stop = std::min(end, m.column_end[column]);
+      double sum_t = 0.0, sum_x = 0.0, sum_a = 0.0;
+      for (; p < stop; ++p) {
+        const auto& piece = m.pieces[p];
+        const double t = tau[piece.interval];
+        sum_t += t * piece.area_m;
+        sum_x += t * piece.first_moment_m2;
+        sum_a += t * piece.axle_m;
+      }
+      rt[column] += sum_t;
+      rx[column] += sum_x;
+      ra[column] += sum_a;
     }
+    const int lo = m.pieces[begin].column, hi = m.pieces[end - 1].column;
     for (int s = m.share_begin[row]; s < m.share_begin[row + 1]; ++s) {
       const auto& share = m.shares[s];
       for (int i = lo; i <= hi; ++i) {

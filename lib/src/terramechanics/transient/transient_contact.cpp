@@ -224,7 +224,7 @@ TransientState make_transient_state(const TransientModel& m) {
   for (auto* v : {&st.col_capacity, &st.col_axle, &st.col_bulldozing}) v->assign(m.nx, 0.0);
   if (m.sinkage) {
     st.sinkage = make_wheel_sinkage_state(*m.sinkage);
-    st.capacity_scratch.assign(3 * std::size_t(m.nx), 0.0);
+    st.capacity_scratch.assign(3 * std::size_t(m.nx) + std::size_t(m.capacity_map.intervals), 0.0);
   } else {  // the static patch: every cell of a column alike
     for (int i = 0; i < m.nx; ++i)
       for (int k = 0; k < m.ny; ++k) {

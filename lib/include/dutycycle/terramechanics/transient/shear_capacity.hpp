@@ -25,10 +25,10 @@ namespace dutycycle {
 struct ShearLimit {
   double friction_coefficient = 0.0, cohesion_Pa = 0.0, tan_phi = 0.0;
   bool friction_cap = true;  ///< the μσ cap of Eq. 3.12 (paper), none in scm
-  double operator()(double sigma_Pa) const {
-    if (!(sigma_Pa > 0.0)) return 0.0;
+  double operator()(double sigma_Pa) const {  // selects, no branch: a loop of it vectorises
     const double coulomb = cohesion_Pa + sigma_Pa * tan_phi;
-    return friction_cap ? std::min(friction_coefficient * sigma_Pa, coulomb) : coulomb;
+    const double tau = friction_cap ? std::min(friction_coefficient * sigma_Pa, coulomb) : coulomb;
+    return sigma_Pa > 0.0 ? tau : 0.0;
   }
 };
 
@@ -48,6 +48,7 @@ struct ShearCapacityMap {
   };
   std::vector<Piece> pieces;       ///< by interval: interval j's from piece_begin[j] to piece_begin[j + 1]
   std::vector<int> piece_begin;
+  std::vector<int> column_end;  ///< past column i's last piece (they run along x: a column's are consecutive)
   std::vector<RowShare> shares;  ///< per lattice row, from share_begin[row] to share_begin[row + 1]
   std::vector<int> share_begin;
   int columns = 0, shear_rows = 0, lattice_rows = 0, intervals = 0;
@@ -62,7 +63,7 @@ ShearCapacityMap make_shear_capacity_map(const TreadLattice& lattice, double rad
 
 /// Per shear cell (index column·shear_rows + row) T, X and the axle moment from the intervals'
 /// mean stresses (index row·intervals + j, WheelSinkageState::stress_Pa). `scratch` holds
-/// 3·columns values.
+/// 3·columns + intervals values.
 void shear_capacity(const ShearCapacityMap& map, const std::vector<double>& stress,
                     std::vector<double>& capacity_N, std::vector<double>& first_moment_Nm,
                     std::vector<double>& axle_N, std::vector<double>& scratch);
