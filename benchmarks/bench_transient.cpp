@@ -62,6 +62,28 @@ BENCHMARK(BM_TransientStep)
     ->ArgsProduct({{0, 1, 2, 3}, {0, 2}, {TransientGrid{}.cells_x}, {TransientGrid{}.cells_y}})
     ->Unit(benchmark::kMicrosecond);
 
+/// The sinkage field's share of BM_TransientStep on soil: the same motion through step_sinkage
+/// alone, under the same load; the shear side of the step is the difference (run_benchmarks.py).
+void BM_TransientSinkageShare(benchmark::State& state) {
+  const int surface = int(state.range(0));
+  const double V = double(state.range(1));
+  const TransientModel model = make_model(surface, WheelSide::right);
+  WheelSinkageState field = make_wheel_sinkage_state(*model.sinkage);
+  const double dt = 1e-3, w = 2 * std::numbers::pi * 0.25;
+  long n = 0;
+  for (auto _ : state) {
+    const double t = dt * double(++n);
+    const double gamma = 20 * deg * std::sin(w * t), rate = 20 * deg * w * std::cos(w * t);
+    const WheelMotion m = wheel_motion(t6_geometry, WheelSide::right, V,
+                                       vehicle_yaw_rate(t6_geometry, V, gamma, gamma), gamma, rate);
+    benchmark::DoNotOptimize(step_sinkage(*model.sinkage, field, soil_motion(m, model.kingpin_y_m, dt),
+                                          model.contact.wheel_load_N, dt));
+  }
+  state.SetLabel(std::string(surfaces[surface]) + (V == 0 ? "/pivot" : "/2 m/s") + "/" +
+                 std::to_string(model.nx) + "x" + std::to_string(model.ny));
+}
+BENCHMARK(BM_TransientSinkageShare)->ArgsProduct({{1, 2, 3}, {0, 2}})->Unit(benchmark::kMicrosecond);
+
 /// Both wheels' motion at t (s) of the 10 s headland cycle: 2 m/s, steer to 30° at 20°/s from
 /// t = 1 s, hold, steer back from t = 6 s.
 std::array<WheelMotion, 2> headland_motions(double t) {

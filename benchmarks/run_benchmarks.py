@@ -147,11 +147,12 @@ def main():
 
     # The transient contact (model.md §10): one wheel's step per sample on the default grid, and a
     # 10 s headland cycle of both wheels in-process.
-    transient = {}
+    transient, sinkage_share = {}, {}
     for b in results:
-        if b["name"].startswith("BM_TransientStep") and b.get("run_type") == "iteration":
-            us = b["cpu_time"] if b["time_unit"] == "us" else b["cpu_time"] / 1000.0
-            transient[b["label"]] = min(us, transient.get(b["label"], float("inf")))
+        for prefix, table in (("BM_TransientStep", transient), ("BM_TransientSinkageShare", sinkage_share)):
+            if b["name"].startswith(prefix + "/") and b.get("run_type") == "iteration":
+                us = b["cpu_time"] if b["time_unit"] == "us" else b["cpu_time"] / 1000.0
+                table[b["label"]] = min(us, table.get(b["label"], float("inf")))
     # Targets of issue 21 (the sinkage field wired in): <= 10 us per wheel and sample with both
     # fields, <= 0.3 s for the headland cycle; each next to the shear grid's accuracy at the
     # default grid (the sinkage grid's is in the sinkage field's rows below).
@@ -163,6 +164,9 @@ def main():
                                                           "--speed-m-per-s", speed])
             row("transient step, one wheel " + label, "<= 10 us (both fields)", "%.1f us" % us, verdict(us <= 10),
                 error)
+            if label in sinkage_share:
+                row("  of it the shear side", "", "%.1f us" % (us - sinkage_share[label]), "",
+                    "the step less step_sinkage alone on the same motion (%.1f us)" % sinkage_share[label])
         cycle = [b["cpu_time"] for b in results
                  if b["name"] == "BM_TransientHeadlandCycle" and b.get("run_type") == "iteration"]
         if cycle:

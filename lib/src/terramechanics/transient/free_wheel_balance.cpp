@@ -35,20 +35,21 @@ inline void layer_mobilisation(double q, double inv_K, double share, double& G, 
   dG = (dface - G) / q;
 }
 
-/// j = j_next + ω·b per cell of [begin, end), |j| and d|j|/dω (0 where j = 0: there |j| is 0 and
-/// the max gives the least double, elsewhere it leaves |j| as it is), and 1/|j|.
-void trial_displacements(const double* __restrict jxn, const double* __restrict jyn, const double* __restrict bx,
-                         const double* __restrict by, double* __restrict ux, double* __restrict uy,
-                         double* __restrict q, double* __restrict dq, double* __restrict inv_q, int begin,
-                         int end, double omega) {
+/// j = j_next + ω·b per cell of [begin, end), |j|, d|j|/dω and 1/|j| (d|j|/dω = 0 where j = 0:
+/// there the max gives the least double, elsewhere it leaves |j| as it is).
+void trial_displacements(const double* __restrict jxn, const double* __restrict jyn,
+                         const double* __restrict bx, const double* __restrict by, double* __restrict ux,
+                         double* __restrict uy, double* __restrict q, double* __restrict dq,
+                         double* __restrict inv_q, int begin, int end, double omega) {
   for (int c = begin; c < end; ++c) {
     const double gx = jxn[c] + omega * bx[c], gy = jyn[c] + omega * by[c];
     const double qq = std::sqrt(gx * gx + gy * gy);
     ux[c] = gx;
     uy[c] = gy;
     q[c] = qq;
-    dq[c] = (gx * bx[c] + gy * by[c]) / std::max(qq, std::numeric_limits<double>::denorm_min());
-    inv_q[c] = 1.0 / qq;
+    const double divisor = std::max(qq, std::numeric_limits<double>::denorm_min());
+    dq[c] = (gx * bx[c] + gy * by[c]) / divisor;
+    inv_q[c] = 1.0 / divisor;  // unused where j = 0 (the series)
   }
 }
 
@@ -58,7 +59,8 @@ void mobilisations(const double* __restrict q, const double* __restrict inv_q, d
                    double* __restrict dG, int begin, int end, double inv_K) {
   for (int c = begin; c < end; ++c) {
     const double s = q[c] * inv_K, e = G[c];
-    const double G_series = inv_K * (1.0 - s / 2.0 + s * s / 6.0), dG_series = inv_K * inv_K * (-0.5 + s / 3.0);
+    const double G_series = inv_K * (1.0 - s / 2.0 + s * s / 6.0),
+                 dG_series = inv_K * inv_K * (-0.5 + s / 3.0);
     const double G_closed = (1.0 - e) * inv_q[c], dG_closed = (e * inv_K - G_closed) * inv_q[c];
     G[c] = s < 1e-4 ? G_series : G_closed;
     dG[c] = s < 1e-4 ? dG_series : dG_closed;

@@ -25,8 +25,8 @@ ShearCapacityMap make_shear_capacity_map(const TreadLattice& t, double r, const 
   const auto theta = [&](double x) { return std::asin(std::clamp(x / r, -1.0, 1.0)); };
   for (int j = 0; j < m.intervals; ++j) {
     m.piece_begin.push_back(int(m.pieces.size()));
-  m.column_end.assign(m.columns, 0);
-  for (std::size_t p = 0; p < m.pieces.size(); ++p) m.column_end[m.pieces[p].column] = int(p) + 1;
+    m.column_end.assign(m.columns, 0);
+    for (std::size_t p = 0; p < m.pieces.size(); ++p) m.column_end[m.pieces[p].column] = int(p) + 1;
     const double xa = t.x[j], xb = t.x[j + 1];
     for (int i = 0; i < m.columns; ++i) {
       const double lo = std::max(xa, faces[i]), hi = std::min(xb, faces[i + 1]);

@@ -217,8 +217,10 @@ TransientState make_transient_state(const TransientModel& m) {
   const std::size_t cells = std::size_t(m.nx) * std::size_t(m.ny);
   for (auto* v : {&st.jx, &st.jy, &st.jx_next, &st.jy_next, &st.bx, &st.by, &st.layer, &st.layer_toward,
                   &st.xx_jx, &st.xx_jy, &st.yy_jx, &st.yy_jy, &st.cell_capacity, &st.cell_moment,
-                  &st.cell_axle, &st.capacity_ratio, &st.axle_ratio, &st.shear_ux, &st.shear_uy, &st.shear_q,
-                  &st.shear_dq, &st.shear_inv_q, &st.shear_G, &st.shear_dG})
+                  &st.cell_axle, &st.capacity_ratio, &st.axle_ratio})
+    v->assign(cells, 0.0);
+  for (auto* v :
+       {&st.shear_ux, &st.shear_uy, &st.shear_q, &st.shear_dq, &st.shear_inv_q, &st.shear_G, &st.shear_dG})
     v->assign(cells, 0.0);
   st.layer_inner.assign(cells, 0);
   for (auto* v : {&st.col_capacity, &st.col_axle, &st.col_bulldozing}) v->assign(m.nx, 0.0);

@@ -36,8 +36,8 @@ struct FreeWheelLimits {
 /// `omega` receives the root. Where no ω within the limits balances the axle (the shear's capacity
 /// falls short of the offset) the ω of least moment, the limit it runs into, and `skidding`.
 /// Returns the evaluation at ω.
-ShearBalance solve_free_wheel(const TransientModel& model, TransientState& state, double& omega,
-                              double scale, double total_weight, double displacement_per_omega,
+ShearBalance solve_free_wheel(const TransientModel& model, TransientState& state, double& omega, double scale,
+                              double total_weight, double displacement_per_omega,
                               const FreeWheelLimits& limits, bool& skidding);
 
 }  // namespace dutycycle

@@ -24,7 +24,7 @@ namespace dutycycle {
 /// zero where the soil carries no normal stress.
 struct ShearLimit {
   double friction_coefficient = 0.0, cohesion_Pa = 0.0, tan_phi = 0.0;
-  bool friction_cap = true;  ///< the μσ cap of Eq. 3.12 (paper), none in scm
+  bool friction_cap = true;                   ///< the μσ cap of Eq. 3.12 (paper), none in scm
   double operator()(double sigma_Pa) const {  // selects, no branch: a loop of it vectorises
     const double coulomb = cohesion_Pa + sigma_Pa * tan_phi;
     const double tau = friction_cap ? std::min(friction_coefficient * sigma_Pa, coulomb) : coulomb;
@@ -46,7 +46,7 @@ struct ShearCapacityMap {
     int shear_row = 0;
     double width_m = 0.0;  ///< of the lattice row inside the shear row
   };
-  std::vector<Piece> pieces;       ///< by interval: interval j's from piece_begin[j] to piece_begin[j + 1]
+  std::vector<Piece> pieces;  ///< by interval: interval j's from piece_begin[j] to piece_begin[j + 1]
   std::vector<int> piece_begin;
   std::vector<int> column_end;  ///< past column i's last piece (they run along x: a column's are consecutive)
   std::vector<RowShare> shares;  ///< per lattice row, from share_begin[row] to share_begin[row + 1]

@@ -143,7 +143,7 @@ struct TransientOutputs {
   /// The shear's force on the tread along the heading x̂, Σ f_x ΔA over the cells (model.md §10):
   /// a towed wheel's drag is −(this) + R; under the scm conventions (R = 0) it alone.
   double shear_force_x_N = 0.0;
-  double sinkage_m = 0.0;             ///< s, the tread's lowest point below the undisturbed surface
+  double sinkage_m = 0.0;  ///< s, the tread's lowest point below the undisturbed surface
   /// Fraction of the available shear that is mobilised: Σ T·(1 − e^{−|j|/K_s}) / Σ T.
   double mobilised_fraction = 0.0;
   double wheel_speed_rad_per_s = 0.0;  ///< ω (0 when locked)
