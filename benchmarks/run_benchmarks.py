@@ -16,7 +16,8 @@ Measured in one run on this machine (issue "Performance at the limit"):
     (each surface, a pivot and 2 m/s; target 10 us with both fields, issue 21) and a 10 s headland
     cycle of both wheels at 1 kHz in-process (target 0.3 s), each next to the accuracy it was
     reached at: the hub torque of a like run through dutycycle-gen (a steering sine at the same
-    speed, T6.180, 1 kHz) on the default shear grid against twice as many cells each way;
+    speed, T6.180, 1 kHz) on the default shear grid against twice as many cells each way; on soil
+    also the step's shear side, the step less step_sinkage alone on the same motion;
   * the sinkage field (model.md §14): step_sinkage per sample (BM_SinkageStep: fertile loam and
     moist heavy clay, T6.180 at 27.8 kN; a pivot about the contact centre and a locked pivot
     0.30 m aside at 5 deg/s, a roll at 2 m/s; dt = 1 and 5 ms), with the default grid's accuracy
