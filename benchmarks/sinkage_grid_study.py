@@ -1,21 +1,23 @@
 #!/usr/bin/python3
-"""The sinkage field's grid study (model.md §14, "Numerics"): each resolution's accuracy next to
-its cost.
+"""The sinkage field's grid study (model.md §14, "Numerics"): how far each refinement moves the
+field at the bench's 1 kHz, each resolution next to its cost.
 
-Usage: benchmarks/sinkage_grid_study.py [--build build] [--no-cost]
+Usage: benchmarks/sinkage_grid_study.py [--build build] [--dt-ms 1] [--no-cost]
 
-For each resolution (cells across the tyre width b x lattice intervals per cell; the default is
-24 x 4: 2 cm cells, 5 mm intervals, one balance per 5 mm of tread travel), over the benchmark runs
+A resolution is memory cells across the tyre width b x lattice intervals per cell / lattice rows
+across b (the default 48x2/24: 1 cm cells, 5 mm intervals, 2 cm rows). Over the benchmark runs
 (sinkage_runs.hpp: fertile loam and moist heavy clay, T6.180 at 27.8 kN, K_e = 2e8 Pa/m; a pivot
-about the contact centre and a locked pivot 0.30 m aside, 30 deg at 5 deg/s, and a roll at 2 m/s
-over 2 m; samples of 5 ms):
-  * the largest relative difference of s and the largest difference of R relative to the run's
-    largest |R| from the finest grid, 96 x 4 (48 x 4 against 48 x 8 shows the lattice's own
-    convergence: 2e-4 in s);
-  * the K_e -> infinity limit: fertile loam rolled 3.7 m at 1 m/s (2 cm samples) against the
-    one-sided arc with this k (as the test suite's case);
-  * the cost: CPU time per 1 ms sample on moist heavy clay (BM_SinkageGrid), the locked pivot and
-    the roll.
+about the contact centre C and a locked pivot about K 0.30 m aside, 30 deg at 5 deg/s, and a roll
+at 2 m/s over 2 m), each pair (coarse, refined) prints the largest relative difference of the
+sinkage s over the run's samples and the largest difference of the rolling resistance R relative
+to the run's largest |R| (benchmarks/compare_sinkage.py), for the pivots and the roll; then the
+K_e -> infinity limit (fertile loam rolled 3.7 m at 1 m/s against the one-sided arc, as the test
+suite's case) and the CPU time per 1 ms sample on moist heavy clay (BM_SinkageGrid).
+
+What it showed (model.md §14): the memory's cell carries the error (second order: 24 -> 48 cells
+1.0 % of the clay pivot's s at 1 kHz, 48 -> 96 0.4 %), the lattice's intervals and rows hardly;
+the memory is Lagrangian (no re-map at all in the pivots about C, one whole-cell shift in the clay
+pivot about K), so the sample rate is not the cause (24 cells: 0.7 % at 20 ms, 1.0 % at 1 ms).
 """
 import argparse
 import json
@@ -27,27 +29,45 @@ import tempfile
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import compare_sinkage  # noqa: E402
 
-REFERENCE = (96, 4)
-RESOLUTIONS = [(12, 2), (12, 4), (16, 4), (24, 2), (24, 4), (24, 8), (48, 4), (48, 8)]
+DEFAULT = (48, 2, 24)
+# (label, coarse, refined); a resolution is (cells across, intervals per cell, lattice rows)
+PAIRS = [
+    ("memory and intervals x2", DEFAULT, (96, 2, 24)),
+    ("memory x2", DEFAULT, (96, 1, 24)),
+    ("lattice intervals x2", DEFAULT, (48, 4, 24)),
+    ("lattice rows x2", DEFAULT, (48, 2, 48)),
+    ("margin x2", DEFAULT, DEFAULT + ("margin",)),
+    ("before: 24x4/24 -> 48x4/48", (24, 4, 24), (48, 4, 48)),
+]
+COSTS = [(24, 4, 24), (48, 2, 24), (48, 4, 48), (96, 2, 24)]
 
 
-def trace(build, cells, subdivisions, path, margin_scale=1.0):
-    with open(path, "w") as out:
-        subprocess.run([os.path.join(build, "benchmarks", "dutycycle_sinkage_trace"), "--cells", str(cells),
-                        "--subdivisions", str(subdivisions), "--margin-scale", str(margin_scale), "--dt-ms", "5"],
-                       stdout=out, check=True)
+def label(res):
+    return "%dx%d/%d%s" % (res[0], res[1], res[2], " margin x2" if len(res) > 3 else "")
 
 
-def arc(build, cells, subdivisions):
+def trace(build, res, dt_ms, tmp):
+    path = os.path.join(tmp, label(res).replace("/", "_").replace(" ", "_") + "_%d.txt" % dt_ms)
+    if not os.path.exists(path):
+        with open(path, "w") as out:
+            subprocess.run([os.path.join(build, "benchmarks", "dutycycle_sinkage_trace"), "--cells", str(res[0]),
+                            "--subdivisions", str(res[1]), "--rows", str(res[2]), "--margin-scale",
+                            "2" if len(res) > 3 else "1", "--dt-ms", str(dt_ms)],
+                           stdout=out, stderr=subprocess.DEVNULL, check=True)
+    return compare_sinkage.read(path)
+
+
+def arc(build, res):
     """(s error, R error) of the K_e -> infinity roll against the one-sided arc, relative."""
-    f = subprocess.run([os.path.join(build, "benchmarks", "dutycycle_sinkage_trace"), "--arc", "--cells", str(cells),
-                        "--subdivisions", str(subdivisions)], capture_output=True, text=True, check=True).stdout.split()
+    f = subprocess.run([os.path.join(build, "benchmarks", "dutycycle_sinkage_trace"), "--arc", "--cells", str(res[0]),
+                        "--subdivisions", str(res[1]), "--rows", str(res[2])],
+                       capture_output=True, text=True, check=True).stdout.split()
     s, R, s_arc, R_arc = map(float, f[1:5])
     return s / s_arc - 1.0, R / R_arc - 1.0
 
 
 def costs(build):
-    """{(cells, subdivisions): {run: us per sample}} from BM_SinkageGrid (moist heavy clay, 1 ms)."""
+    """{resolution: {run: us per sample}} from BM_SinkageGrid (moist heavy clay, 1 ms)."""
     out = subprocess.run([os.path.join(build, "benchmarks", "dutycycle_benchmarks"), "--benchmark_format=json",
                           "--benchmark_filter=BM_SinkageGrid", "--benchmark_min_time=0.01",
                           "--benchmark_repetitions=2"], capture_output=True, text=True, check=True).stdout
@@ -55,56 +75,43 @@ def costs(build):
     for b in json.loads(out)["benchmarks"]:
         if b.get("run_type") != "iteration":
             continue
-        parts = b["label"].split("/")  # soil/run/dt/cellsxsubdivisions (the run's name may hold a '/')
-        grid = tuple(int(v) for v in parts[-1].split("x"))
-        run = "/".join(parts[1:-2])
+        parts = b["label"].split("/")  # soil/run/dt/CxS/R (the run's name may hold a '/')
+        res = tuple(int(v) for v in parts[-2].split("x")) + (int(parts[-1]),)
+        run = "/".join(parts[1:-3])
         us = b["time_per_sample"] * 1e6
-        entry = result.setdefault(grid, {})
+        entry = result.setdefault(res, {})
         entry[run] = min(us, entry.get(run, float("inf")))
     return result
-
-
-def accuracy(build, tmp, grids, margin=False):
-    """{grid: (max ds/s over pivots, max dR over pivots, max ds/s rolls, max dR rolls)} against REFERENCE."""
-    reference_path = os.path.join(tmp, "reference.txt")
-    if not os.path.exists(reference_path):
-        trace(build, *REFERENCE, reference_path)
-    reference = compare_sinkage.read(reference_path)
-    out = {}
-    for grid in grids:
-        path = os.path.join(tmp, "%dx%d%s.txt" % (grid[0], grid[1], "m" if margin else ""))
-        trace(build, grid[0], grid[1], path, 2.0 if margin else 1.0)
-        result = compare_sinkage.compare(reference, compare_sinkage.read(path))
-        pivots = [v for k, v in result.items() if k[1].startswith("pivot")]
-        rolls = [v for k, v in result.items() if k[1].startswith("roll")]
-        out[grid] = (max(v[0] for v in pivots), max(v[2] for v in pivots), max(v[0] for v in rolls),
-                     max(v[2] for v in rolls))
-    return out
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--build", default=os.path.join(os.path.dirname(__file__), "..", "build"))
+    parser.add_argument("--dt-ms", type=int, default=1, help="sample period (default 1 ms, the bench's)")
     parser.add_argument("--no-cost", action="store_true", help="accuracy only (no benchmark run)")
     options = parser.parse_args()
     build = os.path.abspath(options.build)
-    cost = {} if options.no_cost else costs(build)
-    print("sinkage field grid study: against %dx%d, samples of 5 ms; cost per 1 ms sample on moist heavy clay"
-          % REFERENCE)
-    print("%-12s %-26s %-26s %-22s %s" % ("grid", "pivots: max ds/s, dR/|R|", "roll: max ds/s, dR/|R|",
-                                         "K_e->inf arc: s, R", "us per sample: pivot 0.30 m / roll"))
+    print("sinkage field grid study: samples of %d ms; largest differences over each run's samples" % options.dt_ms)
+    print("%-28s %-24s %-14s %-14s %-14s %-14s" % ("refinement", "coarse -> refined", "pivot C: ds/s",
+                                                   "pivot K: ds/s", "pivot K: dR", "roll: ds/s, dR"))
     with tempfile.TemporaryDirectory() as tmp:
-        table = accuracy(build, tmp, RESOLUTIONS)
-        table_margin = accuracy(build, tmp, [(24, 4)], margin=True)
-        for grid in RESOLUTIONS + [None]:
-            label = "%dx%d" % grid if grid else "24x4 margin x2"
-            a = table[grid] if grid else table_margin[(24, 4)]
-            s_arc, R_arc = arc(build, *(grid or (24, 4)))
-            c = cost.get(grid, {}) if grid else {}
-            print("%-12s %-26s %-26s %-22s %s" % (
-                label + (" (default)" if grid == (24, 4) else ""), "%.2e, %.2e" % (a[0], a[1]),
-                "%.2e, %.2e" % (a[2], a[3]), "%+.1e, %+.1e" % (s_arc, R_arc),
-                "%.1f / %.1f" % (c["pivot-0.30m"], c["roll-2m/s"]) if c else ""))
+        for name, coarse, fine in PAIRS:
+            result = compare_sinkage.compare(trace(build, fine, options.dt_ms, tmp),
+                                             trace(build, coarse, options.dt_ms, tmp))
+
+            def worst(run, column):
+                return max(v[column] for k, v in result.items() if k[1] == run)
+            print("%-28s %-24s %-14s %-14s %-14s %s" % (
+                name, label(coarse) + " -> " + label(fine), "%.2e" % worst("pivot", 0), "%.2e" % worst("pivot-0.30m", 0),
+                "%.2e" % worst("pivot-0.30m", 2), "%.2e, %.2e" % (worst("roll-2m/s", 0), worst("roll-2m/s", 2))))
+    cost = {} if options.no_cost else costs(build)
+    print()
+    print("%-12s %-24s %s" % ("resolution", "K_e->inf arc: s, R", "us per 1 ms sample, clay: pivot K / roll"))
+    for res in COSTS:
+        s_arc, R_arc = arc(build, res)
+        c = cost.get(res, {})
+        print("%-12s %-24s %s" % (label(res) + (" (default)" if res == DEFAULT else ""), "%+.1e, %+.1e" % (s_arc, R_arc),
+                                  "%.1f / %.1f" % (c["pivot-0.30m"], c["roll-2m/s"]) if c else ""))
     return 0
 
 

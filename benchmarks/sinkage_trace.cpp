@@ -2,9 +2,10 @@
 // benchmarks/compare_sinkage.py (two builds: the largest change of s and R a speed-up makes) and
 // benchmarks/sinkage_grid_study.py (a resolution against a finer one).
 //
-// Usage: dutycycle_sinkage_trace [--cells N] [--subdivisions M] [--margin-scale F] [--dt-ms D]...
-//          one line per sample, "soil run dt_ms sample s_m R_N evaluations substeps"
-//        dutycycle_sinkage_trace --arc [--cells N] [--subdivisions M]
+// Usage: dutycycle_sinkage_trace [--cells N] [--subdivisions M] [--rows L] [--margin-scale F] [--dt-ms D]...
+//          one line per sample, "soil run dt_ms sample s_m R_N evaluations substeps"; on stderr per
+//          run the times the memory followed the wheel and, of them, the bilinear re-maps
+//        dutycycle_sinkage_trace --arc [--cells N] [--subdivisions M] [--rows L]
 //          the K_e → ∞ limit (model.md §14): fertile loam at K_e = 1e14 Pa/m rolled 3.7 m at
 //          1 m/s in 2 cm samples, "arc s_m R_N arc_s_m arc_R_N" against the one-sided arc with
 //          this wheel's k (W = b·r·C·I_n(θ_f), C = k·r^n; R = b·k·s^(n+1)/(n+1)), as the test suite's
@@ -63,6 +64,8 @@ int main(int argc, char** argv) {
       arc = true;
     } else if (!std::strcmp(argv[i], "--cells") && has_value) {
       options.cells_across = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--rows") && has_value) {
+      options.lattice_rows = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--subdivisions") && has_value) {
       options.subdivisions = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--margin-scale") && has_value) {
@@ -95,6 +98,8 @@ int main(int argc, char** argv) {
           out = step_sinkage(w.model, field, run.motion, w.W, dt);
           print(soil, run.name, dt_ms, i, out);
         }
+        std::fprintf(stderr, "%s %s %d: %d re-maps, %d rotations\n", soil, run.name, dt_ms,
+                     field.memory.remaps, field.memory.rotations);
       }
   }
   return 0;

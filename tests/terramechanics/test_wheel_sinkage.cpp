@@ -365,6 +365,10 @@ TEST_CASE("sinkage field: errors name the quantity and the expected range", "[si
   o.cells_across = 0;
   CHECK_THROWS_WITH(make_wheel_sinkage_model(loam, t6.tyre, c, o), Catch::Contains("expected [1, 1000]"));
   o.cells_across = 24;
+  o.lattice_rows = 1001;
+  CHECK_THROWS_WITH(make_wheel_sinkage_model(loam, t6.tyre, c, o),
+                    Catch::Contains("1001 lattice rows across the tyre: expected [1, 1000]"));
+  o.lattice_rows = 24;
   const WheelSinkageModel m = make_wheel_sinkage_model(loam, t6.tyre, c, o);
   WheelSinkageState st = make_wheel_sinkage_state(m);
   CHECK_THROWS_WITH(step_sinkage(m, st, {std::nan(""), 0.0, 0.0}, 10000.0, 0.01),
@@ -503,20 +507,57 @@ TEST_CASE("sinkage field: grid and margin refinement change sinkage and rolling 
     const double rate = 5.0 * deg;
     return run(w, {rate * -0.30, 0.0, rate}, 0.2, 30);
   };
-  SinkageFieldOptions base, fine, sub, margin;
-  fine.cells_across = 48;
-  sub.subdivisions = 8;
+  SinkageFieldOptions base, fine, sub, rows, margin;
+  fine.cells_across = 2 * base.cells_across;
+  sub.subdivisions = 2 * base.subdivisions;
+  rows.lattice_rows = 2 * base.lattice_rows;
   margin.margin_along_m = 2.0 * solve_contact(soil_named(soil), tractor_named("t6-180").tyre,
                                               {tractor_named("t6-180").front_axle_load_N, std::nullopt})
                                     .contact_length_m;
   margin.margin_across_m = 2.0 * 0.48;
   const SinkageOutputs a = pivot(base);
-  for (const SinkageFieldOptions& o : {fine, sub, margin}) {
+  for (const SinkageFieldOptions& o : {fine, sub, rows, margin}) {
     const SinkageOutputs b = pivot(o);
-    CAPTURE(o.cells_across, o.subdivisions, a.sinkage_m, b.sinkage_m, a.rolling_resistance_N,
+    CAPTURE(o.cells_across, o.subdivisions, o.lattice_rows, a.sinkage_m, b.sinkage_m, a.rolling_resistance_N,
             b.rolling_resistance_N);
     CHECK(a.sinkage_m == Approx(b.sinkage_m).epsilon(5e-3));
     CHECK(a.rolling_resistance_N == Approx(b.rolling_resistance_N).epsilon(5e-3));
+  }
+}
+
+TEST_CASE("sinkage field: at 1 kHz the default grid is within 0.5 % of the grid refined by 2",
+          "[sinkage][grid][sweep]") {
+  // MODEL §14's limit at the bench's sample rate, on its worst case (benchmarks/sinkage_grid_study.py,
+  // model.md §14 "Numerics": moist heavy clay, whose pivots dig in 3–4 cm and whose sinkage the
+  // memory's cell moves most): the pivots about C and about K 0.30 m aside, 30° at 20°/s in 1 ms
+  // samples (1500 samples each, so that the test takes seconds; at 5°/s over 6 s the gaps measured
+  // 0.38 % in s and 0.31 % in R). Refined: the memory's cells and the lattice's intervals halved,
+  // the lattice's rows kept. Compared at every sample: the largest relative difference of s, and
+  // of R relative to the run's largest |R| (as against the Lagrangian reference).
+  SinkageFieldOptions fine;
+  fine.cells_across = 2 * SinkageFieldOptions{}.cells_across;
+  const double rate = 20.0 * deg;
+  for (const double kingpin : {0.0, -0.30}) {
+    CAPTURE(kingpin);
+    SinkageWheel coarse = sinkage_wheel("moist-heavy-clay"),
+                 refined = sinkage_wheel("moist-heavy-clay", 1.0, scm_Ke, fine);
+    const SoilMotion pivot{rate * kingpin, 0.0, rate};
+    step_sinkage(coarse.model, coarse.state, {}, coarse.W, 0.0);
+    step_sinkage(refined.model, refined.state, {}, refined.W, 0.0);
+    double worst_s = 0.0, worst_R = 0.0, largest_R = 1.0;
+    for (int i = 0; i < 1500; ++i) {
+      const SinkageOutputs a = step_sinkage(coarse.model, coarse.state, pivot, coarse.W, 1e-3);
+      const SinkageOutputs b = step_sinkage(refined.model, refined.state, pivot, refined.W, 1e-3);
+      worst_s = std::max(worst_s, std::abs(a.sinkage_m / b.sinkage_m - 1.0));
+      worst_R = std::max(worst_R, std::abs(a.rolling_resistance_N - b.rolling_resistance_N));
+      largest_R = std::max(largest_R, std::abs(b.rolling_resistance_N));
+    }
+    INFO("largest differences: s " << worst_s << ", R " << worst_R / largest_R << " of " << largest_R
+                                   << " N");
+    CHECK(coarse.state.sinkage_m >
+          1.2 * coarse.model.static_sinkage_m);  // it dug in: the case is the hard one
+    CHECK(worst_s < 5e-3);                       // MODEL §14's 0.5 %
+    CHECK(worst_R < 5e-3 * largest_R);           // the same, of R
   }
 }
 

@@ -389,10 +389,13 @@ void press(const SinkageMemoryGrid& g, SinkageMemory& m, double s, double s_befo
   const int k_lo = index(lo_y, g.half_width_m, g.ny, false), k_hi = index(hi_y, g.half_width_m, g.ny, true);
   const RigidMap& w = m.wheel_to_grid;
   double depth_bound = m.depth_bound_m;  // (a local: a member would be stored at every node)
+  const double whole = band(g), deepest = std::max(s, s_before);
   for (int i = i_lo; i <= i_hi; ++i)
     for (int k = k_lo; k <= k_hi; ++k) {
-      const double qx = centre_x(g, i), qy = centre_y(g, k);
       const std::size_t c = std::size_t(i) * g.ny + k;
+      // press_node()'s own first test of what it cannot change, before the node's place is computed
+      if (m.inside_m[c] >= whole && m.depth_m[c] >= deepest) continue;
+      const double qx = centre_x(g, i), qy = centre_y(g, k);
       const double px = w.inverse_x(qx, qy), py = w.inverse_y(qx, qy);
       press_node(g, s, s_before, x_c, px, py, m.last_trace.x(px, py), crossings_only, m.depth_m[c],
                  m.inside_m[c], depth_bound);

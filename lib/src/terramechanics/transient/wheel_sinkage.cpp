@@ -84,6 +84,9 @@ WheelSinkageModel make_wheel_sinkage_model(const Soil& soil, const Tyre& tyre, c
   if (o.subdivisions < 1 || o.subdivisions > 64)
     throw_data(fmt::format("{}sinkage field: {} lattice intervals per cell: expected [1, 64]", prefix,
                            o.subdivisions));
+  if (o.lattice_rows < 1 || o.lattice_rows > 1000)
+    throw_data(fmt::format("{}sinkage field: {} lattice rows across the tyre: expected [1, 1000]", prefix,
+                           o.lattice_rows));
   WheelSinkageModel m;
   m.radius_m = tyre.radius_m;
   m.width_m = tyre.width_m;
@@ -97,7 +100,7 @@ WheelSinkageModel make_wheel_sinkage_model(const Soil& soil, const Tyre& tyre, c
   const double reach = tread_half_length_m(r, m.max_sinkage_m);
   m.grid = make_sinkage_memory_grid(r, b, reach, o.margin_along_m.value_or(contact.contact_length_m),
                                     o.margin_across_m.value_or(b), o.cells_across);
-  m.lattice = make_tread_lattice(r, b, reach, m.grid.cell_m / o.subdivisions, o.cells_across);
+  m.lattice = make_tread_lattice(r, b, reach, m.grid.cell_m / o.subdivisions, o.lattice_rows);
   return m;
 }
 

@@ -21,10 +21,14 @@ namespace dutycycle {
 
 struct SinkageFieldOptions {
   double unloading_modulus_Pa_per_m = 0.0;  ///< K_e, > 0
-  int cells_across = 24;                    ///< memory cells across the tyre width b
-  int subdivisions = 4;                     ///< lattice intervals per memory cell along the heading
-  std::optional<double> margin_along_m;     ///< default: the static contact length L_s
-  std::optional<double> margin_across_m;    ///< default: the tyre width b
+  /// The memory's resolution carries the field's discretisation error, the lattice's hardly (model.md
+  /// §14, "Numerics": at 1 kHz, 24 → 48 memory cells moved a clay pivot's sinkage 1 %, halving the
+  /// lattice's intervals or rows 0.1–0.5 %), so the memory is twice as fine as the lattice's rows.
+  int cells_across = 48;  ///< memory cells across the tyre width b (1 cm on the T6.180's 0.48 m)
+  int subdivisions = 2;   ///< lattice intervals per memory cell along the heading (5 mm)
+  int lattice_rows = 24;  ///< the tread lattice's rows across b (2 cm)
+  std::optional<double> margin_along_m;   ///< default: the static contact length L_s
+  std::optional<double> margin_across_m;  ///< default: the tyre width b
 };
 
 struct WheelSinkageModel {
