@@ -368,6 +368,8 @@ TEST_CASE("sinkage field: errors name the quantity and the expected range", "[si
   o.lattice_rows = 1001;
   CHECK_THROWS_WITH(make_wheel_sinkage_model(loam, t6.tyre, c, o),
                     Catch::Contains("1001 lattice rows across the tyre: expected [1, 1000]"));
+  o.lattice_rows = 12;  // the lattice's rows are their own, not the memory's cells across
+  CHECK(make_wheel_sinkage_model(loam, t6.tyre, c, o).lattice.rows == 12);
   o.lattice_rows = 24;
   const WheelSinkageModel m = make_wheel_sinkage_model(loam, t6.tyre, c, o);
   WheelSinkageState st = make_wheel_sinkage_state(m);
@@ -562,7 +564,7 @@ TEST_CASE("sinkage field: at 1 kHz the default grid is within 0.5 % of the grid 
 }
 
 TEST_CASE("sinkage field: z_p at the lattice's nodes, cached, is memory_value_at", "[sinkage][memory]") {
-  // memory_values_on_lattice (each centre's profile term and quadratics computed once, the
+  // memory_values_on_lattice (each centre's profile term computed once, the
   // stencil reused between nodes, u and v linear along a row) against memory_value_at, the plain
   // definition, at every node of the lattice: after a pivot 0.30 m from K (the grid turned under
   // the lattice, the pit's creases), a roll (a whole-cell shift, the rut) and at rest.

@@ -55,15 +55,18 @@ double footprint_distance(const SinkageMemoryGrid& g, double x_c, double px, dou
 /// at the sample's pose only would miss up to rise(VΔt/2) — 75 µm at 2 cm per sample, 15 kPa
 /// through K_e — in a pattern set by how the nodes fall between the samples. Elsewhere on the
 /// path the depth is monotone, and the ends are this press and the last.
-void press_node(const SinkageMemoryGrid& g, double s, double s_before, double x_c, double px, double py,
-                double x_before, bool crossings_only, double& depth, double& inside, double& depth_bound) {
+///
+/// Returns |depth| where it wrote the node, else 0 (the caller's running bound of |depth|: by value,
+/// so that the bound stays in a register through the caller's loop).
+double press_node(const SinkageMemoryGrid& g, double s, double s_before, double x_c, double px, double py,
+                  double x_before, bool crossings_only, double& depth, double& inside) {
   if (std::abs(px) >= std::min(g.radius_m, x_c + band(g)) || std::abs(py) > g.tread_half_width_m + band(g))
-    return;
+    return 0.0;
   const bool crossed = (px > 0.0) != (x_before > 0.0) && px != x_before;
-  if (crossings_only && !crossed) return;
+  if (crossings_only && !crossed) return 0.0;
   // Nothing to change where the node is inside the pressed region by the whole band and already
   // deeper than the tread reaches (at most max(s, s_before)): most of a rut, a pit at rest.
-  if (inside >= band(g) && depth >= std::max(s, s_before)) return;
+  if (inside >= band(g) && depth >= std::max(s, s_before)) return 0.0;
   double zt = tread_depth_m(s, tread_rise_m(g.radius_m, px));
   if (crossed) zt = std::max(zt, s_before + (s - s_before) * x_before / (x_before - px));
   const double d = footprint_distance(g, x_c, px, py);
@@ -72,7 +75,7 @@ void press_node(const SinkageMemoryGrid& g, double s, double s_before, double x_
   const bool pressed = inside > 0.0, unset = !pressed && depth == 0.0;
   if (unset || (pressed ? d > 0.0 : true)) depth = unset ? zt : std::max(depth, zt);
   inside = std::max(inside, d);
-  depth_bound = std::max(depth_bound, std::abs(depth));
+  return std::abs(depth);
 }
 
 }  // namespace
@@ -115,8 +118,6 @@ SinkageMemory make_sinkage_memory(const SinkageMemoryGrid& g) {
   m.next_inside.assign(cells, 0.0);
   m.profile.assign(cells, 0.0);
   m.profile_stamp.assign(cells, 0);
-  m.quadratics.assign(6 * cells, 0.0);
-  m.quadratics_stamp.assign(cells, 0);
   return m;
 }
 
@@ -130,8 +131,9 @@ void start_in_pit(const SinkageMemoryGrid& g, SinkageMemory& m, double zs, doubl
   for (int i = 0; i < g.nx; ++i)
     for (int k = 0; k < g.ny; ++k) {
       const std::size_t c = std::size_t(i) * g.ny + k;
-      press_node(g, zs, zs, x_s, centre_x(g, i), centre_y(g, k), centre_x(g, i), false, m.depth_m[c],
-                 m.inside_m[c], m.depth_bound_m);
+      m.depth_bound_m =
+          std::max(m.depth_bound_m, press_node(g, zs, zs, x_s, centre_x(g, i), centre_y(g, k), centre_x(g, i),
+                                               false, m.depth_m[c], m.inside_m[c]));
     }
 }
 
@@ -217,7 +219,7 @@ namespace {
 /// What memory_value() reads around a point whose stencil lies inside the grid: the quadratics of
 /// G and of the depth in rows k0 and k0 + 1 through centres ic − 1..ic + 1, and the level set at
 /// the cell's four corners (i0, k0)..(i0 + 1, k0 + 1). Consecutive lattice nodes mostly share
-/// them (four intervals per cell along the heading).
+/// them (two intervals per cell along the heading).
 struct Stencil {
   int ic = -2, i0 = -2, k0 = -2;
   Quadratic G0, G1, E0, E1;
@@ -240,21 +242,11 @@ void memory_values_on_lattice(const SinkageMemoryGrid& g, SinkageMemory& m, cons
   const RigidMap& w = m.wheel_to_grid;
   const auto at = [&](const std::vector<double>& f, int i, int k) { return f[std::size_t(i) * g.ny + k]; };
   // The quadratics of G and of the depth along the grid's x through centres i − 1..i + 1 of row k
-  // (1 ≤ i ≤ nx − 2), each computed once and shared by the lattice rows on either side of row k.
+  // (1 ≤ i ≤ nx − 2), for the stencil, which consecutive nodes of a row share.
   const auto quadratics = [&](int i, int k, Quadratic& G, Quadratic& E) {
-    const std::size_t c = std::size_t(i) * g.ny + k;
-    double* q = &m.quadratics[6 * c];
-    if (m.quadratics_stamp[c] != m.stamp) {
-      const std::vector<double>& d = m.depth_m;
-      G = quadratic_through(profile(i - 1, k), profile(i, k), profile(i + 1, k), false);
-      E = quadratic_through(at(d, i - 1, k), at(d, i, k), at(d, i + 1, k), true);
-      q[0] = G.centre, q[1] = G.difference, q[2] = G.curvature, q[3] = E.centre, q[4] = E.difference,
-      q[5] = E.curvature;
-      m.quadratics_stamp[c] = m.stamp;
-      return;
-    }
-    G = {q[0], q[1], q[2]};
-    E = {q[3], q[4], q[5]};
+    const std::vector<double>& d = m.depth_m;
+    G = quadratic_through(profile(i - 1, k), profile(i, k), profile(i + 1, k), false);
+    E = quadratic_through(at(d, i - 1, k), at(d, i, k), at(d, i + 1, k), true);
   };
   Stencil st;
   for (int row = 0; row < t.rows; ++row) {
@@ -397,8 +389,8 @@ void press(const SinkageMemoryGrid& g, SinkageMemory& m, double s, double s_befo
       if (m.inside_m[c] >= whole && m.depth_m[c] >= deepest) continue;
       const double qx = centre_x(g, i), qy = centre_y(g, k);
       const double px = w.inverse_x(qx, qy), py = w.inverse_y(qx, qy);
-      press_node(g, s, s_before, x_c, px, py, m.last_trace.x(px, py), crossings_only, m.depth_m[c],
-                 m.inside_m[c], depth_bound);
+      depth_bound = std::max(depth_bound, press_node(g, s, s_before, x_c, px, py, m.last_trace.x(px, py),
+                                                     crossings_only, m.depth_m[c], m.inside_m[c]));
     }
   m.depth_bound_m = depth_bound;
 }

@@ -64,14 +64,14 @@ struct SinkageMemory {
   /// quadratic's 1.25, the concave-only one's linear 1 + |t| — at half a cell).
   double depth_bound_m = 0.0;
   /// memory_values_on_lattice's cache of the profile term G = depth + rise(x_n) per centre, valid
-  /// where profile_stamp equals stamp; stamp changes whenever the map or the field does.
-  /// and of the quadratics along the grid's x through each centre and its two neighbours (of G and
-  /// of the depth, 6 numbers per centre). Caches, not state: a state written out and read back
-  /// (the FMU's state bytes) needs none of them, and must not read stamp back (it only grows, so
-  /// that no entry cached before can pass for one of the field read back; follow_wheel() and
-  /// press() move it on before the next read).
-  std::vector<double> profile, quadratics;
-  std::vector<std::uint64_t> profile_stamp, quadratics_stamp;
+  /// where profile_stamp equals stamp; stamp changes whenever the map or the field does. (The
+  /// quadratics through each centre are not cached: the lattice's rows, two cells apart, share
+  /// none.) A cache, not state: a state written out and read back (the FMU's state bytes) needs
+  /// none of it, and must not read stamp back (it only grows, so that no entry cached before can
+  /// pass for one of the field read back; follow_wheel() and press() move it on before the next
+  /// read).
+  std::vector<double> profile;
+  std::vector<std::uint64_t> profile_stamp;
   std::uint64_t stamp = 1;
 };
 
