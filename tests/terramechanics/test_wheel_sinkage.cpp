@@ -467,8 +467,9 @@ TEST_CASE("sinkage field: against a Lagrangian reference of material points", "[
     for (const char* soil : {"fertile-loam", "moist-heavy-clay"}) {
       const ReferenceGap g = against_lagrangian(soil, {{0.0, rate, 0.0, 0.2, 30}}, 0.8L, -0.8L, 0.8L);
       CHECK(g.final_s > 1.15 * g.first_s);  // it digs in: progressive sinkage, nothing added for it
-      // 0.6 %: measured 0.26 % (loam) and 0.53 % (clay) on the default 2 cm grid, the library
-      // deeper (the creases a turning tread leaves in the pit, rounded between centres)
+      // 0.6 %: measured 0.07 % (loam) and 0.33 % (clay) on the default 1 cm grid (0.26 % and
+      // 0.53 % on 2 cm), the library deeper (the creases a turning tread leaves in the pit,
+      // rounded between centres)
       CHECK(g.sinkage < 6e-3);
       CHECK(g.resistance * std::max(1.0, std::abs(g.ref_R)) < 1.0);  // both 0 by symmetry (a re-map: 3 mN)
     }
@@ -476,8 +477,8 @@ TEST_CASE("sinkage field: against a Lagrangian reference of material points", "[
   SECTION("a wheel 0.30 m from the pivot (it rolls back 0.16 m over 30°)") {
     for (const char* soil : {"fertile-loam", "moist-heavy-clay"}) {
       const ReferenceGap g = against_lagrangian(soil, {{0.0, rate, -0.30, 0.2, 30}}, 0.8L, -1.0L, 0.8L);
-      // 0.6 % and 1.5 % of the largest R: measured 0.07 % and 0.29 % (loam), 0.31 % and 0.94 %
-      // (clay)
+      // 0.6 % and 1.5 % of the largest R: measured 0.03 % and 0.12 % (loam), 0.31 % and 0.56 %
+      // (clay) on the default 1 cm grid (0.07/0.29 %, 0.31/0.94 % on 2 cm)
       CHECK(g.sinkage < 6e-3);
       CHECK(g.resistance < 1.5e-2);
     }
@@ -485,14 +486,14 @@ TEST_CASE("sinkage field: against a Lagrangian reference of material points", "[
   SECTION("a short roll out of the pit, 0.5 m at 0.25 m/s") {
     const ReferenceGap g =
         against_lagrangian("fertile-loam", {{0.25, 0.0, 0.0, 0.04, 50}}, 1.3L, -0.4L, 0.4L);
-    // measured 0.08 % and 0.19 %
+    // measured 0.04 % and 0.09 % (0.08 % and 0.19 % on 2 cm cells)
     CHECK(g.sinkage < 3e-3);
     CHECK(g.resistance < 6e-3);
   }
   SECTION("turning at 10°/s while rolling at 2 m/s, 0.6 m") {
     const ReferenceGap g =
         against_lagrangian("fertile-loam", {{2.0, 2 * rate, 0.0, 0.01, 30}}, 1.4L, -0.5L, 0.6L);
-    // measured 0.27 % and 1.3 % of the peak R while it builds up
+    // measured 0.03 % and 0.07 % of the peak R while it builds up (0.27 % and 1.3 % on 2 cm cells)
     CHECK(g.sinkage < 6e-3);
     CHECK(g.resistance < 2.5e-2);
   }
