@@ -365,6 +365,12 @@ TEST_CASE("sinkage field: errors name the quantity and the expected range", "[si
   o.cells_across = 0;
   CHECK_THROWS_WITH(make_wheel_sinkage_model(loam, t6.tyre, c, o), Catch::Contains("expected [1, 1000]"));
   o.cells_across = 24;
+  o.lattice_rows = 1001;
+  CHECK_THROWS_WITH(make_wheel_sinkage_model(loam, t6.tyre, c, o),
+                    Catch::Contains("1001 lattice rows across the tyre: expected [1, 1000]"));
+  o.lattice_rows = 12;  // the lattice's rows are their own, not the memory's cells across
+  CHECK(make_wheel_sinkage_model(loam, t6.tyre, c, o).lattice.rows == 12);
+  o.lattice_rows = 24;
   const WheelSinkageModel m = make_wheel_sinkage_model(loam, t6.tyre, c, o);
   WheelSinkageState st = make_wheel_sinkage_state(m);
   CHECK_THROWS_WITH(step_sinkage(m, st, {std::nan(""), 0.0, 0.0}, 10000.0, 0.01),
@@ -461,8 +467,9 @@ TEST_CASE("sinkage field: against a Lagrangian reference of material points", "[
     for (const char* soil : {"fertile-loam", "moist-heavy-clay"}) {
       const ReferenceGap g = against_lagrangian(soil, {{0.0, rate, 0.0, 0.2, 30}}, 0.8L, -0.8L, 0.8L);
       CHECK(g.final_s > 1.15 * g.first_s);  // it digs in: progressive sinkage, nothing added for it
-      // 0.6 %: measured 0.26 % (loam) and 0.53 % (clay) on the default 2 cm grid, the library
-      // deeper (the creases a turning tread leaves in the pit, rounded between centres)
+      // 0.6 %: measured 0.07 % (loam) and 0.33 % (clay) on the default 1 cm grid (0.26 % and
+      // 0.53 % on 2 cm), the library deeper (the creases a turning tread leaves in the pit,
+      // rounded between centres)
       CHECK(g.sinkage < 6e-3);
       CHECK(g.resistance * std::max(1.0, std::abs(g.ref_R)) < 1.0);  // both 0 by symmetry (a re-map: 3 mN)
     }
@@ -470,8 +477,8 @@ TEST_CASE("sinkage field: against a Lagrangian reference of material points", "[
   SECTION("a wheel 0.30 m from the pivot (it rolls back 0.16 m over 30°)") {
     for (const char* soil : {"fertile-loam", "moist-heavy-clay"}) {
       const ReferenceGap g = against_lagrangian(soil, {{0.0, rate, -0.30, 0.2, 30}}, 0.8L, -1.0L, 0.8L);
-      // 0.6 % and 1.5 % of the largest R: measured 0.07 % and 0.29 % (loam), 0.31 % and 0.94 %
-      // (clay)
+      // 0.6 % and 1.5 % of the largest R: measured 0.03 % and 0.12 % (loam), 0.31 % and 0.56 %
+      // (clay) on the default 1 cm grid (0.07/0.29 %, 0.31/0.94 % on 2 cm)
       CHECK(g.sinkage < 6e-3);
       CHECK(g.resistance < 1.5e-2);
     }
@@ -479,14 +486,14 @@ TEST_CASE("sinkage field: against a Lagrangian reference of material points", "[
   SECTION("a short roll out of the pit, 0.5 m at 0.25 m/s") {
     const ReferenceGap g =
         against_lagrangian("fertile-loam", {{0.25, 0.0, 0.0, 0.04, 50}}, 1.3L, -0.4L, 0.4L);
-    // measured 0.08 % and 0.19 %
+    // measured 0.04 % and 0.09 % (0.08 % and 0.19 % on 2 cm cells)
     CHECK(g.sinkage < 3e-3);
     CHECK(g.resistance < 6e-3);
   }
   SECTION("turning at 10°/s while rolling at 2 m/s, 0.6 m") {
     const ReferenceGap g =
         against_lagrangian("fertile-loam", {{2.0, 2 * rate, 0.0, 0.01, 30}}, 1.4L, -0.5L, 0.6L);
-    // measured 0.27 % and 1.3 % of the peak R while it builds up
+    // measured 0.03 % and 0.07 % of the peak R while it builds up (0.27 % and 1.3 % on 2 cm cells)
     CHECK(g.sinkage < 6e-3);
     CHECK(g.resistance < 2.5e-2);
   }
@@ -503,25 +510,62 @@ TEST_CASE("sinkage field: grid and margin refinement change sinkage and rolling 
     const double rate = 5.0 * deg;
     return run(w, {rate * -0.30, 0.0, rate}, 0.2, 30);
   };
-  SinkageFieldOptions base, fine, sub, margin;
-  fine.cells_across = 48;
-  sub.subdivisions = 8;
+  SinkageFieldOptions base, fine, sub, rows, margin;
+  fine.cells_across = 2 * base.cells_across;
+  sub.subdivisions = 2 * base.subdivisions;
+  rows.lattice_rows = 2 * base.lattice_rows;
   margin.margin_along_m = 2.0 * solve_contact(soil_named(soil), tractor_named("t6-180").tyre,
                                               {tractor_named("t6-180").front_axle_load_N, std::nullopt})
                                     .contact_length_m;
   margin.margin_across_m = 2.0 * 0.48;
   const SinkageOutputs a = pivot(base);
-  for (const SinkageFieldOptions& o : {fine, sub, margin}) {
+  for (const SinkageFieldOptions& o : {fine, sub, rows, margin}) {
     const SinkageOutputs b = pivot(o);
-    CAPTURE(o.cells_across, o.subdivisions, a.sinkage_m, b.sinkage_m, a.rolling_resistance_N,
+    CAPTURE(o.cells_across, o.subdivisions, o.lattice_rows, a.sinkage_m, b.sinkage_m, a.rolling_resistance_N,
             b.rolling_resistance_N);
     CHECK(a.sinkage_m == Approx(b.sinkage_m).epsilon(5e-3));
     CHECK(a.rolling_resistance_N == Approx(b.rolling_resistance_N).epsilon(5e-3));
   }
 }
 
+TEST_CASE("sinkage field: at 1 kHz the default grid is within 0.5 % of the grid refined by 2",
+          "[sinkage][grid][sweep]") {
+  // MODEL §14's limit at the bench's sample rate, on its worst case (benchmarks/sinkage_grid_study.py,
+  // model.md §14 "Numerics": moist heavy clay, whose pivots dig in 3–4 cm and whose sinkage the
+  // memory's cell moves most): the pivots about C and about K 0.30 m aside, 30° at 20°/s in 1 ms
+  // samples (1500 samples each, so that the test takes seconds; at 5°/s over 6 s the gaps measured
+  // 0.38 % in s and 0.31 % in R). Refined: the memory's cells and the lattice's intervals halved,
+  // the lattice's rows kept. Compared at every sample: the largest relative difference of s, and
+  // of R relative to the run's largest |R| (as against the Lagrangian reference).
+  SinkageFieldOptions fine;
+  fine.cells_across = 2 * SinkageFieldOptions{}.cells_across;
+  const double rate = 20.0 * deg;
+  for (const double kingpin : {0.0, -0.30}) {
+    CAPTURE(kingpin);
+    SinkageWheel coarse = sinkage_wheel("moist-heavy-clay"),
+                 refined = sinkage_wheel("moist-heavy-clay", 1.0, scm_Ke, fine);
+    const SoilMotion pivot{rate * kingpin, 0.0, rate};
+    step_sinkage(coarse.model, coarse.state, {}, coarse.W, 0.0);
+    step_sinkage(refined.model, refined.state, {}, refined.W, 0.0);
+    double worst_s = 0.0, worst_R = 0.0, largest_R = 1.0;
+    for (int i = 0; i < 1500; ++i) {
+      const SinkageOutputs a = step_sinkage(coarse.model, coarse.state, pivot, coarse.W, 1e-3);
+      const SinkageOutputs b = step_sinkage(refined.model, refined.state, pivot, refined.W, 1e-3);
+      worst_s = std::max(worst_s, std::abs(a.sinkage_m / b.sinkage_m - 1.0));
+      worst_R = std::max(worst_R, std::abs(a.rolling_resistance_N - b.rolling_resistance_N));
+      largest_R = std::max(largest_R, std::abs(b.rolling_resistance_N));
+    }
+    INFO("largest differences: s " << worst_s << ", R " << worst_R / largest_R << " of " << largest_R
+                                   << " N");
+    CHECK(coarse.state.sinkage_m >
+          1.2 * coarse.model.static_sinkage_m);  // it dug in: the case is the hard one
+    CHECK(worst_s < 5e-3);                       // MODEL §14's 0.5 %
+    CHECK(worst_R < 5e-3 * largest_R);           // the same, of R
+  }
+}
+
 TEST_CASE("sinkage field: z_p at the lattice's nodes, cached, is memory_value_at", "[sinkage][memory]") {
-  // memory_values_on_lattice (each centre's profile term and quadratics computed once, the
+  // memory_values_on_lattice (each centre's profile term computed once, the
   // stencil reused between nodes, u and v linear along a row) against memory_value_at, the plain
   // definition, at every node of the lattice: after a pivot 0.30 m from K (the grid turned under
   // the lattice, the pit's creases), a roll (a whole-cell shift, the rut) and at rest.
