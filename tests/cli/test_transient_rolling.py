@@ -47,6 +47,7 @@ sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "reference"))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "support"))
 import entry_angle_lagrangian as entry_angle  # noqa: E402
+import pivot_entry  # noqa: E402
 import transient_lagrangian as lagrangian  # noqa: E402
 from check_runner import Failure, run_checks  # noqa: E402
 from model import Reference  # noqa: E402
@@ -115,7 +116,10 @@ class Checks:
                 w, _ = self.wheel(soil, "t6-180", wheel_load=27755.0, d=0.0)
                 return lagrangian.Lagrangian(w, lagrangian.ChainMotion(t, g, g, 0.0, 2.64, 1.85, 1, 0.0), h)
 
-            fine, coarse = with_error(make, [0, 30])
+            lag = make(H)
+            fine, coarse = lag.run([0, 1, 5, 30]), make(2 * H).run([0, 1, 5, 30])
+            notes.append("%s M_sh against the entry angles %s" % (soil, self.entry_angles(lag, g, fine, coarse)))
+            fine, coarse = [fine[0], fine[3]], [coarse[0], coarse[3]]
             for got, err, figure in ((fine[0].s, abs(fine[0].s - coarse[0].s), start),
                                      (fine[1].s, abs(fine[1].s - coarse[1].s), end)):
                 # The published figures are the library's, to 3 digits (half a unit of the last
@@ -132,6 +136,33 @@ class Checks:
                 raise Failure("%s: no progressive sinkage (%.4f -> %.4f m)" % (soil, fine[0].s, fine[1].s))
             notes.append("%s %.3f -> %.3f cm" % (soil, 100 * fine[0].s, 100 * fine[1].s))
         return "; ".join(notes)
+
+    def entry_angles(self, lag, g, fine, coarse):
+        """The pivot about C's M_sh at 1, 5 and 30 deg against tests/reference/pivot_entry.py: the
+        slip rho (psi - psi_e) of each point since it entered the stretch |x| <= sqrt(s (2 r - s)),
+        |y| <= b/2 (model.md section 14's rule), from this run's s history, on this run's own
+        capacities: a check of the reference's transport of the slip alone (its fresh layers, its
+        partial cells, the contact's growth as the wheel digs in), whatever its stresses."""
+        w = lag.w
+        history = np.array(lag.history)
+        yaw = np.interp(history[:, 0], lag.m.t, g)
+        reach = np.sqrt(history[:, 1] * (2 * w.r - history[:, 1]))
+        reach[0] = w.xs  # at rest the stretch is section 5's pit
+        notes = []
+        for sample, f, c in zip((1, 5, 30), fine[1:], coarse[1:]):
+            X, Y, T = f.cells
+            exact = pivot_entry.entry_moment(X, Y, T, lag.h, w.b, w.K_s, g[sample], yaw, reach, sub=4,
+                                             step=0.25 * RAD)
+            # The reference's error: its change at 2h, at least 1e-3 of it (first order where the
+            # fresh layers cross its lattice and not monotone: measured 1e-3-1.9e-3 from the entry
+            # angles at h = 5 mm, changes at 2h of 1e-4-1.6e-3); the quadrature's own, its points
+            # at a quarter of the lattice's cells against an eighth: 4e-4 (5e-4).
+            tol = max(abs(f.M_sh - c.M_sh), 1e-3 * abs(exact)) + 5e-4 * abs(exact)
+            if not abs(f.M_sh - exact) <= tol:
+                raise Failure("pivot about C at %d deg: M_sh %.6g N m against the entry angles' %.6g (tolerance %.3g)"
+                              % (sample, f.M_sh, exact, tol))
+            notes.append("%+.1g" % (f.M_sh / exact - 1))
+        return "/".join(notes)
 
     def check_shear_limits(self):
         """K_s -> 0, 0.01 deg into a standing pivot from the pit: the extended preset's shear terms
@@ -467,20 +498,27 @@ TOLERANCES = {
     # < 0.5 %; its memory cells are 1.2 cm on the T4.75.4RM), measured here s within 0.28 % (pivot),
     # 0.13 % (roll-out), 0.58 % (lock-to-lock), 0.9 % (the pivot about the centre at 30 deg on the
     # clay, where the corners dig deepest), R's moment within 1.1 %, the bulldozing's within 1.8 %
-    # (the depth's square: twice the sinkage's share): s 1 %, M_roll 1.5 %, M_bu 2 % (not in the lock-to-lock: its faces' signs, tanh((v_y + psi_dot x)/
-    # (omega_eps |x|)), change within the patch at speed and turn with the hub in a sample; the
-    # library takes them at its last sub-step's middle, this reference at the sample: measured
-    # 5-16 % apart). On asphalt the sinkage is section 5's chord depth on both sides. NOT COMPARED on soil: M_sh, the mobilised fraction and the hub torque with the
-    # catalog's K_s. The library's default grid is 1-14 % above the reference; toward 128 x 64 cells
-    # it converges on it at first order in the roll-outs and the first degrees of the pivots, but
-    # keeps 1.3-4.8 % above it in the pivot past 20 deg and the lock-to-lock on the clay, which no
-    # grid share explains (test_transient_rolling.py --report pivot:moist-heavy-clay --grids
-    # 32x16,64x32,128x64). With K_s -> 0 they agree (check_shear_limit_chain): the capacities and
-    # levers agree, the slip's mobilisation does not; which side is wrong is open.
-    ("pivot", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_bu=2e-2),
-    ("centre", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_bu=2e-2),
-    ("roll-out", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_bu=2e-2),
-    ("lock-to-lock", "soil"): dict(s=1e-2, M_roll=1.5e-2),
+    # (the depth's square: twice the sinkage's share): s 1 %, M_roll 1.5 %, M_bu 2 % (not in the
+    # lock-to-lock: its faces' signs, tanh((v_y + psi_dot x)/(omega_eps |x|)), change within the
+    # patch at speed and turn with the hub in a sample; the library takes them at its last
+    # sub-step's middle, this reference at the sample: measured 5-16 % apart). On asphalt the
+    # sinkage is section 5's chord depth on both sides.
+    # The shear with the catalog's K_s (M_sh, the mobilised fraction; M from its terms' shares):
+    # the shear grid's error at 32 x 16, measured as the change to 128 x 64 (on soil the grid spans
+    # the lattice's reach, twice the contact, so its cells are 1.8 cm on the T4.75.4RM; the
+    # stretch's ends lie inside them, model.md section 14, the wiring), + the sinkage field's
+    # capacities, whose fully mobilised moment the K_s -> 0 check holds within 0.6 %:
+    #   pivot about K   grid 0.75 %, and on the clay at 6-10 deg 0.6-0.9 % left on 128 x 64  -> 1.5 %
+    #   pivot about C   grid 0.85 % (measured -0.85 % against the reference)                 -> 1.5 %
+    #   roll-out        grid 2.1 % (clay; the rut's front arc 1.8 cm cells), measured 2.6 %    -> 3 %
+    #   lock-to-lock    grid 1.3 % (2.8 % at its 0.1 s sample, a sixth of the largest M_sh)    -> 3 %
+    # (test_transient_rolling.py --report CASE:SOIL --grids 32x16,128x64; before the stretch's
+    # ends were placed inside the cells the library was 1-14 % above this reference and did not
+    # converge to it, model.md section 14.) The lock-to-lock's M is not compared (its M_bu).
+    ("pivot", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_bu=2e-2, M_sh=1.5e-2, mobilised=1.5e-2, M=0.0),
+    ("centre", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_bu=2e-2, M_sh=1.5e-2, mobilised=1.5e-2, M=0.0),
+    ("roll-out", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_bu=2e-2, M_sh=3e-2, mobilised=3e-2, M=0.0),
+    ("lock-to-lock", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_sh=3e-2, mobilised=3e-2),
 }
 
 # The printed resolution of each column (6 decimals of N m, 9 of the fraction and of m).
@@ -521,7 +559,8 @@ def main():
         ("reference: straight roll's R = Bekker less the rebound", c.check_straight_roll),
         ("reference: mirror of the wheels", c.check_mirror),
         ("reference: asphalt's static patch = the entry-angle reference", c.check_static_patch),
-        ("reference: pivot about the centre, model.md section 14's sinkages", c.check_pivot_figures),
+        ("reference: pivot about the centre, model.md section 14's sinkages and the entry angles' shear",
+         c.check_pivot_figures),
     ]
     if not args.reference_only:
         surfaces = ["asphalt"]

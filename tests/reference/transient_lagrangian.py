@@ -296,6 +296,7 @@ class Sample:
     mobilised: float = 0.0
     omega: float = 0.0
     W: float = 0.0
+    cells: tuple = None  # the last sub-step's cells: wheel-frame centres X, Y and shear capacity T
 
 
 class Lagrangian:
@@ -327,6 +328,8 @@ class Lagrangian:
         self.press_iterations = press_iterations
         self.slip_rule = slip_rule
         self.region = (-w.xs, w.xs)  # the contact's stretch along the heading: the pit's at rest
+        # for the checks: (time, s) after each sub-step's balance
+        self.history = [(motion.t[0], w.zs)]
         self.omega = 0.0
         self.rolled = False  # a sub-step has set omega
         self.pose = motion.pose(0, 0.0)
@@ -456,6 +459,7 @@ class Lagrangian:
                 if abs(s_new - s_prev) <= 1e-12 * s_new:
                     break
             self.s = s_new
+            self.history.append((T1, s_new))
             sigma = CellStress(w, zpn, ra, rb, rc)(s_new)[0]
             pressed = np.where(under, np.maximum(zpn, path_max(r, s_last, s_new, X0n, Xn)), zpn)
             zp[near] = pressed
@@ -582,6 +586,7 @@ class Lagrangian:
         mobilised = float(np.sum(T * g)) / cap if cap > 0 else 0.0
         self.pose = p1
         out = Sample(s=self.s, M_sh=M_sh, mobilised=mobilised, omega=omega)
+        out.cells = (Xn, Yn, T)
         out.W = float(np.sum(sigma * area))
         if w.rigid:
             out.R = w.f_r * w.W

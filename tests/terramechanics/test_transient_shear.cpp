@@ -638,9 +638,13 @@ TEST_CASE("transient: over a pivot cycle the hub's work is the work of the stres
   const EnergyBalance e = pivot_cycle(w, 15 * deg, 10 * deg, 2e-3);
   INFO("hub " << e.hub_work_J << " J (gross " << e.gross_hub_work_J << " J), field " << e.field_work_J
               << " J, stored at the end " << e.stored_J << " J");
-  // 1 % of the gross work: the boundary cells' two quadratures differ by the share of a cell the
-  // fresh layer fills against K_s, measured 0.2–0.6 % on §10's static patch.
-  CHECK_THAT(e.field_work_J - e.hub_work_J, WithinAbs(0.0, 0.01 * e.gross_hub_work_J));
+  // 1 % of the gross work (2.5 % on soil): the boundary cells' two quadratures differ by the share
+  // of a cell the fresh layer fills against K_s, measured 0.7–1.0 % on §10's static patch
+  // (asphalt), 0.2–0.6 % on fertile loam; on moist heavy clay the stretch's ends move out with
+  // the wheel's fast sinkage and take soil in as a flow would (model.md §14, the wiring), so its
+  // layers are thicker: 1.1 % locked, 1.8 % rolling (0.6 % and 1.0 % before the ends moved).
+  const double share = std::string(soil_id) == "asphalt" ? 0.01 : 0.025;
+  CHECK_THAT(e.field_work_J - e.hub_work_J, WithinAbs(0.0, share * e.gross_hub_work_J));
   CHECK(e.hub_work_J > 0.0);  // the cycle dissipates
   // What is not stored in the field at the end has been dissipated: 0 ≤ stored ≤ work. On soil the
   // capacity under a cell changes as the wheel digs in, so the stored energy is that of the

@@ -13,7 +13,7 @@ namespace {
 
 /// "dcRS" and a format number: bytes of another format are refused, never misread.
 constexpr std::uint32_t magic = 0x53526364u;
-constexpr std::uint32_t format_version = 2;  // 2: the sinkage field of model.md §14
+constexpr std::uint32_t format_version = 3;  // 2: the sinkage field of model.md §14; 3: the shear stretch
 
 /// Visits every field of the state in the one order both directions use.
 template <class State, class Visitor>
@@ -22,7 +22,8 @@ void visit(State& s, Visitor&& f) {
   f(s.stream.previous_t_s);
   f(s.stream.previous_u_m);
   for (auto* w : {&s.transient.right, &s.transient.left}) {
-    f(w->jx), f(w->jy), f(w->field_lo), f(w->field_hi), f(w->wheel_speed_rad_per_s);
+    f(w->jx), f(w->jy), f(w->field_lo), f(w->field_hi), f(w->stretch_lo_m), f(w->stretch_hi_m),
+        f(w->wheel_speed_rad_per_s);
     f(w->jx_next), f(w->jy_next), f(w->bx), f(w->by), f(w->xx_jx), f(w->xx_jy), f(w->yy_jx), f(w->yy_jy);
     f(w->layer), f(w->layer_toward), f(w->layer_inner);
     f(w->cell_capacity), f(w->cell_moment), f(w->cell_axle), f(w->capacity_ratio), f(w->axle_ratio);

@@ -16,10 +16,11 @@ inline double face_coordinate(const TransientModel& m, double x) {
   return m.outer_cells + 2 * m.inner_cells + (x - xa) / m.outer_width_m;
 }
 
-/// The divided second differences of the old field over its region, along x and along y; at the
-/// region's first and last column (row) the neighbour's, where there is one.
-void curvatures(const TransientModel& m, TransientState& st) {
-  const int lo = st.field_lo, hi = st.field_hi, ny = m.ny;
+/// The divided second differences of the old field over the columns [lo, hi] whose centres lie in
+/// its stretch, along x and along y; at the first and last column (row) the neighbour's, where
+/// there is one.
+void curvatures(const TransientModel& m, TransientState& st, int lo, int hi) {
+  const int ny = m.ny;
   if (lo > hi) return;
   const double inv_2h2 = 0.5 / (m.hy * m.hy);
   for (int i = lo; i <= hi; ++i) {
@@ -41,6 +42,51 @@ void curvatures(const TransientModel& m, TransientState& st) {
   }
 }
 
+/// The columns [lo, hi] whose centres lie inside the stretch [a, b] (lo > hi: none).
+void centres_inside(const TransientModel& m, double a, double b, int& lo, int& hi) {
+  lo = m.nx, hi = -1;
+  for (int i = 0; i < m.nx; ++i)
+    if (m.x[i] >= a && m.x[i] <= b) lo = std::min(lo, i), hi = i;
+}
+
+/// The contact's stretch along the heading over the columns [lo, hi] in contact. On a rigid
+/// surface their faces (the static patch's). On soil the lattice intervals under stress in any
+/// row, each end capped by the tread's reach into the undisturbed surface, ±√(s(2r − s)): the
+/// front arc meets virgin soil inside an interval, and the capacity map spreads that interval's
+/// stress over the whole of it.
+struct Stretch {
+  double lo = 0.0, hi = 0.0;                ///< its ends
+  double growth_lo = 0.0, growth_hi = 0.0;  ///< how fast each end moves outward over the soil's surface
+};
+
+Stretch contact_stretch(const TransientModel& m, const TransientState& st, int lo, int hi) {
+  Stretch e{m.x_faces[lo], m.x_faces[hi + 1]};
+  if (!m.sinkage) return e;
+  const TreadLattice& t = m.sinkage->lattice;
+  const int intervals = t.nodes - 1;
+  // as the capacity's cut (normalise_columns): a stress below 1e-12 of the largest is the tread
+  // touching the soil to round-off, which must not move an end (the mirrored wheels)
+  const double cut = 1e-12 * *std::max_element(st.sinkage.stress_Pa.begin(), st.sinkage.stress_Pa.end());
+  int first = intervals, last = -1;
+  for (int row = 0; row < t.rows; ++row) {
+    const double* sigma = &st.sinkage.stress_Pa[std::size_t(row) * intervals];
+    for (int j = 0; j < first; ++j)
+      if (sigma[j] > cut) first = j;
+    for (int j = intervals - 1; j > last; --j)
+      if (sigma[j] > cut) last = j;
+  }
+  if (first > last) return e;
+  const double s = st.sinkage.sinkage_m, r = m.radius_m;
+  const double reach = std::sqrt(std::max(0.0, s * (2.0 * r - s)));
+  // an end on the undisturbed surface moves with the sinkage: d reach/dt = (r − s)·ṡ/reach
+  const double growth = reach > 0.0 ? (r - s) * st.sinkage.sinkage_rate_m_per_s / reach : 0.0;
+  e.lo = std::max(e.lo, t.x[first]);
+  e.hi = std::min(e.hi, t.x[last + 1]);
+  if (-reach > e.lo) e.lo = -reach, e.growth_lo = growth;
+  if (reach < e.hi) e.hi = reach, e.growth_hi = growth;
+  return e;
+}
+
 /// The field of the last step, sampled where a soil element was a step ago. It lives on the
 /// columns [lo, hi] that were in contact; a trace that ends outside them (or outside the width)
 /// starts from fresh soil, j = 0.
@@ -58,8 +104,7 @@ class OldField {
   OldField(const TransientModel& m, const TransientState& st, const WheelFrameMotion& w)
       : m_(m),
         st_(st),
-        lo_(st.field_lo),
-        hi_(st.field_hi),
+        started_(st.field_lo <= st.field_hi),
         yaw_rate_(w.yaw_rate),
         vkx_(w.vkx),
         vky_(w.vky),
@@ -68,11 +113,16 @@ class OldField {
         rolling_(st.wheel_speed_rad_per_s * m.radius_m),
         oy_(m.width_m / 2.0),
         inv_hy_(1.0 / m.hy) {
-    if (lo_ <= hi_) {
-      x_lo_ = m.x_faces[lo_];
-      x_hi_ = m.x_faces[hi_ + 1];
+    if (started_) {
+      x_lo_ = st.stretch_lo_m;
+      x_hi_ = st.stretch_hi_m;
+      centres_inside(m, x_lo_, x_hi_, lo_, hi_);
     }
   }
+
+  /// The columns whose centres lie inside the old stretch (first > last: none).
+  int first_column() const { return lo_; }
+  int last_column() const { return hi_; }
 
   /// j at (x0, y0) if that point is in the old contact.
   bool sample(double x0, double y0, double& jx, double& jy) const {
@@ -149,7 +199,7 @@ class OldField {
   /// The share of the straight segment from p (now) back to p0 (a step ago) inside the old
   /// contact: how long the soil element now at p has been in it.
   double share_inside(double px, double py, double x0, double y0) const {
-    if (!(lo_ <= hi_)) return 1.0;  // the first step: everything under the patch is in contact
+    if (!started_) return 1.0;  // the first step: everything under the patch is in contact
     if (px < x_lo_ || px > x_hi_ || py < -oy_ || py > oy_) return 0.0;
     double t = 1.0;
     if (x0 < x_lo_) t = std::min(t, (px - x_lo_) / (px - x0));
@@ -174,7 +224,8 @@ class OldField {
 
   const TransientModel& m_;
   const TransientState& st_;
-  int lo_, hi_;
+  bool started_;
+  int lo_ = 0, hi_ = -1;  // the columns whose centres lie inside the old stretch
   double yaw_rate_, vkx_, vky_, vcx_, vcy_, rolling_, oy_, inv_hy_;
   double x_lo_ = 0.0, x_hi_ = 0.0;
 };
@@ -211,7 +262,7 @@ void advect_cell(const TransientModel& m, TransientState& st, const OldField& ol
 /// (0 elsewhere). `rolling_guess` is the tread at the centre's speed (ω r = v_C·x̂, free rolling):
 /// the last step's ω would feed back from step to step through F.
 void fresh_layer(const TransientModel& m, TransientState& st, const WheelFrameMotion& w, int i, int k,
-                 int new_lo, int new_hi, double rolling_guess) {
+                 int new_lo, int new_hi, const Stretch& stretch, double rolling_guess) {
   const double r = m.radius_m, Ky = m.kingpin_y_m;
   const int c = field_index(m, i, k);
   double layer = 0.0, toward = 0.0;
@@ -225,22 +276,28 @@ void fresh_layer(const TransientModel& m, TransientState& st, const WheelFrameMo
     const double slip = std::sqrt(sx0 * sx0 + sy0 * sy0);
     const double width_x = m.x_faces[i + 1] - m.x_faces[i];
     // The face with the thicker layer; the inner half's midpoint lies a quarter cell inside the
-    // centre, on the way to the next centre inward (if the contact has one that way).
-    const auto share = [&](double inflow, double width, int next, double width_next) {
+    // centre, on the way to the next centre inward (if the contact has one that way). Along x the
+    // face is the stretch's end, which on soil lies inside the cell: the face-side "half" is the
+    // part from the centre to it (face_width twice its length).
+    const auto share = [&](double inflow, double width, int next, double width_next, double face_width) {
       if (!(inflow > 0.0)) return;
-      const double l = std::min(inflow / (slip * width), 1e300);
+      const double l = std::min(inflow / (slip * face_width), 1e300);
       if (l <= layer) return;
       layer = l;
       inner = next >= 0 ? next : c;
       toward = next >= 0 ? (width / 4.0) / ((width + width_next) / 2.0) : 0.0;
     };
     const auto column_width = [&](int j) { return m.x_faces[j + 1] - m.x_faces[j]; };
+    // an end that moves outward over the soil takes it in as if it flowed in (soil covered a
+    // time t ago carries the slip of t)
     if (i == new_lo)
-      share(flow_x, width_x, i < new_hi ? c + m.ny : -1, i < new_hi ? column_width(i + 1) : 0.0);
+      share(flow_x + stretch.growth_lo, width_x, i < new_hi ? c + m.ny : -1,
+            i < new_hi ? column_width(i + 1) : 0.0, m.sinkage ? 2.0 * (px - stretch.lo) : width_x);
     if (i == new_hi)
-      share(-flow_x, width_x, i > new_lo ? c - m.ny : -1, i > new_lo ? column_width(i - 1) : 0.0);
-    if (k == 0) share(flow_y, m.hy, m.ny > 1 ? c + 1 : -1, m.hy);
-    if (k == m.ny - 1) share(-flow_y, m.hy, m.ny > 1 ? c - 1 : -1, m.hy);
+      share(-flow_x + stretch.growth_hi, width_x, i > new_lo ? c - m.ny : -1,
+            i > new_lo ? column_width(i - 1) : 0.0, m.sinkage ? 2.0 * (stretch.hi - px) : width_x);
+    if (k == 0) share(flow_y, m.hy, m.ny > 1 ? c + 1 : -1, m.hy, m.hy);
+    if (k == m.ny - 1) share(-flow_y, m.hy, m.ny > 1 ? c - 1 : -1, m.hy, m.hy);
   }
   const double jx_pred = st.jx_next[c] + rolling_guess / r * st.bx[c];
   const double jy_pred = st.jy_next[c] + rolling_guess / r * st.by[c];
@@ -248,6 +305,36 @@ void fresh_layer(const TransientModel& m, TransientState& st, const WheelFrameMo
       layer > 0.0 ? std::max(1e-300, layer * std::sqrt(jx_pred * jx_pred + jy_pred * jy_pred)) : 0.0;
   st.layer_toward[c] = toward;
   st.layer_inner[c] = inner;
+}
+
+/// A column in contact whose centre lies beyond the stretch's end (the end inside it, on soil):
+/// its soil entered over the covered part, of length `covered`, and carries j = κ u at the
+/// distance u from the end, up to the older soil's j₁ at the centre `inner` inward; taken at the
+/// covered part's midpoint, min(1, κ u/|j₁|)·j₁ (b alike; κ = |v_s|/v_n from the rolling guess's
+/// ω). v_n = inflow_at_centre + yaw_sign·ψ̇·y is the speed at which the end takes soil in: the
+/// soil's through it and the end's own outward motion.
+void edge_column(const TransientModel& m, TransientState& st, const WheelFrameMotion& w, int i, int inner,
+                 double covered, double inflow_at_centre, double yaw_sign, double rolling_guess) {
+  const double r = m.radius_m, Ky = m.kingpin_y_m, px = m.x[i];
+  const double cos_theta = std::sqrt(std::max(0.0, 1.0 - px * px / (r * r)));
+  for (int k = 0; k < m.ny; ++k) {
+    const int c = field_index(m, i, k), n = field_index(m, inner, k);
+    const double py = m.y[k];
+    const double inflow = inflow_at_centre + yaw_sign * w.yaw_rate * py;
+    const double sx = w.vkx - w.yaw_rate * (py - Ky) - rolling_guess * cos_theta,
+                 sy = w.vky + w.yaw_rate * px;
+    const double jx = st.jx_next[n] + rolling_guess / r * st.bx[n],
+                 jy = st.jy_next[n] + rolling_guess / r * st.by[n];
+    const double j1 = std::sqrt(jx * jx + jy * jy);
+    double f = covered > 0.0 ? 1.0 : 0.0;
+    if (covered > 0.0 && inflow > 0.0 && j1 > 0.0)
+      f = std::min(1.0, std::hypot(sx, sy) / inflow * covered / 2.0 / j1);
+    st.jx_next[c] = f * st.jx_next[n];
+    st.jy_next[c] = f * st.jy_next[n];
+    st.bx[c] = f * st.bx[n];
+    st.by[c] = f * st.by[n];
+    st.layer[c] = 0.0;
+  }
 }
 
 }  // namespace
@@ -272,28 +359,55 @@ double advect_shear_field(const TransientModel& m, TransientState& st, const Whe
   // Where the soil now at p was dt (and dt/2) ago: the exact trace of transient/soil_trace.hpp.
   const SoilMotion soil{w.vcx, w.vcy, w.yaw_rate};
   const RigidMap back = soil_trace_back(soil, dt), half = soil_trace_back(soil, dt / 2.0);
-  curvatures(m, st);
   const OldField old(m, st, w);
+  curvatures(m, st, old.first_column(), old.last_column());
   int new_lo = m.nx, new_hi = -1;
   for (int i = 0; i < m.nx; ++i)
     if (st.col_capacity[i] != 0.0) new_lo = std::min(new_lo, i), new_hi = i;
+  Stretch stretch;
+  int centre_lo = m.nx, centre_hi = -1;
+  if (new_lo <= new_hi) {
+    stretch = contact_stretch(m, st, new_lo, new_hi);
+    centres_inside(m, stretch.lo, stretch.hi, centre_lo, centre_hi);
+  }
   const double rolling_guess = m.wheel == WheelFreedom::rolling ? w.vcx : 0.0;
   double total_axle = 0.0;
   for (int i = 0; i < m.nx; ++i) {
     const int c0 = field_index(m, i, 0);
-    if (st.col_capacity[i] == 0.0) {  // no contact: the soil here is unsheared
-      std::fill_n(st.jx_next.begin() + c0, m.ny, 0.0);
-      std::fill_n(st.jy_next.begin() + c0, m.ny, 0.0);
+    if (st.col_capacity[i] != 0.0) total_axle += st.col_axle[i];
+    // no contact, or a centre beyond the stretch's end: the soil here is unsheared
+    if (st.col_capacity[i] == 0.0 || i < centre_lo || i > centre_hi) {
+      for (auto* f : {&st.jx_next, &st.jy_next, &st.bx, &st.by, &st.layer})
+        std::fill_n(f->begin() + c0, m.ny, 0.0);
       continue;
     }
-    total_axle += st.col_axle[i];
     for (int k = 0; k < m.ny; ++k) {
       advect_cell(m, st, old, w, back, half, i, k, dt);
-      if (!w.at_rest) fresh_layer(m, st, w, i, k, new_lo, new_hi, rolling_guess);
+      if (!w.at_rest) fresh_layer(m, st, w, i, k, centre_lo, centre_hi, stretch, rolling_guess);
     }
+  }
+  if (w.at_rest) {  // nothing moves: the edge columns keep their soil's j (model.md §10, standing still)
+    for (int i = new_lo; i <= new_hi; ++i)
+      if (st.col_capacity[i] != 0.0 && (i < centre_lo || i > centre_hi))
+        for (int k = 0; k < m.ny; ++k) {
+          const int c = field_index(m, i, k);
+          st.jx_next[c] = st.jx[c];
+          st.jy_next[c] = st.jy[c];
+        }
+  } else if (centre_lo <= centre_hi) {
+    for (int i = new_lo; i < centre_lo; ++i)
+      if (st.col_capacity[i] != 0.0)
+        edge_column(m, st, w, i, centre_lo, m.x_faces[i + 1] - stretch.lo, -w.vcx + stretch.growth_lo, 1.0,
+                    rolling_guess);
+    for (int i = centre_hi + 1; i <= new_hi; ++i)
+      if (st.col_capacity[i] != 0.0)
+        edge_column(m, st, w, i, centre_hi, stretch.hi - m.x_faces[i], w.vcx + stretch.growth_hi, -1.0,
+                    rolling_guess);
   }
   st.field_lo = new_lo;
   st.field_hi = new_hi;
+  st.stretch_lo_m = stretch.lo;
+  st.stretch_hi_m = stretch.hi;
   return total_axle;
 }
 

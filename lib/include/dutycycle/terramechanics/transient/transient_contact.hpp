@@ -105,7 +105,10 @@ struct TransientState {
   /// j in the wheel frame at the cell centres, index i·ny + k (field_index()); zero outside the
   /// columns [field_lo, field_hi] that were in contact when it was written.
   std::vector<double> jx, jy;
-  int field_lo = 0, field_hi = -1;     ///< the columns in contact when the field was written
+  int field_lo = 0, field_hi = -1;  ///< the columns in contact when the field was written
+  /// The contact's stretch along the heading when the field was written (model.md §14, the
+  /// wiring): soil is sheared only inside it, whose ends lie inside the columns on soil.
+  double stretch_lo_m = 0.0, stretch_hi_m = 0.0;
   double wheel_speed_rad_per_s = 0.0;  ///< ω of the last step (the next root's start)
   WheelSinkageState sinkage;           ///< on soil: the plastic sinkage field (model.md §14)
   // Workspace.
