@@ -508,10 +508,11 @@ TOLERANCES = {
     # the lattice's reach, twice the contact, so its cells are 1.8 cm on the T4.75.4RM; the
     # stretch's ends lie inside them, model.md section 14, the wiring), + the sinkage field's
     # capacities, whose fully mobilised moment the K_s -> 0 check holds within 0.6 %:
-    #   pivot about K   grid 0.75 %, and on the clay at 6-10 deg 0.6-0.9 % left on 128 x 64  -> 1.5 %
-    #   pivot about C   grid 0.85 % (measured -0.85 % against the reference)                 -> 1.5 %
-    #   roll-out        grid 2.1 % (clay; the rut's front arc 1.8 cm cells), measured 2.6 %    -> 3 %
-    #   lock-to-lock    grid 1.3 % (2.8 % at its 0.1 s sample, a sixth of the largest M_sh)    -> 3 %
+    #   pivot about K   grid 0.63 %, and on the clay at 6-10 deg up to 1.1 % left on 128 x 64 -> 1.5 %
+    #   pivot about C   grid 0.94 %, 0.68 % left on 128 x 64                                  -> 1.5 %
+    #   roll-out        grid 2.4 % (clay: its front arc on 1.8 cm cells), 0.53 % left          -> 3 %
+    #   lock-to-lock    grid 1.0-3.0 % (the most at its 0.1 s sample, where M_sh passes near
+    #                   zero, a sixth of its largest)                                        -> 3 %
     # (test_transient_rolling.py --report CASE:SOIL --grids 32x16,128x64; before the stretch's
     # ends were placed inside the cells the library was 1-14 % above this reference and did not
     # converge to it, model.md section 14.) The lock-to-lock's M is not compared (its M_bu).

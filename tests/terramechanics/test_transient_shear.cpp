@@ -531,8 +531,10 @@ TEST_CASE("transient: the two wheels mirror", "[transient][symmetry][sweep]") {
     CHECK_THAT(q.rolling_resistance_N,
                WithinAbs(p.rolling_resistance_N, 1e-9 * (1 + std::abs(p.rolling_resistance_N))));
   }
-  // And the two wheels of one axle differ (inner and outer wheel, K on opposite sides of C).
-  CHECK(std::abs(a[0].shear_Nm - a[1].shear_Nm) > 1.0);
+  // And the two wheels of one axle differ (inner and outer wheel, K on opposite sides of C), by far
+  // more than the mirror's 1e-9: 1e-4 of the shear (the least measured: the clay at rest after
+  // the turn, both wheels nearly fully mobilised, 0.63 of 776 N·m).
+  CHECK(std::abs(a[0].shear_Nm - a[1].shear_Nm) > 1e-4 * std::abs(a[0].shear_Nm));
 }
 
 TEST_CASE("transient: rolling on asphalt, a steady turn's torque hardly depends on the speed",
@@ -640,9 +642,10 @@ TEST_CASE("transient: over a pivot cycle the hub's work is the work of the stres
               << " J, stored at the end " << e.stored_J << " J");
   // 1 % of the gross work (2.5 % on soil): the boundary cells' two quadratures differ by the share
   // of a cell the fresh layer fills against K_s, measured 0.7–1.0 % on §10's static patch
-  // (asphalt), 0.2–0.6 % on fertile loam; on moist heavy clay the stretch's ends move out with
-  // the wheel's fast sinkage and take soil in as a flow would (model.md §14, the wiring), so its
-  // layers are thicker: 1.1 % locked, 1.8 % rolling (0.6 % and 1.0 % before the ends moved).
+  // (asphalt), 0.2–0.6 % on fertile loam; on soil the stretch's ends lie inside the cells (model.md
+  // §14, the wiring), where the face-side part from a centre to the end is shorter than half a
+  // cell and the layer fills more of it: moist heavy clay 1.0 % locked, 1.6 % rolling (0.6 % and
+  // 1.0 % with the ends at the cells' faces).
   const double share = std::string(soil_id) == "asphalt" ? 0.01 : 0.025;
   CHECK_THAT(e.field_work_J - e.hub_work_J, WithinAbs(0.0, share * e.gross_hub_work_J));
   CHECK(e.hub_work_J > 0.0);  // the cycle dissipates

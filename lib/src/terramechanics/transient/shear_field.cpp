@@ -55,8 +55,7 @@ void centres_inside(const TransientModel& m, double a, double b, int& lo, int& h
 /// front arc meets virgin soil inside an interval, and the capacity map spreads that interval's
 /// stress over the whole of it.
 struct Stretch {
-  double lo = 0.0, hi = 0.0;                ///< its ends
-  double growth_lo = 0.0, growth_hi = 0.0;  ///< how fast each end moves outward over the soil's surface
+  double lo = 0.0, hi = 0.0;  ///< its ends
 };
 
 Stretch contact_stretch(const TransientModel& m, const TransientState& st, int lo, int hi) {
@@ -78,12 +77,8 @@ Stretch contact_stretch(const TransientModel& m, const TransientState& st, int l
   if (first > last) return e;
   const double s = st.sinkage.sinkage_m, r = m.radius_m;
   const double reach = std::sqrt(std::max(0.0, s * (2.0 * r - s)));
-  // an end on the undisturbed surface moves with the sinkage: d reach/dt = (r − s)·ṡ/reach
-  const double growth = reach > 0.0 ? (r - s) * st.sinkage.sinkage_rate_m_per_s / reach : 0.0;
-  e.lo = std::max(e.lo, t.x[first]);
-  e.hi = std::min(e.hi, t.x[last + 1]);
-  if (-reach > e.lo) e.lo = -reach, e.growth_lo = growth;
-  if (reach < e.hi) e.hi = reach, e.growth_hi = growth;
+  e.lo = std::max({e.lo, t.x[first], -reach});
+  e.hi = std::min({e.hi, t.x[last + 1], reach});
   return e;
 }
 
@@ -288,14 +283,12 @@ void fresh_layer(const TransientModel& m, TransientState& st, const WheelFrameMo
       toward = next >= 0 ? (width / 4.0) / ((width + width_next) / 2.0) : 0.0;
     };
     const auto column_width = [&](int j) { return m.x_faces[j + 1] - m.x_faces[j]; };
-    // an end that moves outward over the soil takes it in as if it flowed in (soil covered a
-    // time t ago carries the slip of t)
     if (i == new_lo)
-      share(flow_x + stretch.growth_lo, width_x, i < new_hi ? c + m.ny : -1,
-            i < new_hi ? column_width(i + 1) : 0.0, m.sinkage ? 2.0 * (px - stretch.lo) : width_x);
+      share(flow_x, width_x, i < new_hi ? c + m.ny : -1, i < new_hi ? column_width(i + 1) : 0.0,
+            m.sinkage ? 2.0 * (px - stretch.lo) : width_x);
     if (i == new_hi)
-      share(-flow_x + stretch.growth_hi, width_x, i > new_lo ? c - m.ny : -1,
-            i > new_lo ? column_width(i - 1) : 0.0, m.sinkage ? 2.0 * (stretch.hi - px) : width_x);
+      share(-flow_x, width_x, i > new_lo ? c - m.ny : -1, i > new_lo ? column_width(i - 1) : 0.0,
+            m.sinkage ? 2.0 * (stretch.hi - px) : width_x);
     if (k == 0) share(flow_y, m.hy, m.ny > 1 ? c + 1 : -1, m.hy, m.hy);
     if (k == m.ny - 1) share(-flow_y, m.hy, m.ny > 1 ? c - 1 : -1, m.hy, m.hy);
   }
@@ -311,8 +304,7 @@ void fresh_layer(const TransientModel& m, TransientState& st, const WheelFrameMo
 /// its soil entered over the covered part, of length `covered`, and carries j = κ u at the
 /// distance u from the end, up to the older soil's j₁ at the centre `inner` inward; taken at the
 /// covered part's midpoint, min(1, κ u/|j₁|)·j₁ (b alike; κ = |v_s|/v_n from the rolling guess's
-/// ω). v_n = inflow_at_centre + yaw_sign·ψ̇·y is the speed at which the end takes soil in: the
-/// soil's through it and the end's own outward motion.
+/// ω), v_n = inflow_at_centre + yaw_sign·ψ̇·y the soil's speed in through the end.
 void edge_column(const TransientModel& m, TransientState& st, const WheelFrameMotion& w, int i, int inner,
                  double covered, double inflow_at_centre, double yaw_sign, double rolling_guess) {
   const double r = m.radius_m, Ky = m.kingpin_y_m, px = m.x[i];
@@ -397,12 +389,10 @@ double advect_shear_field(const TransientModel& m, TransientState& st, const Whe
   } else if (centre_lo <= centre_hi) {
     for (int i = new_lo; i < centre_lo; ++i)
       if (st.col_capacity[i] != 0.0)
-        edge_column(m, st, w, i, centre_lo, m.x_faces[i + 1] - stretch.lo, -w.vcx + stretch.growth_lo, 1.0,
-                    rolling_guess);
+        edge_column(m, st, w, i, centre_lo, m.x_faces[i + 1] - stretch.lo, -w.vcx, 1.0, rolling_guess);
     for (int i = centre_hi + 1; i <= new_hi; ++i)
       if (st.col_capacity[i] != 0.0)
-        edge_column(m, st, w, i, centre_hi, stretch.hi - m.x_faces[i], w.vcx + stretch.growth_hi, -1.0,
-                    rolling_guess);
+        edge_column(m, st, w, i, centre_hi, stretch.hi - m.x_faces[i], w.vcx, -1.0, rolling_guess);
   }
   st.field_lo = new_lo;
   st.field_hi = new_hi;
