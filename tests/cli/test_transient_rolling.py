@@ -15,7 +15,9 @@ tolerance; the library's share of each tolerance is its grid's, measured (see th
 The reference's own checks (no tool involved):
   first sample      the balance in section 5's pit at rest gives section 5's sinkage;
   pivot figures     T6.180, 27.8 kN, pivot about the contact centre to 30 deg: model.md section 14's
-                    published sinkages (loam 4.45 -> 5.34 cm, clay 10.9 -> 14.7 cm);
+                    published sinkages (loam 4.45 -> 5.34 cm, clay 10.9 -> 14.7 cm), and its M_sh
+                    at 1, 5, 30 deg against the soil's entry angles on its own capacities
+                    (tests/reference/pivot_entry.py: the slip's transport, grid-free);
   K_s -> 0          a locked pivot about K and a free pivot about the centre, a hundredth of a degree
                     in: the extended preset's shear terms (section 6), from section 5's patch;
   straight roll     the steady rolling resistance against Bekker's closed form at the same sinkage

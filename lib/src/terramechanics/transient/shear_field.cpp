@@ -83,8 +83,8 @@ Stretch contact_stretch(const TransientModel& m, const TransientState& st, int l
 }
 
 /// The field of the last step, sampled where a soil element was a step ago. It lives on the
-/// columns [lo, hi] that were in contact; a trace that ends outside them (or outside the width)
-/// starts from fresh soil, j = 0.
+/// contact's stretch of that step, on the centres inside it; a trace that ends outside the
+/// stretch (or outside the width) starts from fresh soil, j = 0.
 ///
 /// Between centres: bilinear. In the half cell between a boundary centre and a face where soil
 /// enters, the field falls to 0 at the face, and over a layer that can be thinner than the cell:

@@ -22,8 +22,10 @@ WheelFrameMotion wheel_frame_motion(const TransientModel& model, const WheelMoti
                                     double dt);
 
 /// Advances the field over dt onto the columns now in contact (those with capacity, state
-/// col_capacity): j_next and b per cell, the fresh layers, field_lo/field_hi. Soil outside the
-/// columns in contact is unsheared. Returns Σ col_axle over them (the free wheel's scale).
+/// col_capacity): j_next and b per cell, the fresh layers, field_lo/field_hi and the contact's
+/// stretch along the heading, whose ends lie inside the cells on soil (model.md §14, the wiring).
+/// Soil outside the stretch is unsheared. Returns Σ col_axle over the columns (the free wheel's
+/// scale).
 double advect_shear_field(const TransientModel& model, TransientState& state, const WheelFrameMotion& motion,
                           double dt);
 
