@@ -59,7 +59,8 @@ struct Wheel {
 /// default the representative value, d (K's distance from C) by default Eq. 3.17's.
 Wheel make_wheel(const std::string& soil, const std::string& tractor, WheelFreedom wheel,
                  std::optional<double> Ks = std::nullopt, TransientGrid grid = {},
-                 std::optional<double> d = std::nullopt, WheelSide side = WheelSide::right) {
+                 std::optional<double> d = std::nullopt, WheelSide side = WheelSide::right,
+                 const SinkageFieldOptions& sinkage_field = {}) {
   Wheel w{soil_named(soil), tractor_named(tractor), {}, {}, {}};
   if (!w.soil.rigid) w.soil.elastic_unloading_modulus_Pa_per_m = unloading_modulus;
   w.contact = solve_contact(w.soil, w.tractor.tyre, {0.5 * w.tractor.front_axle_load_N, std::nullopt});
@@ -69,6 +70,7 @@ Wheel make_wheel(const std::string& soil, const std::string& tractor, WheelFreed
   o.grid = grid;
   o.omega_eps_rad_per_s = omega_eps;
   o.kingpin_ground_offset_m = d;
+  o.sinkage_field = sinkage_field;
   w.model = make_transient_model(w.soil, w.tractor, w.contact, side, o);
   w.state = make_transient_state(w.model);
   return w;
@@ -725,6 +727,55 @@ TEST_CASE("transient: grid refinement converges for a build-up with finite K_s",
   if (std::string(soil_id) == "asphalt") CHECK(richardson(coarse, medium, fine).order > 1.0);
   CHECK_THAT(medium, WithinRel(fine, 5e-3));
   CHECK(std::abs(coarse - fine) > std::abs(medium - fine));
+}
+
+TEST_CASE("transient: at 1 kHz the sinkage field's grid and margins, refined, move the torque < 0.5 %",
+          "[transient][convergence][sweep]") {
+  // MODEL §14's limit on the hub torque at the bench's sample rate (the sinkage field's own test
+  // holds s and R to it): moist heavy clay, the grid study's worst case (model.md §14, its pivots
+  // dig in 1–3 cm here), a free wheel pivoting 20° at 20°/s in 1 ms samples about K 0.30 m aside
+  // and about the contact centre. Refined in turn: the memory's cells with the lattice's intervals
+  // halved, the lattice's rows halved, both margins doubled; the shear grid kept. Compared at the
+  // yaw angles of model.md §14's measured table (1, 2, 5, 10, 20°), relative to the run's largest
+  // |M|. Not at every sample: the shear's mobilisation drops by 1.5–2.7 % within one sample at
+  // times that depend on the grid and recovers over ~0.1 s (model.md §14, *Numerics*, open), so
+  // single samples differ by up to 1.7 % (d = 0, the memory refined); that is bounded below too.
+  const double d = GENERATE(0.30, 0.0);
+  CAPTURE(d);
+  const auto run = [&](const SinkageFieldOptions& field) {
+    Wheel w = make_wheel("moist-heavy-clay", "t6-180", WheelFreedom::rolling, std::nullopt, {}, d,
+                         WheelSide::right, field);
+    std::vector<double> torque;
+    for (int s = 1; s <= 1000; ++s) {
+      WheelMotion m;
+      m.hub_rate_rad_per_s = 20 * deg;
+      m.hub_angle_rad = 20 * deg * 1e-3 * s;
+      torque.push_back(step(w.model, w.state, m, 1e-3).hub_torque_Nm);
+    }
+    return std::pair{torque, w.model.sinkage->static_half_length_m};
+  };
+  const SinkageFieldOptions standard;
+  const auto [base, half_length] = run(standard);
+  SinkageFieldOptions memory = standard, rows = standard, margins = standard;
+  memory.cells_across *= 2;
+  rows.lattice_rows *= 2;
+  margins.margin_along_m = 2 * (2 * half_length);                      // twice the default, L_s
+  margins.margin_across_m = 2 * tractor_named("t6-180").tyre.width_m;  // twice the default, b
+  const double largest = std::abs(*std::max_element(
+      base.begin(), base.end(), [](double a, double b) { return std::abs(a) < std::abs(b); }));
+  for (const auto& [name, field] :
+       {std::pair{"memory and intervals x2", memory}, {"rows x2", rows}, {"margins x2", margins}}) {
+    const std::vector<double> refined = run(field).first;
+    double at_angles = 0.0, anywhere = 0.0;
+    for (const int sample : {50, 100, 250, 500, 1000})  // 1, 2, 5, 10, 20° at 20°/s, 1 ms
+      at_angles = std::max(at_angles, std::abs(base[sample - 1] - refined[sample - 1]));
+    for (std::size_t i = 0; i < base.size(); ++i)
+      anywhere = std::max(anywhere, std::abs(base[i] - refined[i]));
+    INFO(name << ": largest difference at the table's angles " << at_angles << " N·m, at any sample "
+              << anywhere << " N·m, of " << largest << " N·m");
+    CHECK(at_angles < 5e-3 * largest);   // MODEL §14's 0.5 %
+    CHECK(anywhere < 2.5e-2 * largest);  // the single-sample drops above (1.7 % measured)
+  }
 }
 
 TEST_CASE("transient: bad inputs are refused with the quantity named", "[transient][errors]") {

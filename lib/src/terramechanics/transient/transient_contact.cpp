@@ -164,7 +164,7 @@ void soil_fields(TransientModel& m, const Soil& soil, const Tractor& tractor, co
         fmt::format("soil \"{}\": the elastic unloading modulus K_e (elastic_unloading_modulus_Pa_per_m) "
                     "is missing: the transient preset needs it on a deformable soil (model.md §14)",
                     soil.id));
-  SinkageFieldOptions field;
+  SinkageFieldOptions field = options.sinkage_field;
   field.unloading_modulus_Pa_per_m = *soil.elastic_unloading_modulus_Pa_per_m;
   m.sinkage = make_wheel_sinkage_model(soil, tractor.tyre, m.contact, field, where);
   const TreadLattice& lattice = m.sinkage->lattice;

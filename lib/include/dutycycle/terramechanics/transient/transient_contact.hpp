@@ -46,6 +46,9 @@ struct TransientOptions {
   std::optional<double> kingpin_ground_offset_m;
   /// The comparison conventions of model.md §14 (paper by default).
   ContactConventions conventions = ContactConventions::paper;
+  /// The sinkage field's memory, lattice and margins on a deformable soil (model.md §14; the
+  /// defaults are the grid study's). Its K_e is not read here: it is the soil's catalog value.
+  SinkageFieldOptions sinkage_field;
 };
 
 /// Everything step() reads and never writes.
