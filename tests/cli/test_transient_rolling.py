@@ -389,7 +389,15 @@ class Checks:
         misses, worst, compared = [], {}, 0
         rigid = self.ref.soil(soil).rigid
         shares = TOLERANCES[(case, "rigid" if rigid else "soil")]
-        for c in self.comparisons(case, soil):
+        comparisons = self.comparisons(case, soil)
+        # The grid's error is a fraction of a quantity's scale over the case, not of its value where
+        # it passes near zero (the lock-to-lock's M_sh at 0.1 s, a twelfth of its largest on the
+        # clay): each share applies to the value, but to no less than a quarter of the case's
+        # largest |value| on that wheel.
+        scale = {}
+        for c in comparisons:
+            scale[(c["side"], c["key"])] = max(scale.get((c["side"], c["key"]), 0.0), abs(c["ref"]))
+        for c in comparisons:
             key, ref, got = c["key"], c["ref"], c["got"]["32x16"]
             if key not in shares:
                 continue  # not compared: see TOLERANCES
@@ -398,7 +406,7 @@ class Checks:
                 # lift is closed form on both sides)
                 share = sum(shares[k] * abs(getattr(c["sample"], k)) for k in ("M_sh", "M_roll", "M_bu"))
             else:
-                share = shares[key] * abs(ref)
+                share = shares[key] * max(abs(ref), 0.25 * scale[(c["side"], key)])
             # the reference's error: its change at 2h, at least 1e-3 of it (where the convergence
             # is not monotone the change can vanish by accident: once measured, 2e-5 against 7e-4
             # from h = 2.5 mm, a lock-to-lock's M_sh at 1.5 s)
@@ -508,19 +516,22 @@ TOLERANCES = {
     # The shear with the catalog's K_s (M_sh, the mobilised fraction; M from its terms' shares):
     # the shear grid's error at 32 x 16, measured as the change to 128 x 64 (on soil the grid spans
     # the lattice's reach, twice the contact, so its cells are 1.8 cm on the T4.75.4RM; the
-    # stretch's ends lie inside them, model.md section 14, the wiring), + the sinkage field's
-    # capacities, whose fully mobilised moment the K_s -> 0 check holds within 0.6 %:
-    #   pivot about K   grid 0.63 %, and on the clay at 6-10 deg up to 1.1 % left on 128 x 64 -> 1.5 %
-    #   pivot about C   grid 0.94 %, 0.68 % left on 128 x 64                                  -> 1.5 %
-    #   roll-out        grid 2.4 % (clay: its front arc on 1.8 cm cells), 0.53 % left          -> 3 %
-    #   lock-to-lock    grid 1.0-3.0 % (the most at its 0.1 s sample, where M_sh passes near
-    #                   zero, a sixth of its largest)                                        -> 3 %
-    # (test_transient_rolling.py --report CASE:SOIL --grids 32x16,128x64; before the stretch's
-    # ends were placed inside the cells the library was 1-14 % above this reference and did not
-    # converge to it, model.md section 14.) The lock-to-lock's M is not compared (its M_bu).
+    # stretch's ends lie inside them, model.md section 14, the wiring), plus what is left on
+    # 128 x 64 (the sinkage field's capacities, whose fully mobilised moment the K_s -> 0 check
+    # holds within 0.6 %); each of a quarter of the case's largest at the least (check_case):
+    #   pivot about K   grid 0.65 %, on the clay at 6-10 deg up to 1.3 % left on 128 x 64   -> 1.5 %
+    #   pivot about C   grid 1.1 % (clay), 0.84 % left                                       -> 1.5 %
+    #   roll-out        grid 3.7 % (clay: its front arc on 1.8 cm cells, the edge columns'
+    #                   covered part read at its midpoint), 0.77 % left                      -> 4.5 %
+    #   lock-to-lock    grid 2.2 % (of a quarter of its largest at the 0.1 s sample, where
+    #                   M_sh passes near zero), 0.86 % left                                  -> 3 %
+    # (test_transient_rolling.py --report CASE:SOIL --grids 32x16,128x64, measured with the edge
+    # columns of model.md section 14; before the stretch's ends were placed inside the cells the
+    # library was 1-14 % above this reference and did not converge to it.) The lock-to-lock's M
+    # is not compared (its M_bu).
     ("pivot", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_bu=2e-2, M_sh=1.5e-2, mobilised=1.5e-2, M=0.0),
     ("centre", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_bu=2e-2, M_sh=1.5e-2, mobilised=1.5e-2, M=0.0),
-    ("roll-out", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_bu=2e-2, M_sh=3e-2, mobilised=3e-2, M=0.0),
+    ("roll-out", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_bu=2e-2, M_sh=4.5e-2, mobilised=4.5e-2, M=0.0),
     ("lock-to-lock", "soil"): dict(s=1e-2, M_roll=1.5e-2, M_sh=3e-2, mobilised=3e-2),
 }
 

@@ -735,11 +735,12 @@ TEST_CASE("transient: at 1 kHz the sinkage field's grid and margins, refined, mo
   // holds s and R to it): moist heavy clay, the grid study's worst case (model.md §14, its pivots
   // dig in 1–3 cm here), a free wheel pivoting 20° at 20°/s in 1 ms samples about K 0.30 m aside
   // and about the contact centre. Refined in turn: the memory's cells with the lattice's intervals
-  // halved, the lattice's rows halved, both margins doubled; the shear grid kept. Compared at the
-  // yaw angles of model.md §14's measured table (1, 2, 5, 10, 20°), relative to the run's largest
-  // |M|. Not at every sample: the shear's mobilisation drops by 1.5–2.7 % within one sample at
-  // times that depend on the grid and recovers over ~0.1 s (model.md §14, *Numerics*, open), so
-  // single samples differ by up to 1.7 % (d = 0, the memory refined); that is bounded below too.
+  // halved, the lattice's rows halved, both margins doubled; the shear grid kept. Compared at every
+  // sample, relative to the run's largest |M| (the torque passes through small values as the
+  // build-up starts); also at the measured table's yaw angles (1, 2, 5, 10, 20°). Measured: memory
+  // × 2 0.14 % (K) and 0.07 % (C) at any sample, rows × 2 0.03 %, margins 1e-13; before the shear
+  // field's edge columns kept their covered part's mean past their centre (model.md §14, the
+  // wiring) single samples differed by 1.7 %.
   const double d = GENERATE(0.30, 0.0);
   CAPTURE(d);
   const auto run = [&](const SinkageFieldOptions& field) {
@@ -773,8 +774,8 @@ TEST_CASE("transient: at 1 kHz the sinkage field's grid and margins, refined, mo
       anywhere = std::max(anywhere, std::abs(base[i] - refined[i]));
     INFO(name << ": largest difference at the table's angles " << at_angles << " N·m, at any sample "
               << anywhere << " N·m, of " << largest << " N·m");
-    CHECK(at_angles < 5e-3 * largest);   // MODEL §14's 0.5 %
-    CHECK(anywhere < 2.5e-2 * largest);  // the single-sample drops above (1.7 % measured)
+    CHECK(at_angles < 5e-3 * largest);  // MODEL §14's 0.5 %
+    CHECK(anywhere < 5e-3 * largest);   // the same at every sample
   }
 }
 

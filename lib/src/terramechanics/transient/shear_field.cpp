@@ -49,6 +49,15 @@ void centres_inside(const TransientModel& m, double a, double b, int& lo, int& h
     if (m.x[i] >= a && m.x[i] <= b) lo = std::min(lo, i), hi = i;
 }
 
+/// The columns [lo, hi] that lie wholly inside the stretch [a, b] (lo > hi: none): the new
+/// field's interior. A column an end crosses is an edge column (edge_column) whether its centre
+/// lies beyond the end or inside it (on a rigid surface the ends are faces: there are none).
+void columns_inside(const TransientModel& m, double a, double b, int& lo, int& hi) {
+  lo = m.nx, hi = -1;
+  for (int i = 0; i < m.nx; ++i)
+    if (m.x_faces[i] >= a && m.x_faces[i + 1] <= b) lo = std::min(lo, i), hi = i;
+}
+
 /// The contact's stretch along the heading over the columns [lo, hi] in contact. On a rigid
 /// surface their faces (the static patch's). On soil the lattice intervals under stress in any
 /// row, each end capped by the tread's reach into the undisturbed surface, ±√(s(2r − s)): the
@@ -300,13 +309,21 @@ void fresh_layer(const TransientModel& m, TransientState& st, const WheelFrameMo
   st.layer_inner[c] = inner;
 }
 
-/// A column in contact whose centre lies beyond the stretch's end (the end inside it, on soil):
-/// its soil entered over the covered part, of length `covered`, and carries j = κ u at the
-/// distance u from the end, up to the older soil's j₁ at the centre `inner` inward; taken at the
-/// covered part's midpoint, min(1, κ u/|j₁|)·j₁ (b alike; κ = |v_s|/v_n from the rolling guess's
-/// ω), v_n = inflow_at_centre + yaw_sign·ψ̇·y the soil's speed in through the end.
+/// A column in contact that the stretch's end crosses or lies beyond (on soil): its soil entered
+/// over the covered part, of length `covered`, and carries j = κ u at the distance u from the
+/// end, up to the older soil's j₁ at the centre `inner` inward; taken at the covered part's
+/// midpoint, min(1, κ u/|j₁|)·j₁ (b alike; κ = |v_s|/v_n from the rolling guess's ω), v_n =
+/// inflow_at_centre + yaw_sign·ψ̇·y the soil's speed in through the end. Once the end has passed
+/// the column's centre, the share `advected` of it is the soil's own j at the centre (advect_cell,
+/// already in the cell), growing linearly to 1 as the end reaches the column's outer face: so the
+/// cell's j is continuous where the end passes its centre (the covered part's mean on both sides;
+/// re-read at the centre alone, which is fresh soil there, it fell to zero: a clay pivot's M_sh
+/// dropped 2.7 % in one sample and took 0.1 s to recover, model.md §14, the wiring) and where the
+/// column joins the interior (its own j at the centre on both sides). The sides' fresh layers
+/// as in the interior.
 void edge_column(const TransientModel& m, TransientState& st, const WheelFrameMotion& w, int i, int inner,
-                 double covered, double inflow_at_centre, double yaw_sign, double rolling_guess) {
+                 double covered, double inflow_at_centre, double yaw_sign, double rolling_guess,
+                 double advected) {
   const double r = m.radius_m, Ky = m.kingpin_y_m, px = m.x[i];
   const double cos_theta = std::sqrt(std::max(0.0, 1.0 - px * px / (r * r)));
   for (int k = 0; k < m.ny; ++k) {
@@ -321,11 +338,13 @@ void edge_column(const TransientModel& m, TransientState& st, const WheelFrameMo
     double f = covered > 0.0 ? 1.0 : 0.0;
     if (covered > 0.0 && inflow > 0.0 && j1 > 0.0)
       f = std::min(1.0, std::hypot(sx, sy) / inflow * covered / 2.0 / j1);
-    st.jx_next[c] = f * st.jx_next[n];
-    st.jy_next[c] = f * st.jy_next[n];
-    st.bx[c] = f * st.bx[n];
-    st.by[c] = f * st.by[n];
+    const double g = 1.0 - advected;
+    st.jx_next[c] = g * f * st.jx_next[n] + advected * st.jx_next[c];
+    st.jy_next[c] = g * f * st.jy_next[n] + advected * st.jy_next[c];
+    st.bx[c] = g * f * st.bx[n] + advected * st.bx[c];
+    st.by[c] = g * f * st.by[n] + advected * st.by[c];
     st.layer[c] = 0.0;
+    fresh_layer(m, st, w, i, k, -1, -1, Stretch{}, rolling_guess);  // the sides' layers
   }
 }
 
@@ -360,17 +379,21 @@ double advect_shear_field(const TransientModel& m, TransientState& st, const Whe
   int centre_lo = m.nx, centre_hi = -1;
   if (new_lo <= new_hi) {
     stretch = contact_stretch(m, st, new_lo, new_hi);
-    centres_inside(m, stretch.lo, stretch.hi, centre_lo, centre_hi);
+    columns_inside(m, stretch.lo, stretch.hi, centre_lo, centre_hi);
   }
   const double rolling_guess = m.wheel == WheelFreedom::rolling ? w.vcx : 0.0;
   double total_axle = 0.0;
   for (int i = 0; i < m.nx; ++i) {
     const int c0 = field_index(m, i, 0);
     if (st.col_capacity[i] != 0.0) total_axle += st.col_axle[i];
-    // no contact, or a centre beyond the stretch's end: the soil here is unsheared
+    // no contact, or an edge column (edge_column below): the soil here is unsheared so far; at
+    // rest an edge column keeps its sides' layers, as the interior does (model.md §10, standing still)
     if (st.col_capacity[i] == 0.0 || i < centre_lo || i > centre_hi) {
-      for (auto* f : {&st.jx_next, &st.jy_next, &st.bx, &st.by, &st.layer})
-        std::fill_n(f->begin() + c0, m.ny, 0.0);
+      for (auto* f : {&st.jx_next, &st.jy_next, &st.bx, &st.by}) std::fill_n(f->begin() + c0, m.ny, 0.0);
+      if (!(w.at_rest && st.col_capacity[i] != 0.0)) std::fill_n(st.layer.begin() + c0, m.ny, 0.0);
+      // an edge column whose centre the end has passed: its soil's own j there, for edge_column
+      if (st.col_capacity[i] != 0.0 && !w.at_rest && m.x[i] >= stretch.lo && m.x[i] <= stretch.hi)
+        for (int k = 0; k < m.ny; ++k) advect_cell(m, st, old, w, back, half, i, k, dt);
       continue;
     }
     for (int k = 0; k < m.ny; ++k) {
@@ -387,12 +410,19 @@ double advect_shear_field(const TransientModel& m, TransientState& st, const Whe
           st.jy_next[c] = st.jy[c];
         }
   } else if (centre_lo <= centre_hi) {
+    // the share of the soil's own j in an edge column (edge_column): how far the end has passed
+    // its centre, of the half column
+    const auto advected = [](double past_centre, double half_width) {
+      return std::clamp(past_centre / half_width, 0.0, 1.0);
+    };
     for (int i = new_lo; i < centre_lo; ++i)
       if (st.col_capacity[i] != 0.0)
-        edge_column(m, st, w, i, centre_lo, m.x_faces[i + 1] - stretch.lo, -w.vcx, 1.0, rolling_guess);
+        edge_column(m, st, w, i, centre_lo, m.x_faces[i + 1] - stretch.lo, -w.vcx, 1.0, rolling_guess,
+                    advected(m.x[i] - stretch.lo, m.x[i] - m.x_faces[i]));
     for (int i = centre_hi + 1; i <= new_hi; ++i)
       if (st.col_capacity[i] != 0.0)
-        edge_column(m, st, w, i, centre_hi, stretch.hi - m.x_faces[i], w.vcx, -1.0, rolling_guess);
+        edge_column(m, st, w, i, centre_hi, stretch.hi - m.x_faces[i], w.vcx, -1.0, rolling_guess,
+                    advected(stretch.hi - m.x[i], m.x_faces[i + 1] - m.x[i]));
   }
   st.field_lo = new_lo;
   st.field_hi = new_hi;
