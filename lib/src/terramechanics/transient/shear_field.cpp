@@ -8,12 +8,10 @@
 namespace dutycycle {
 namespace {
 
-/// The face coordinate of x: faces at the integers, linear inside each cell.
+/// The face coordinate of x: faces at the integers. build_shear_grid makes one uniform segment
+/// (no outer cells, the inner half-length the grid's), so it is linear over the whole grid.
 inline double face_coordinate(const TransientModel& m, double x) {
-  const double xa = m.inner_half_length_m;
-  if (x < -xa) return (x + m.half_length_m) / m.outer_width_m;
-  if (x <= xa) return m.outer_cells + (x + xa) / m.inner_width_m;
-  return m.outer_cells + 2 * m.inner_cells + (x - xa) / m.outer_width_m;
+  return m.outer_cells + (x + m.inner_half_length_m) / m.inner_width_m;
 }
 
 /// The divided second differences of the old field over the columns [lo, hi] whose centres lie in
@@ -23,21 +21,44 @@ void curvatures(const TransientModel& m, TransientState& st, int lo, int hi) {
   const int ny = m.ny;
   if (lo > hi) return;
   const double inv_2h2 = 0.5 / (m.hy * m.hy);
+  const bool has_x = hi - lo >= 2, has_y = ny >= 3;
+  const double* __restrict jx = st.jx.data();
+  const double* __restrict jy = st.jy.data();
+  double* __restrict xx_jx = st.xx_jx.data();
+  double* __restrict xx_jy = st.xx_jy.data();
+  double* __restrict yy_jx = st.yy_jx.data();
+  double* __restrict yy_jy = st.yy_jy.data();
   for (int i = lo; i <= hi; ++i) {
     const int c0 = field_index(m, i, 0);
-    // along x: at the region's ends the next column's (none with fewer than three columns)
-    const int ic = std::clamp(i, lo + 1, hi - 1);
-    const bool has_x = hi - lo >= 2;
-    const double* w = &m.curvature_weights[3 * ic];
-    const int a = field_index(m, ic - 1, 0), b = field_index(m, ic, 0), cc = field_index(m, ic + 1, 0);
-    for (int k = 0; k < ny; ++k) {
-      st.xx_jx[c0 + k] = has_x ? w[0] * st.jx[a + k] + w[1] * st.jx[b + k] + w[2] * st.jx[cc + k] : 0.0;
-      st.xx_jy[c0 + k] = has_x ? w[0] * st.jy[a + k] + w[1] * st.jy[b + k] + w[2] * st.jy[cc + k] : 0.0;
-      const int kc = std::clamp(k, 1, ny - 2);
-      const bool has_y = ny >= 3;
-      const int p = c0 + kc;
-      st.yy_jx[c0 + k] = has_y ? (st.jx[p - 1] - 2.0 * st.jx[p] + st.jx[p + 1]) * inv_2h2 : 0.0;
-      st.yy_jy[c0 + k] = has_y ? (st.jy[p - 1] - 2.0 * st.jy[p] + st.jy[p + 1]) * inv_2h2 : 0.0;
+    if (has_x) {
+      // along x: at the region's ends the next column's (none with fewer than three columns)
+      const int ic = std::clamp(i, lo + 1, hi - 1);
+      const double w0 = m.curvature_weights[3 * ic], w1 = m.curvature_weights[3 * ic + 1],
+                   w2 = m.curvature_weights[3 * ic + 2];
+      const double *a = jx + field_index(m, ic - 1, 0), *b = a + ny, *cc = b + ny;
+      const double *ay = jy + field_index(m, ic - 1, 0), *by = ay + ny, *cy = by + ny;
+      for (int k = 0; k < ny; ++k) {
+        xx_jx[c0 + k] = w0 * a[k] + w1 * b[k] + w2 * cc[k];
+        xx_jy[c0 + k] = w0 * ay[k] + w1 * by[k] + w2 * cy[k];
+      }
+    } else {
+      std::fill_n(xx_jx + c0, ny, 0.0);
+      std::fill_n(xx_jy + c0, ny, 0.0);
+    }
+    if (has_y) {
+      // along y: at the first and last row the neighbour's
+      const double *fx = jx + c0, *fy = jy + c0;
+      yy_jx[c0] = (fx[0] - 2.0 * fx[1] + fx[2]) * inv_2h2;
+      yy_jy[c0] = (fy[0] - 2.0 * fy[1] + fy[2]) * inv_2h2;
+      for (int k = 1; k < ny - 1; ++k) {
+        yy_jx[c0 + k] = (fx[k - 1] - 2.0 * fx[k] + fx[k + 1]) * inv_2h2;
+        yy_jy[c0 + k] = (fy[k - 1] - 2.0 * fy[k] + fy[k + 1]) * inv_2h2;
+      }
+      yy_jx[c0 + ny - 1] = yy_jx[c0 + ny - 2];
+      yy_jy[c0 + ny - 1] = yy_jy[c0 + ny - 2];
+    } else {
+      std::fill_n(yy_jx + c0, ny, 0.0);
+      std::fill_n(yy_jy + c0, ny, 0.0);
     }
   }
 }
@@ -139,9 +160,11 @@ class OldField {
       const auto at = [&](const std::vector<double>& f) {
         return w00 * f[c] + w01 * f[c + 1] + w10 * f[d] + w11 * f[d + 1];
       };
+      // (min and max pairwise, the first of equal values as std::min({..}) and std::max({..}))
       const auto clamp4 = [&](const std::vector<double>& f, double v) {
-        return std::clamp(v, std::min({f[c], f[c + 1], f[d], f[d + 1]}),
-                          std::max({f[c], f[c + 1], f[d], f[d + 1]}));
+        const double a = f[c], b = f[c + 1], e = f[d], g = f[d + 1];
+        return std::clamp(v, std::min(std::min(a, b), std::min(e, g)),
+                          std::max(std::max(a, b), std::max(e, g)));
       };
       // the curvature (itself a correction of order h²) at the nearest of the four centres
       const int n = (wx < 0.5 ? c : d) + (wy < 0.5 ? 0 : 1);
@@ -373,9 +396,19 @@ double advect_shear_field(const TransientModel& m, TransientState& st, const Whe
         std::fill_n(f->begin() + c0, m.ny, 0.0);
       continue;
     }
+    // fresh_layer() only on the contact's boundary cells; it leaves an inner cell without a layer
+    const bool edge = i == centre_lo || i == centre_hi;
     for (int k = 0; k < m.ny; ++k) {
       advect_cell(m, st, old, w, back, half, i, k, dt);
-      if (!w.at_rest) fresh_layer(m, st, w, i, k, centre_lo, centre_hi, stretch, rolling_guess);
+      if (w.at_rest) continue;
+      if (edge || k == 0 || k == m.ny - 1) {
+        fresh_layer(m, st, w, i, k, centre_lo, centre_hi, stretch, rolling_guess);
+      } else {
+        const int c = c0 + k;
+        st.layer[c] = 0.0;
+        st.layer_toward[c] = 0.0;
+        st.layer_inner[c] = c;
+      }
     }
   }
   if (w.at_rest) {  // nothing moves: the edge columns keep their soil's j (model.md §10, standing still)
