@@ -230,35 +230,42 @@ struct Stencil {
 
 void memory_values_on_lattice(const SinkageMemoryGrid& g, SinkageMemory& m, const TreadLattice& t, int begin,
                               int end, std::vector<double>& out) {
+  // Local copies of the grid and the map, and the fields' raw pointers: the cache's stores could
+  // otherwise alias them, and every one would be loaded again after each store.
+  const SinkageMemoryGrid grid = g;
+  const RigidMap w = m.wheel_to_grid;
+  const std::uint64_t stamp = m.stamp;
+  const double* const depth = m.depth_m.data();
+  const double* const level = m.inside_m.data();
+  double* const cache = m.profile.data();
+  std::uint64_t* const cached = m.profile_stamp.data();
   const auto profile = [&](int i, int k) {
-    if (i < 0 || i >= g.nx || k < 0 || k >= g.ny) return profile_at(g, m.depth_m, m.wheel_to_grid, i, k);
-    const std::size_t c = std::size_t(i) * g.ny + k;
-    if (m.profile_stamp[c] != m.stamp) {
-      m.profile[c] = profile_at(g, m.depth_m, m.wheel_to_grid, i, k);
-      m.profile_stamp[c] = m.stamp;
+    if (i < 0 || i >= grid.nx || k < 0 || k >= grid.ny) return profile_at(grid, m.depth_m, w, i, k);
+    const std::size_t c = std::size_t(i) * grid.ny + k;
+    if (cached[c] != stamp) {  // profile_at() inside the grid
+      cache[c] = depth[c] + tread_rise_m(grid.radius_m, w.inverse_x(centre_x(grid, i), centre_y(grid, k)));
+      cached[c] = stamp;
     }
-    return m.profile[c];
+    return cache[c];
   };
-  const RigidMap& w = m.wheel_to_grid;
-  const auto at = [&](const std::vector<double>& f, int i, int k) { return f[std::size_t(i) * g.ny + k]; };
+  const auto at = [&](const double* f, int i, int k) { return f[std::size_t(i) * grid.ny + k]; };
   // The quadratics of G and of the depth along the grid's x through centres i − 1..i + 1 of row k
   // (1 ≤ i ≤ nx − 2), for the stencil, which consecutive nodes of a row share.
   const auto quadratics = [&](int i, int k, Quadratic& G, Quadratic& E) {
-    const std::vector<double>& d = m.depth_m;
     G = quadratic_through(profile(i - 1, k), profile(i, k), profile(i + 1, k), false);
-    E = quadratic_through(at(d, i - 1, k), at(d, i, k), at(d, i + 1, k), true);
+    E = quadratic_through(at(depth, i - 1, k), at(depth, i, k), at(depth, i + 1, k), true);
   };
   Stencil st;
   for (int row = 0; row < t.rows; ++row) {
     const double y = t.row_y[row];
     double* o = &out[std::size_t(row) * t.nodes];
     // The node's place in centres, linear in x along the row: u = u_0 + x·du, v = v_0 + x·dv.
-    const double u0 = grid_u(g, w.x(0.0, y)), du = w.c / g.cell_m;
-    const double v0 = grid_v(g, w.y(0.0, y)), dv = w.s / g.cell_m;
+    const double u0 = grid_u(grid, w.x(0.0, y)), du = w.c / grid.cell_m;
+    const double v0 = grid_v(grid, w.y(0.0, y)), dv = w.s / grid.cell_m;
     for (int j = begin; j < end; ++j) {
       // memory_value(), with the stencil's values reused while it stays the same
       const double x = t.x[j], u = u0 + x * du, v = v0 + x * dv;
-      if (!(u > 0.5 && u < g.nx - 1.5 && v >= 0.0 && v < g.ny - 1.0)) {
+      if (!(u > 0.5 && u < grid.nx - 1.5 && v >= 0.0 && v < grid.ny - 1.0)) {
         o[j] = memory_value(g, m, x, y, t.rise[j], profile);  // near the grid's edge
         continue;
       }
@@ -269,8 +276,8 @@ void memory_values_on_lattice(const SinkageMemoryGrid& g, SinkageMemory& m, cons
         quadratics(ic, k0 + 1, st.G1, st.E1);
       }
       if (i0 != st.i0 || k0 != st.k0) {
-        st.in00 = at(m.inside_m, i0, k0), st.in01 = at(m.inside_m, i0, k0 + 1);
-        st.in10 = at(m.inside_m, i0 + 1, k0), st.in11 = at(m.inside_m, i0 + 1, k0 + 1);
+        st.in00 = at(level, i0, k0), st.in01 = at(level, i0, k0 + 1);
+        st.in10 = at(level, i0 + 1, k0), st.in11 = at(level, i0 + 1, k0 + 1);
       }
       st.ic = ic, st.i0 = i0, st.k0 = k0;
       const double tt = u - ic, wv = v - k0, wu = u - i0;
@@ -379,18 +386,23 @@ void press(const SinkageMemoryGrid& g, SinkageMemory& m, double s, double s_befo
   };
   const int i_lo = index(lo_x, g.half_length_m, g.nx, false), i_hi = index(hi_x, g.half_length_m, g.nx, true);
   const int k_lo = index(lo_y, g.half_width_m, g.ny, false), k_hi = index(hi_y, g.half_width_m, g.ny, true);
-  const RigidMap& w = m.wheel_to_grid;
-  double depth_bound = m.depth_bound_m;  // (a local: a member would be stored at every node)
-  const double whole = band(g), deepest = std::max(s, s_before);
+  // Locals (copies of the grid and the maps, the bound, the fields' pointers): the nodes' stores
+  // could alias members, which would be loaded again after every node.
+  const SinkageMemoryGrid grid = g;
+  const RigidMap w = m.wheel_to_grid, back = m.last_trace;
+  double depth_bound = m.depth_bound_m;
+  double* const depth = m.depth_m.data();
+  double* const inside = m.inside_m.data();
+  const double whole = band(grid), deepest = std::max(s, s_before);
   for (int i = i_lo; i <= i_hi; ++i)
     for (int k = k_lo; k <= k_hi; ++k) {
-      const std::size_t c = std::size_t(i) * g.ny + k;
+      const std::size_t c = std::size_t(i) * grid.ny + k;
       // press_node()'s own first test of what it cannot change, before the node's place is computed
-      if (m.inside_m[c] >= whole && m.depth_m[c] >= deepest) continue;
-      const double qx = centre_x(g, i), qy = centre_y(g, k);
+      if (inside[c] >= whole && depth[c] >= deepest) continue;
+      const double qx = centre_x(grid, i), qy = centre_y(grid, k);
       const double px = w.inverse_x(qx, qy), py = w.inverse_y(qx, qy);
-      depth_bound = std::max(depth_bound, press_node(g, s, s_before, x_c, px, py, m.last_trace.x(px, py),
-                                                     crossings_only, m.depth_m[c], m.inside_m[c]));
+      depth_bound = std::max(depth_bound, press_node(grid, s, s_before, x_c, px, py, back.x(px, py),
+                                                     crossings_only, depth[c], inside[c]));
     }
   m.depth_bound_m = depth_bound;
 }
