@@ -420,11 +420,11 @@ double advect_shear_field(const TransientModel& m, TransientState& st, const Whe
       continue;
     }
     // fresh_layer() only on the contact's boundary cells; it leaves an inner cell without a layer
-    const bool edge = i == centre_lo || i == centre_hi;
+    const bool boundary = i == centre_lo || i == centre_hi;
     for (int k = 0; k < m.ny; ++k) {
       advect_cell(m, st, old, w, back, half, i, k, dt);
       if (w.at_rest) continue;
-      if (edge || k == 0 || k == m.ny - 1) {
+      if (boundary || k == 0 || k == m.ny - 1) {
         fresh_layer(m, st, w, i, k, centre_lo, centre_hi, stretch, rolling_guess);
       } else {
         const int c = c0 + k;
