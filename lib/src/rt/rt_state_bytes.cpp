@@ -59,8 +59,11 @@ struct is_vector<std::vector<T>> : std::true_type {};
 struct Writer {
   std::vector<unsigned char>& out;
   void raw(const void* p, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    out.insert(out.end(), b, b + n);
+    // resize and copy, not insert: armel's g++ 12 reads vector::insert of a few bytes into an
+    // empty vector as an overflow (-Wstringop-overflow, a known false positive) and -Werror stops
+    const std::size_t at = out.size();
+    out.resize(at + n);
+    if (n != 0) std::memcpy(out.data() + at, p, n);
   }
   template <class T>
   void operator()(const T& value) {
