@@ -149,7 +149,14 @@ endif()
 add_executable(rt_step_allocations rt/rt_step_allocations.cpp)
 target_link_libraries(rt_step_allocations PRIVATE dutycycle_rt)
 target_compile_definitions(rt_step_allocations PRIVATE DUTYCYCLE_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME rt.step_allocates_nothing COMMAND rt_step_allocations)
+# Under the sanitizers the sweep as short as on the emulator (tests/controller: 2000 steps, still
+# past both locks and through every reset): the same code paths, where 25 000 instrumented
+# transient steps took 88 s of CI's sanitizer run.
+if(DUTYCYCLE_SANITIZE OR DUTYCYCLE_FUZZ)
+  add_test(NAME rt.step_allocates_nothing COMMAND rt_step_allocations 2000)
+else()
+  add_test(NAME rt.step_allocates_nothing COMMAND rt_step_allocations)
+endif()
 # The sinkage field's step (model.md §14) allocates nothing, re-maps included.
 add_executable(sinkage_step_allocations terramechanics/sinkage_step_allocations.cpp)
 target_link_libraries(sinkage_step_allocations PRIVATE dutycycle)
