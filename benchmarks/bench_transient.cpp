@@ -39,6 +39,14 @@ TransientModel make_model(int surface, WheelSide side, TransientGrid grid = {}) 
   return make_transient_model(soil, tractor, contact, side, options);
 }
 
+/// The right wheel's motion at sample n of the steering γ = 20° sin(2π·0.25 t) at V.
+WheelMotion steering_sine(long n, double V, double dt) {
+  const double t = dt * double(n), w = 2 * std::numbers::pi * 0.25;
+  const double gamma = 20 * deg * std::sin(w * t), rate = 20 * deg * w * std::cos(w * t);
+  return wheel_motion(t6_geometry, WheelSide::right, V, vehicle_yaw_rate(t6_geometry, V, gamma, gamma), gamma,
+                      rate);
+}
+
 /// Steering γ = 20° sin(2π·0.25 t) at V: each iteration is one 1 ms sample of the right wheel.
 void BM_TransientStep(benchmark::State& state) {
   const int surface = int(state.range(0));
@@ -46,13 +54,10 @@ void BM_TransientStep(benchmark::State& state) {
   const TransientModel model =
       make_model(surface, WheelSide::right, {int(state.range(2)), int(state.range(3))});
   TransientState field = make_transient_state(model);
-  const double dt = 1e-3, w = 2 * std::numbers::pi * 0.25;
+  const double dt = 1e-3;
   long n = 0;
   for (auto _ : state) {
-    const double t = dt * double(++n);
-    const double gamma = 20 * deg * std::sin(w * t), rate = 20 * deg * w * std::cos(w * t);
-    const WheelMotion m = wheel_motion(t6_geometry, WheelSide::right, V,
-                                       vehicle_yaw_rate(t6_geometry, V, gamma, gamma), gamma, rate);
+    const WheelMotion m = steering_sine(++n, V, dt);
     benchmark::DoNotOptimize(step(model, field, m, dt));
   }
   state.SetLabel(std::string(surfaces[surface]) + (V == 0 ? "/pivot" : "/2 m/s") + "/" +
@@ -69,13 +74,10 @@ void BM_TransientSinkageShare(benchmark::State& state) {
   const double V = double(state.range(1));
   const TransientModel model = make_model(surface, WheelSide::right);
   WheelSinkageState field = make_wheel_sinkage_state(*model.sinkage);
-  const double dt = 1e-3, w = 2 * std::numbers::pi * 0.25;
+  const double dt = 1e-3;
   long n = 0;
   for (auto _ : state) {
-    const double t = dt * double(++n);
-    const double gamma = 20 * deg * std::sin(w * t), rate = 20 * deg * w * std::cos(w * t);
-    const WheelMotion m = wheel_motion(t6_geometry, WheelSide::right, V,
-                                       vehicle_yaw_rate(t6_geometry, V, gamma, gamma), gamma, rate);
+    const WheelMotion m = steering_sine(++n, V, dt);
     benchmark::DoNotOptimize(step_sinkage(*model.sinkage, field, soil_motion(m, model.kingpin_y_m, dt),
                                           model.contact.wheel_load_N, dt));
   }
